@@ -1,0 +1,29 @@
+//! Subcommand dispatch. Each subcommand lives in its own file.
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Package the FMUs into fmu/*.fmu
+    Package(PackageArgs),
+}
+
+#[derive(clap::Args)]
+struct PackageArgs {
+    /// Output directory
+    #[arg(long, default_value = "fmu")]
+    out: std::path::PathBuf,
+}
+
+pub fn run() -> Result<(), Box<dyn std::error::Error>> {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Package(_a) => Err("packaging not implemented yet".into()),
+    }
+}

@@ -1,0 +1,77 @@
+//! Area and first/second area moments of a plane region, about the tank-frame origin.
+use super::Vec2;
+use serde::{Deserialize, Serialize};
+use std::ops::{Add, AddAssign, Mul, Sub};
+
+/// `area = ∫dA`, `first_y = ∫y dA`, `first_z = ∫z dA`, `second_yy = ∫y² dA`,
+/// `second_zz = ∫z² dA`, `second_yz = ∫yz dA`, all over the region, about the origin.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct AreaMoments {
+    pub area: f64,
+    pub first_y: f64,
+    pub first_z: f64,
+    pub second_yy: f64,
+    pub second_zz: f64,
+    pub second_yz: f64,
+}
+
+impl AreaMoments {
+    /// Centroid (y, z); `None` for an empty region.
+    pub fn centroid(&self) -> Option<Vec2> {
+        (self.area > 0.0).then(|| Vec2::new(self.first_y / self.area, self.first_z / self.area))
+    }
+    /// Second moments about the centroid: (∫(y-ȳ)² dA, ∫(z-z̄)² dA, ∫(y-ȳ)(z-z̄) dA).
+    pub fn central_second(&self) -> (f64, f64, f64) {
+        match self.centroid() {
+            None => (0.0, 0.0, 0.0),
+            Some(c) => (
+                self.second_yy - self.area * c.y * c.y,
+                self.second_zz - self.area * c.z * c.z,
+                self.second_yz - self.area * c.y * c.z,
+            ),
+        }
+    }
+    /// Polar second moment about the centroid, ∫((y-ȳ)²+(z-z̄)²) dA (roll inertia per unit density and length).
+    pub fn central_polar(&self) -> f64 {
+        let (yy, zz, _) = self.central_second();
+        yy + zz
+    }
+}
+
+impl Add for AreaMoments {
+    type Output = AreaMoments;
+    fn add(self, o: AreaMoments) -> AreaMoments {
+        AreaMoments {
+            area: self.area + o.area,
+            first_y: self.first_y + o.first_y,
+            first_z: self.first_z + o.first_z,
+            second_yy: self.second_yy + o.second_yy,
+            second_zz: self.second_zz + o.second_zz,
+            second_yz: self.second_yz + o.second_yz,
+        }
+    }
+}
+impl AddAssign for AreaMoments {
+    fn add_assign(&mut self, o: AreaMoments) {
+        *self = *self + o;
+    }
+}
+impl Sub for AreaMoments {
+    type Output = AreaMoments;
+    fn sub(self, o: AreaMoments) -> AreaMoments {
+        self + o * -1.0
+    }
+}
+impl Mul<f64> for AreaMoments {
+    type Output = AreaMoments;
+    fn mul(self, s: f64) -> AreaMoments {
+        AreaMoments {
+            area: self.area * s,
+            first_y: self.first_y * s,
+            first_z: self.first_z * s,
+            second_yy: self.second_yy * s,
+            second_zz: self.second_zz * s,
+            second_yz: self.second_yz * s,
+        }
+    }
+}

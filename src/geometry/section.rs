@@ -1,0 +1,370 @@
+//! A closed convex cross-section and its exact clipping by a liquid free surface.
+use super::segment::line_green;
+use super::{AreaMoments, GeometryError, Segment, Vec2};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// Closure tolerance for consecutive segment end points, m.
+pub const CLOSURE_TOLERANCE: f64 = 1e-6;
+
+/// The liquid side of a free surface: the half-plane `normal · p ≤ offset`.
+///
+/// `normal` is the unit "apparent up" direction in the roll plane (opposite to the
+/// gravity-plus-inertia body force acting on the liquid); the liquid lies on the side
+/// opposite to it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HalfPlane {
+    pub normal: Vec2,
+    pub offset: f64,
+}
+
+/// Result of clipping a section by a half-plane.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Clip {
+    /// Area moments of the wetted region about the tank-frame origin.
+    pub moments: AreaMoments,
+    /// Where the free surface meets the wall: (first, second) point along the surface
+    /// direction `(normal.z, -normal.y)`; `None` for an empty or a full section.
+    pub surface: Option<(Vec2, Vec2)>,
+    /// Length of the free-surface chord inside the section, m (= d(area)/d(offset)).
+    pub surface_length: f64,
+}
+
+/// A closed, convex, counter-clockwise cross-section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Section {
+    segments: Vec<Segment>,
+    /// Green's integral of each whole segment (cached: whole segments inside the liquid cost nothing).
+    segment_green: Vec<AreaMoments>,
+    full: AreaMoments,
+    perimeter: f64,
+    y_range: (f64, f64),
+    z_range: (f64, f64),
+}
+
+impl Section {
+    /// Build from a counter-clockwise chain of segments; checks finiteness, closure,
+    /// orientation and convexity (`tangent_continuous` additionally refuses kinks, as the
+    /// 8-arc section requires).
+    pub fn from_segments(segments: Vec<Segment>, tangent_continuous: bool) -> Result<Self, GeometryError> {
+        if segments.is_empty() {
+            return Err(GeometryError::TooFewSegments { min: 1, got: 0 });
+        }
+        for s in &segments {
+            if !s.is_finite() {
+                return Err(GeometryError::NonFinite { what: "segment geometry", value: f64::NAN });
+            }
+            if let Segment::Arc { semi_y, semi_z, start_angle, end_angle, .. } = *s {
+                if !(semi_y > 0.0 && semi_z > 0.0) {
+                    return Err(GeometryError::InvalidParameter { what: "arc radius", value: semi_y.min(semi_z), reason: "must be > 0" });
+                }
+                let sweep = end_angle - start_angle;
+                if !(sweep > 0.0 && sweep <= 2.0 * PI + 1e-12) {
+                    return Err(GeometryError::InvalidParameter { what: "arc sweep (rad)", value: sweep, reason: "must be in (0, 2 pi]" });
+                }
+            }
+        }
+        let n = segments.len();
+        let mut turning = 0.0;
+        for i in 0..n {
+            let next = (i + 1) % n;
+            let (a, b) = (segments[i].end(), segments[next].start());
+            let gap = (a - b).norm();
+            if gap > CLOSURE_TOLERANCE {
+                return Err(GeometryError::NotClosed { index: i, next, end_y: a.y, end_z: a.z, start_y: b.y, start_z: b.z, gap });
+            }
+            let t_in = segments[i].tangent_angle(segments[i].range().1);
+            let t_out = segments[next].tangent_angle(segments[next].range().0);
+            let kink = wrap_angle(t_out - t_in);
+            if kink < -1e-9 {
+                return Err(GeometryError::NotConvex { index: next, turn_deg: kink.to_degrees() });
+            }
+            if tangent_continuous && kink.abs() > 1e-6 {
+                return Err(GeometryError::NotTangent { index: i, kink_deg: kink.to_degrees() });
+            }
+            turning += kink + segments[i].turning();
+        }
+        let segment_green: Vec<AreaMoments> = segments.iter().map(|s| s.green_full()).collect();
+        let full = segment_green.iter().fold(AreaMoments::default(), |acc, m| acc + *m);
+        if !(full.area > 0.0) {
+            return Err(GeometryError::NotCounterClockwise { area: full.area });
+        }
+        if (turning - 2.0 * PI).abs() > 1e-6 {
+            return Err(GeometryError::NotConvex { index: 0, turn_deg: (turning - 2.0 * PI).to_degrees() });
+        }
+        let perimeter = segments.iter().map(|s| s.length()).sum();
+        let mut sec = Section { segments, segment_green, full, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
+        let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
+        sec.y_range = (ylo, yhi);
+        sec.z_range = (zlo, zhi);
+        Ok(sec)
+    }
+
+    /// Convex polygon from its vertices (either orientation; converted to counter-clockwise).
+    /// Refuses self-intersecting, non-convex and degenerate polygons.
+    pub fn polygon(points: &[Vec2]) -> Result<Self, GeometryError> {
+        if points.len() < 3 {
+            return Err(GeometryError::TooFewSegments { min: 3, got: points.len() });
+        }
+        for p in points {
+            if !p.y.is_finite() {
+                return Err(GeometryError::NonFinite { what: "polygon vertex y", value: p.y });
+            }
+            if !p.z.is_finite() {
+                return Err(GeometryError::NonFinite { what: "polygon vertex z", value: p.z });
+            }
+        }
+        let n = points.len();
+        // Pairwise test of non-adjacent edges.
+        for i in 0..n {
+            for j in i + 1..n {
+                if j == i + 1 || (i == 0 && j == n - 1) {
+                    continue;
+                }
+                if segments_intersect(points[i], points[(i + 1) % n], points[j], points[(j + 1) % n]) {
+                    return Err(GeometryError::SelfIntersecting { first: i, second: j });
+                }
+            }
+        }
+        let signed: f64 = (0..n).map(|i| points[i].cross(points[(i + 1) % n])).sum::<f64>() * 0.5;
+        let mut pts: Vec<Vec2> = points.to_vec();
+        if signed < 0.0 {
+            pts.reverse();
+        }
+        let segs = (0..n).map(|i| Segment::Line { start: pts[i], end: pts[(i + 1) % n] }).collect();
+        Self::from_segments(segs, false)
+    }
+
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+    /// Area moments of the whole section about the origin.
+    pub fn full_moments(&self) -> AreaMoments {
+        self.full
+    }
+    pub fn area(&self) -> f64 {
+        self.full.area
+    }
+    pub fn perimeter(&self) -> f64 {
+        self.perimeter
+    }
+    /// Overall width, max y - min y (thesis H1, eq. 2.10).
+    pub fn width(&self) -> f64 {
+        self.y_range.1 - self.y_range.0
+    }
+    /// Overall height, max z - min z (thesis H2).
+    pub fn height(&self) -> f64 {
+        self.z_range.1 - self.z_range.0
+    }
+    pub fn y_range(&self) -> (f64, f64) {
+        self.y_range
+    }
+    pub fn z_range(&self) -> (f64, f64) {
+        self.z_range
+    }
+    /// Centroid of the whole section (thesis Z_cg for its z, eq. 2.12).
+    pub fn centroid(&self) -> Vec2 {
+        self.full.centroid().expect("a valid section has positive area")
+    }
+
+    /// The same section moved by `by`.
+    pub fn translated(&self, by: Vec2) -> Section {
+        let segs = self.segments.iter().map(|s| s.translated(by)).collect();
+        Section::from_segments(segs, false).expect("translation preserves validity")
+    }
+
+    /// Minimum and maximum of `normal·p` over the section.
+    pub fn support(&self, normal: Vec2) -> (f64, f64) {
+        self.segments.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+            let (a, b) = s.support(normal);
+            (lo.min(a), hi.max(b))
+        })
+    }
+
+    /// Exact area moments of the part of the section in the half-plane `normal·p ≤ offset`.
+    /// `normal` must be a unit vector.
+    pub fn clip(&self, hp: HalfPlane) -> Clip {
+        let HalfPlane { normal, offset } = hp;
+        let (lo, hi) = self.support(normal);
+        if offset >= hi {
+            return Clip { moments: self.full, surface: None, surface_length: 0.0 };
+        }
+        if offset <= lo {
+            return Clip::default();
+        }
+        let mut moments = AreaMoments::default();
+        // Transitions along the boundary: (is_exit, point). Convex sections give one of each;
+        // a crossing exactly at a vertex may add coincident pairs, which are harmless.
+        let mut transitions: [(bool, Vec2); 16] = [(false, Vec2::default()); 16];
+        let mut n_trans = 0usize;
+        let mut first_state: Option<bool> = None;
+        let mut state: Option<bool> = None;
+        let mut push = |is_exit: bool, p: Vec2, n: &mut usize| {
+            if *n < transitions.len() {
+                transitions[*n] = (is_exit, p);
+                *n += 1;
+            }
+        };
+        for (seg, green) in self.segments.iter().zip(&self.segment_green) {
+            let (t0, t1) = seg.range();
+            let (roots, nr) = seg.crossings(normal, offset);
+            if nr == 0 {
+                let inside = normal.dot(seg.point(0.5 * (t0 + t1))) <= offset;
+                if inside {
+                    moments += *green;
+                }
+                if let Some(prev) = state {
+                    if prev != inside {
+                        push(prev, seg.start(), &mut n_trans);
+                    }
+                }
+                first_state.get_or_insert(inside);
+                state = Some(inside);
+                continue;
+            }
+            let mut ta = t0;
+            for k in 0..=nr {
+                let tb = if k < nr { roots[k] } else { t1 };
+                let inside = normal.dot(seg.point(0.5 * (ta + tb))) <= offset;
+                if inside {
+                    moments += seg.green(ta, tb);
+                }
+                if let Some(prev) = state {
+                    if prev != inside {
+                        push(prev, seg.point(ta), &mut n_trans);
+                    }
+                }
+                first_state.get_or_insert(inside);
+                state = Some(inside);
+                ta = tb;
+            }
+        }
+        if let (Some(first), Some(last)) = (first_state, state) {
+            if first != last {
+                push(last, self.segments[0].start(), &mut n_trans);
+            }
+        }
+        // Close the wetted boundary with the free-surface chord(s): each exit to the next entry.
+        let mut surface_length = 0.0;
+        let mut surface: Option<(Vec2, Vec2)> = None;
+        for i in 0..n_trans {
+            let (is_exit, p) = transitions[i];
+            if !is_exit {
+                continue;
+            }
+            let mut j = (i + 1) % n_trans;
+            let mut guard = 0;
+            while transitions[j].0 && guard < n_trans {
+                j = (j + 1) % n_trans;
+                guard += 1;
+            }
+            let q = transitions[j].1;
+            moments += line_green(p, q);
+            surface_length += (q - p).norm();
+            // The chord runs exit → entry, i.e. along (normal.z, -normal.y) reversed; report
+            // the end points ordered along (normal.z, -normal.y)... keep the extreme ones.
+            let dir = Vec2::new(normal.z, -normal.y);
+            surface = Some(match surface {
+                None => if dir.dot(q - p) >= 0.0 { (p, q) } else { (q, p) },
+                Some((a, b)) => {
+                    let pts = [a, b, p, q];
+                    let mut mn = pts[0];
+                    let mut mx = pts[0];
+                    for x in pts {
+                        if dir.dot(x) < dir.dot(mn) { mn = x; }
+                        if dir.dot(x) > dir.dot(mx) { mx = x; }
+                    }
+                    (mn, mx)
+                }
+            });
+        }
+        Clip { moments, surface, surface_length }
+    }
+
+    /// Find the offset of a free surface with unit `normal` such that the wetted area equals
+    /// `target_area`: guarded Newton on the monotone wetted area (dA/d offset = chord length),
+    /// falling back to bisection whenever a Newton step leaves the bracket or stalls.
+    pub fn offset_for_area(&self, normal: Vec2, target_area: f64) -> Result<(f64, Clip), GeometryError> {
+        if !normal.is_finite() || !(normal.norm() > 0.5) {
+            return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
+        }
+        let normal = normal * (1.0 / normal.norm());
+        if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
+            return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
+        }
+        let (mut lo, mut hi) = self.support(normal);
+        if target_area >= self.full.area {
+            return Ok((hi, self.clip(HalfPlane { normal, offset: hi })));
+        }
+        if target_area <= 0.0 {
+            return Ok((lo, Clip::default()));
+        }
+        let tol = 1e-15 * self.full.area.max(1e-300);
+        // Initial guess: linear in the fill fraction.
+        let mut d = lo + (hi - lo) * (target_area / self.full.area);
+        let mut best = (d, Clip::default(), f64::INFINITY);
+        let mut last_abs_f = f64::INFINITY;
+        let mut bisect_next = false;
+        for _ in 0..200 {
+            let clip = self.clip(HalfPlane { normal, offset: d });
+            let f = clip.moments.area - target_area;
+            if f.abs() < best.2 {
+                best = (d, clip, f.abs());
+            }
+            if f.abs() <= tol {
+                return Ok((d, clip));
+            }
+            if f < 0.0 {
+                lo = d;
+            } else {
+                hi = d;
+            }
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
+                break;
+            }
+            // Newton unless it leaves the open bracket, or the last Newton step failed to halve
+            // |f| (slow convergence near empty/full, where dA/d offset -> 0): then bisect once.
+            let newton = if clip.surface_length > 0.0 { d - f / clip.surface_length } else { f64::NAN };
+            let slow = f.abs() > 0.5 * last_abs_f;
+            d = if !bisect_next && !slow && newton > lo && newton < hi {
+                newton
+            } else if bisect_next || !(newton > lo && newton < hi) {
+                bisect_next = false;
+                0.5 * (lo + hi)
+            } else {
+                bisect_next = true; // slow: take this Newton step, bisect after it
+                newton
+            };
+            last_abs_f = f.abs();
+        }
+        Ok((best.0, best.1))
+    }
+
+    /// Points along the boundary (for plots and brute-force references), `per_segment` each.
+    pub fn sample_boundary(&self, per_segment: usize) -> Vec<Vec2> {
+        let k = per_segment.max(1);
+        let mut pts = Vec::with_capacity(self.segments.len() * k);
+        for s in &self.segments {
+            let (t0, t1) = s.range();
+            for i in 0..k {
+                pts.push(s.point(t0 + (t1 - t0) * i as f64 / k as f64));
+            }
+        }
+        pts
+    }
+}
+
+fn wrap_angle(a: f64) -> f64 {
+    let mut x = a.rem_euclid(2.0 * PI);
+    if x > PI {
+        x -= 2.0 * PI;
+    }
+    x
+}
+
+fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
+    let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).cross(r - p);
+    let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
+    ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+}

@@ -1,0 +1,35 @@
+//! # tankdyn — partly-filled tank vehicle dynamics as FMI 2.0 co-simulation FMUs
+//!
+//! Reference open implementation of the models of Kang (2001), *Optimal tank design and
+//! directional dynamic analysis of liquid cargo vehicles under steering and braking*,
+//! Concordia University (the thesis text through section 3.3 is the spec for chapters 2-3).
+//!
+//! Layers, each testable alone (lower layers never depend on higher ones):
+//!
+//! | layer | module | contents |
+//! |---|---|---|
+//! | geometry | [`geometry`] | convex tank cross-sections (8-arc generic, circle, ellipse, rounded rectangle, polygons, arc chains), exact half-plane clipping and area moments |
+//! | slosh | [`slosh`] | quasi-static liquid load shift, roll plane (thesis 2.4) and 3-D (ch. 5), cargo loads |
+//! | rollover | [`rollover`] | static roll-plane model and rollover threshold (thesis ch. 3) |
+//! | optimize | [`optimize`] | tank shape optimisation (thesis 2.5-2.6) |
+//! | vehicle | [`vehicle`] | tires, suspension, brakes, bodies of the tractor-semitrailer |
+//! | simulation | [`simulation`] | integrators, maneuvers |
+//! | fmi | [`fmi`] | FMI 2.0 CS: variables tables, models, state machine, C API (the only `unsafe`) |
+//! | packaging | [`packaging`] | modelDescription.xml and `.fmu` archives |
+//!
+//! Axes follow ISO 8855 everywhere: x forward, y left, z up; roll positive right side down
+//! (a positive rotation about +x). Units are SI.
+#![deny(unsafe_code)]
+
+pub mod geometry;
+pub mod slosh;
+pub mod rollover;
+pub mod optimize;
+pub mod vehicle;
+pub mod simulation;
+pub mod fmi;
+pub mod packaging;
+pub mod plot;
+
+/// Standard gravity, m/s^2 (ISO 80000-3).
+pub const STANDARD_GRAVITY: f64 = 9.806_65;

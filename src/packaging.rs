@@ -1,0 +1,1 @@
+//! Packaging of FMUs: modelDescription.xml and .fmu archives.

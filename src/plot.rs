@@ -1,0 +1,1 @@
+//! PNG plotting helpers (plotters, bitmap backend, embedded DejaVu Sans font).

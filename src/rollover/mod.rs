@@ -1,0 +1,1 @@
+//! (not yet implemented; see the open issues)

@@ -1,0 +1,32 @@
+//! Quasi-static liquid load shift in partly-filled tanks.
+//!
+//! * [`roll_plane`]: thesis section 2.4, the wetted cross-section under lateral acceleration
+//!   and roll (exact free-surface angle, eq. 2.1-2.3 without the small-angle sum).
+//! * [`tank3d`]: thesis ch. 5, a cleanbore or compartmented tank with flat heads under
+//!   longitudinal and lateral acceleration, roll and pitch.
+//! * [`loads`]: mass, c.g., inertia and the forces/moments the cargo applies to the tank.
+//!
+//! Sign conventions (ISO 8855 tank frame): x forward, y left, z up; origin at the lowest
+//! point of the cross-section at mid-length of the tank. Roll is positive right side down,
+//! pitch positive nose down. The free surface is perpendicular to the specific body force
+//! `f = g_tank - a_tank` on the liquid (gravity expressed in the tank frame minus the
+//! tank's kinematic acceleration); the liquid lies on the side `f` points to.
+#![forbid(unsafe_code)]
+
+use crate::geometry::GeometryError;
+use thiserror::Error;
+
+/// Typed slosh-layer errors; each names the offending value.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SloshError {
+    #[error("fill ratio {0} is outside (0, 1]")]
+    FillOutOfRange(f64),
+    #[error("non-finite {what}: {value}")]
+    NonFinite { what: &'static str, value: f64 },
+    #[error("invalid {what}: {value} ({reason})")]
+    InvalidParameter { what: &'static str, value: f64, reason: &'static str },
+    #[error("no apparent gravity: specific force ({fx}, {fy}, {fz}) m/s2 is (nearly) zero, the free surface is undefined")]
+    NoApparentGravity { fx: f64, fy: f64, fz: f64 },
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+}

@@ -1,0 +1,60 @@
+//! Core clipping checks against closed forms (circle segment, box).
+use std::f64::consts::PI;
+use tankdyn::geometry::{HalfPlane, Section, Segment, Vec2};
+
+fn circle(r: f64) -> Section {
+    Section::from_segments(vec![Segment::circular_arc(Vec2::new(0.0, r), r, -PI / 2.0, 2.0 * PI)], true).unwrap()
+}
+
+#[test]
+fn circle_full_moments() {
+    let r = 1.015;
+    let s = circle(r);
+    let m = s.full_moments();
+    assert!((m.area - PI * r * r).abs() < 1e-12);
+    assert!((s.centroid().z - r).abs() < 1e-12);
+    assert!(s.centroid().y.abs() < 1e-12);
+    let (iyy, izz, iyz) = m.central_second();
+    assert!((iyy - PI * r.powi(4) / 4.0).abs() < 1e-12, "{iyy}");
+    assert!((izz - PI * r.powi(4) / 4.0).abs() < 1e-12);
+    assert!(iyz.abs() < 1e-12);
+    assert!((s.perimeter() - 2.0 * PI * r).abs() < 1e-12);
+    assert!((s.width() - 2.0 * r).abs() < 1e-12 && (s.height() - 2.0 * r).abs() < 1e-12);
+}
+
+#[test]
+fn circle_segment_exact_any_angle() {
+    let r = 1.2;
+    let s = circle(r);
+    for k in 1..20 {
+        let fill = k as f64 / 20.0;
+        // central angle a: a - sin a = 2 pi f
+        let mut a = PI;
+        for _ in 0..100 {
+            a -= (a - a.sin() - 2.0 * PI * fill) / (1.0 - a.cos());
+        }
+        let dist = 4.0 * r * (a / 2.0).sin().powi(3) / (3.0 * (a - a.sin()));
+        for deg in [-80.0f64, -45.0, 0.0, 10.0, 60.0, 80.0, 135.0] {
+            let th = deg.to_radians();
+            let n = Vec2::new(th.sin(), th.cos());
+            let (_, clip) = s.offset_for_area(n, fill * s.area()).unwrap();
+            assert!((clip.moments.area / s.area() - fill).abs() < 1e-12, "fill {fill} deg {deg}");
+            let c = clip.moments.centroid().unwrap();
+            let rel = c - Vec2::new(0.0, r);
+            // centroid lies on the line through the centre along -n at the closed-form distance
+            assert!((rel.norm() - dist).abs() < 1e-9, "fill {fill} deg {deg}: {} vs {dist}", rel.norm());
+            assert!(rel.cross(n).abs() < 1e-9);
+            assert!(rel.dot(n) < 0.0);
+        }
+    }
+}
+
+#[test]
+fn box_clip_matches_polygon_formula() {
+    let s = Section::polygon(&[Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), Vec2::new(1.0, 1.5), Vec2::new(-1.0, 1.5)]).unwrap();
+    assert!((s.area() - 3.0).abs() < 1e-14);
+    let clip = s.clip(HalfPlane { normal: Vec2::new(0.0, 1.0), offset: 0.5 });
+    assert!((clip.moments.area - 1.0).abs() < 1e-14);
+    assert!((clip.moments.centroid().unwrap().z - 0.25).abs() < 1e-14);
+    assert!((clip.surface_length - 2.0).abs() < 1e-14);
+}
