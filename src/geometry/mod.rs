@@ -19,3 +19,8 @@ pub use moments::AreaMoments;
 pub use section::{Clip, HalfPlane, Section};
 pub use segment::Segment;
 pub use vec2::Vec2;
+
+pub mod catalog;
+pub mod eight_arc;
+pub mod reconstruct;
+pub mod shapes;
