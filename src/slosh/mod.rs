@@ -30,3 +30,5 @@ pub enum SloshError {
     #[error(transparent)]
     Geometry(#[from] GeometryError),
 }
+
+pub mod roll_plane;

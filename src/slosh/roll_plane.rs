@@ -1,0 +1,95 @@
+//! Roll-plane quasi-static liquid load shift (thesis section 2.4, eqs 2.14-2.19).
+//!
+//! The liquid moves as a rigid body with its free surface perpendicular to the specific body
+//! force. With lateral acceleration a_y (in g, positive toward +y, a left turn) and tank roll
+//! θ (positive right side down), the free surface is `z = y tan φ + h0` with the EXACT angle
+//! `φ = atan(a_y) + θ` (eq. 2.1-2.3 without the small-angle sum; reference/README.md).
+//! Positive φ moves the liquid toward -y. The "apparent up" unit normal is
+//! `u = (sin φ, cos φ)` in (y, z); the wetted region is `{p : u·p ≤ c}` with c chosen so that
+//! the wetted area equals β × the section area (eq. 2.15/2.17), found by the guarded Newton
+//! of [`Section::offset_for_area`]. Its area moments are exact for every surface angle (no
+//! configuration table, Table 2.1), including surfaces wholly on one side of the centre line,
+//! nearly vertical surfaces and fills near 0 and 1.
+#![forbid(unsafe_code)]
+
+use super::SloshError;
+use crate::geometry::{AreaMoments, HalfPlane, Section, Vec2};
+use serde::{Deserialize, Serialize};
+
+/// Below this |cos φ| the surface is treated as vertical and has no z-intercept on y = 0.
+const VERTICAL_COS: f64 = 1e-9;
+
+/// Result of [`roll_plane_shift`] (tank frame: y left, z up, origin at the section's lowest point).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RollPlaneShift {
+    /// Free-surface angle φ = atan(a_y) + θ, rad; positive = surface falls toward -y (the
+    /// liquid moves toward -y).
+    pub surface_angle: f64,
+    /// The liquid side of the free surface, `normal·p ≤ offset`, normal = (sin φ, cos φ).
+    pub surface: HalfPlane,
+    /// h0 of eq. 2.14: z of the free surface on the centre line y = 0, m (`None` when the
+    /// surface is nearly vertical).
+    pub free_surface_intercept: Option<f64>,
+    /// End points of the free-surface chord on the wall (`None` at 100 % fill).
+    pub surface_points: Option<(Vec2, Vec2)>,
+    /// Liquid c.g. (Y_l, Z_l), eq. 2.18, m.
+    pub cg: Vec2,
+    /// Static liquid c.g. (a_y = θ = 0), eq. 2.16, m.
+    pub static_cg: Vec2,
+    /// cg - static_cg, m (ΔY_l, ΔZ_l).
+    pub shift: Vec2,
+    /// Area moments of the wetted region about the tank origin (m², m³, m⁴).
+    pub wetted: AreaMoments,
+    /// Second moments about the liquid centroid (∫(y-Y)², ∫(z-Z)², ∫(y-Y)(z-Z)), m⁴.
+    pub central_second: (f64, f64, f64),
+    /// Wetted area, m² (= β × section area).
+    pub area: f64,
+}
+
+/// Check a fill ratio β: finite and in (0, 1].
+pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
+    if !fill.is_finite() || !(fill > 0.0 && fill <= 1.0) {
+        return Err(SloshError::FillOutOfRange(fill));
+    }
+    Ok(fill)
+}
+
+/// Wetted region of `section` at fill ratio `fill` under the free-surface unit normal `normal`
+/// ("apparent up"): (offset, centroid, moments, surface chord).
+fn wetted(section: &Section, fill: f64, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+    let (offset, clip) = section.offset_for_area(normal, fill * section.area())?;
+    Ok((offset, clip.moments, clip.surface))
+}
+
+/// Quasi-static load shift of the liquid in `section` at fill ratio `fill` (β, wetted area /
+/// section area, in (0, 1]), lateral acceleration `lateral_accel_g` (a_y in g, positive
+/// toward +y) and tank roll `roll` (θ, rad, positive right side down).
+pub fn roll_plane_shift(section: &Section, fill: f64, lateral_accel_g: f64, roll: f64) -> Result<RollPlaneShift, SloshError> {
+    let fill = check_fill(fill)?;
+    if !lateral_accel_g.is_finite() {
+        return Err(SloshError::NonFinite { what: "lateral acceleration (g)", value: lateral_accel_g });
+    }
+    if !roll.is_finite() {
+        return Err(SloshError::NonFinite { what: "roll angle (rad)", value: roll });
+    }
+    let surface_angle = lateral_accel_g.atan() + roll;
+    let (s, c) = surface_angle.sin_cos();
+    let normal = Vec2::new(s, c);
+    let (offset, moments, surface_points) = wetted(section, fill, normal)?;
+    let (_, static_moments, _) = wetted(section, fill, Vec2::new(0.0, 1.0))?;
+    let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+    let static_cg = static_moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+    Ok(RollPlaneShift {
+        surface_angle,
+        surface: HalfPlane { normal, offset },
+        // u·p = offset on y = 0  =>  z = offset / cos φ.
+        free_surface_intercept: (c.abs() > VERTICAL_COS).then(|| offset / c),
+        surface_points,
+        cg,
+        static_cg,
+        shift: cg - static_cg,
+        wetted: moments,
+        central_second: moments.central_second(),
+        area: moments.area,
+    })
+}
