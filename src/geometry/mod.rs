@@ -21,6 +21,7 @@ pub use segment::Segment;
 pub use vec2::Vec2;
 
 pub mod catalog;
+pub mod custom;
 pub mod eight_arc;
 pub mod reconstruct;
 pub mod shapes;

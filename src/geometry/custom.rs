@@ -1,0 +1,84 @@
+//! User-supplied convex sections from a JSON or TOML file.
+//!
+//! Either a polygon (vertices `[y, z]` in m, either orientation):
+//! ```toml
+//! polygon = [[-1.0, 0.0], [1.0, 0.0], [1.2, 1.0], [-1.2, 1.0]]
+//! ```
+//! or a counter-clockwise arc chain of [`Segment`]s (the serialised form of `Segment`):
+//! ```json
+//! { "segments": [ { "type": "arc", "center": {"y": 0, "z": 1}, "semi_y": 1, "semi_z": 1,
+//!                   "start_angle": -1.5707963267948966, "end_angle": 4.71238898038469 } ],
+//!   "tangent_continuous": true }
+//! ```
+//! The format is chosen by the extension (`.json`, `.toml`; otherwise JSON then TOML is
+//! tried). The section is translated vertically so its lowest point is at z = 0; y is kept as
+//! given (the file's y = 0 is the tank's centre line).
+#![forbid(unsafe_code)]
+
+use super::{GeometryError, Section, Segment, Vec2};
+use serde::Deserialize;
+use std::path::Path;
+
+/// File contents: exactly one of `polygon` or `segments`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SectionFile {
+    /// Optional label.
+    pub name: Option<String>,
+    pub polygon: Option<Vec<[f64; 2]>>,
+    pub segments: Option<Vec<Segment>>,
+    /// Refuse kinks between segments of an arc chain (default false).
+    #[serde(default)]
+    pub tangent_continuous: bool,
+}
+
+fn file_err(path: &Path, reason: impl Into<String>) -> GeometryError {
+    GeometryError::File { path: path.display().to_string(), reason: reason.into() }
+}
+
+/// Parse file text; `ext` selects the format ("json", "toml", other = try both).
+pub fn parse(text: &str, ext: &str, path: &Path) -> Result<SectionFile, GeometryError> {
+    match ext {
+        "json" => serde_json::from_str(text).map_err(|e| file_err(path, format!("JSON parse error: {e}"))),
+        "toml" => toml::from_str(text).map_err(|e| file_err(path, format!("TOML parse error: {e}"))),
+        _ => serde_json::from_str(text).or_else(|je| {
+            toml::from_str(text).map_err(|te| file_err(path, format!("neither JSON ({je}) nor TOML ({te})")))
+        }),
+    }
+}
+
+/// Build the section described by a parsed file (lowest point moved to z = 0).
+pub fn build(file: &SectionFile, path: &Path) -> Result<Section, GeometryError> {
+    let section = match (&file.polygon, &file.segments) {
+        (Some(_), Some(_)) => return Err(file_err(path, "give either `polygon` or `segments`, not both")),
+        (None, None) => return Err(file_err(path, "missing `polygon` or `segments`")),
+        (Some(pts), None) => {
+            let v: Vec<Vec2> = pts.iter().map(|p| Vec2::new(p[0], p[1])).collect();
+            Section::polygon(&v)?
+        }
+        (None, Some(segs)) => {
+            for (i, s) in segs.iter().enumerate() {
+                if !s.is_finite() {
+                    let vals: Vec<f64> = match *s {
+                        Segment::Line { start, end } => vec![start.y, start.z, end.y, end.z],
+                        Segment::Arc { center, semi_y, semi_z, start_angle, end_angle } => vec![center.y, center.z, semi_y, semi_z, start_angle, end_angle],
+                    };
+                    let bad = vals.into_iter().find(|v| !v.is_finite()).unwrap_or(f64::NAN);
+                    return Err(file_err(path, format!("segment {i} has a non-finite number: {bad}")));
+                }
+            }
+            Section::from_segments(segs.clone(), file.tangent_continuous)?
+        }
+    };
+    let zmin = section.z_range().0;
+    Ok(if zmin != 0.0 { section.translated(Vec2::new(0.0, -zmin)) } else { section })
+}
+
+/// Load a convex section from a JSON or TOML file.
+pub fn load(path: impl AsRef<Path>) -> Result<Section, GeometryError> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path).map_err(|e| file_err(path, e.to_string()))?;
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let file = parse(&text, &ext, path)?;
+    build(&file, path)
+}
