@@ -1,5 +1,5 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
-use super::segment::line_green;
+use super::segment::{line_green, Station};
 use super::{AreaMoments, GeometryError, Segment, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -36,6 +36,11 @@ pub struct Section {
     segments: Vec<Segment>,
     /// Green's integral of each whole segment (cached: whole segments inside the liquid cost nothing).
     segment_green: Vec<AreaMoments>,
+    /// Start and end point of each segment (cached).
+    segment_ends: Vec<(Vec2, Vec2)>,
+    /// Start and end station of each segment (cached trigonometry).
+    #[serde(skip)]
+    segment_stations: Vec<(Station, Station)>,
     full: AreaMoments,
     perimeter: f64,
     y_range: (f64, f64),
@@ -93,7 +98,9 @@ impl Section {
             return Err(GeometryError::NotConvex { index: 0, turn_deg: (turning - 2.0 * PI).to_degrees() });
         }
         let perimeter = segments.iter().map(|s| s.length()).sum();
-        let mut sec = Section { segments, segment_green, full, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let segment_ends = segments.iter().map(|s| (s.start(), s.end())).collect();
+        let segment_stations = segments.iter().map(|s| s.end_stations()).collect();
+        let mut sec = Section { segments, segment_green, segment_ends, segment_stations, full, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
         let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
@@ -186,13 +193,6 @@ impl Section {
     /// `normal` must be a unit vector.
     pub fn clip(&self, hp: HalfPlane) -> Clip {
         let HalfPlane { normal, offset } = hp;
-        let (lo, hi) = self.support(normal);
-        if offset >= hi {
-            return Clip { moments: self.full, surface: None, surface_length: 0.0 };
-        }
-        if offset <= lo {
-            return Clip::default();
-        }
         let mut moments = AreaMoments::default();
         // Transitions along the boundary: (is_exit, point). Convex sections give one of each;
         // a crossing exactly at a vertex may add coincident pairs, which are harmless.
@@ -200,50 +200,60 @@ impl Section {
         let mut n_trans = 0usize;
         let mut first_state: Option<bool> = None;
         let mut state: Option<bool> = None;
-        let mut push = |is_exit: bool, p: Vec2, n: &mut usize| {
-            if *n < transitions.len() {
-                transitions[*n] = (is_exit, p);
-                *n += 1;
+        let mut record = |inside: bool, at: Vec2, state: &mut Option<bool>, n: &mut usize| {
+            if let Some(prev) = *state {
+                if prev != inside && *n < transitions.len() {
+                    transitions[*n] = (prev, at);
+                    *n += 1;
+                }
             }
+            first_state.get_or_insert(inside);
+            *state = Some(inside);
         };
-        for (seg, green) in self.segments.iter().zip(&self.segment_green) {
-            let (t0, t1) = seg.range();
+        for (idx, ((seg, green), &(start, end))) in self.segments.iter().zip(&self.segment_green).zip(&self.segment_ends).enumerate() {
             let (roots, nr) = seg.crossings(normal, offset);
             if nr == 0 {
-                let inside = normal.dot(seg.point(0.5 * (t0 + t1))) <= offset;
+                // No interior crossing: the whole segment lies on one side (it may touch the line).
+                let f0 = normal.dot(start) - offset;
+                let f1 = normal.dot(end) - offset;
+                let inside = if f0 != 0.0 && f1 != 0.0 {
+                    f0 < 0.0
+                } else if f0 != 0.0 || f1 != 0.0 {
+                    f0 + f1 < 0.0
+                } else {
+                    let (t0, t1) = seg.range();
+                    normal.dot(seg.point(0.5 * (t0 + t1))) <= offset
+                };
                 if inside {
                     moments += *green;
                 }
-                if let Some(prev) = state {
-                    if prev != inside {
-                        push(prev, seg.start(), &mut n_trans);
-                    }
-                }
-                first_state.get_or_insert(inside);
-                state = Some(inside);
+                record(inside, start, &mut state, &mut n_trans);
                 continue;
             }
-            let mut ta = t0;
+            // Crossed segment: classify the first piece once, the pieces then alternate.
+            let (st_start, st_end) = self.segment_stations[idx];
+            let first_end = roots[0];
+            let mid = seg.point(0.5 * (st_start.t + first_end.t));
+            let mut inside = normal.dot(mid) <= offset;
+            let mut sa = st_start;
             for k in 0..=nr {
-                let tb = if k < nr { roots[k] } else { t1 };
-                let inside = normal.dot(seg.point(0.5 * (ta + tb))) <= offset;
+                let sb = if k < nr { roots[k] } else { st_end };
                 if inside {
-                    moments += seg.green(ta, tb);
+                    moments += seg.green_between(sa, sb);
                 }
-                if let Some(prev) = state {
-                    if prev != inside {
-                        push(prev, seg.point(ta), &mut n_trans);
-                    }
-                }
-                first_state.get_or_insert(inside);
-                state = Some(inside);
-                ta = tb;
+                record(inside, if k == 0 { start } else { seg.point_at(sa) }, &mut state, &mut n_trans);
+                sa = sb;
+                inside = !inside;
             }
         }
         if let (Some(first), Some(last)) = (first_state, state) {
-            if first != last {
-                push(last, self.segments[0].start(), &mut n_trans);
+            if first != last && n_trans < transitions.len() {
+                transitions[n_trans] = (last, self.segment_ends[0].0);
+                n_trans += 1;
             }
+        }
+        if n_trans == 0 {
+            return if state == Some(true) { Clip { moments: self.full, surface: None, surface_length: 0.0 } } else { Clip::default() };
         }
         // Close the wetted boundary with the free-surface chord(s): each exit to the next entry.
         let mut surface_length = 0.0;

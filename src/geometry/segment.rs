@@ -4,8 +4,8 @@
 //! `∫dA = ∮ y dz`, `∫y dA = ½∮ y² dz`, `∫z dA = -½∮ z² dy`, `∫y² dA = ⅓∮ y³ dz`,
 //! `∫z² dA = -⅓∮ z³ dy`, `∫yz dA = ½∮ y² z dz`. Each segment contributes its line integral;
 //! lines are integrated exactly by 2-point Gauss-Legendre (integrands are cubic in the
-//! parameter), elliptic arcs exactly in closed form (trigonometric monomials `cosᵐ t sinⁿ t`,
-//! m + n ≤ 4, by the standard reduction formulas).
+//! parameter), elliptic arcs exactly in closed form (trigonometric moments `∫cosᵐ t sinⁿ t dt`,
+//! m + n ≤ 4).
 use super::{AreaMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -20,6 +20,22 @@ pub enum Segment {
     /// t ∈ [start_angle, end_angle], end_angle > start_angle (counter-clockwise).
     /// A circular arc has `semi_y == semi_z == radius`.
     Arc { center: Vec2, semi_y: f64, semi_z: f64, start_angle: f64, end_angle: f64 },
+}
+
+/// A parameter value on a segment with its sine and cosine (arcs; unused for lines), so that
+/// crossing points found algebraically need no further trigonometry.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Station {
+    pub t: f64,
+    pub sin: f64,
+    pub cos: f64,
+}
+
+impl Station {
+    pub fn new(t: f64) -> Self {
+        let (sin, cos) = t.sin_cos();
+        Station { t, sin, cos }
+    }
 }
 
 const GAUSS2: [f64; 2] = [0.211_324_865_405_187_1, 0.788_675_134_594_812_9];
@@ -103,10 +119,10 @@ impl Segment {
         }
     }
 
-    /// Parameters strictly inside the range where the segment crosses the line `n·p = offset`,
+    /// Stations strictly inside the range where the segment crosses the line `n·p = offset`,
     /// sorted ascending (at most two for a line or an arc of a convex boundary).
-    pub fn crossings(&self, normal: Vec2, offset: f64) -> ([f64; 2], usize) {
-        let mut out = [0.0; 2];
+    pub fn crossings(&self, normal: Vec2, offset: f64) -> ([Station; 2], usize) {
+        let mut out = [Station::default(); 2];
         let mut count = 0;
         match *self {
             Segment::Line { start, end } => {
@@ -115,33 +131,66 @@ impl Segment {
                 if (f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0) {
                     let s = f0 / (f0 - f1);
                     if s > 0.0 && s < 1.0 {
-                        out[0] = s;
+                        out[0] = Station { t: s, sin: 0.0, cos: 0.0 };
                         count = 1;
                     }
                 }
             }
             Segment::Arc { center, semi_y, semi_z, start_angle, end_angle } => {
+                // n·p = offset  <=>  A cos t + B sin t = C  <=>  cos(t - phi) = C / rho
                 let a = normal.y * semi_y;
                 let b = normal.z * semi_z;
                 let c = offset - normal.dot(center);
-                let rho = a.hypot(b);
+                let rho = (a * a + b * b).sqrt();
                 if rho > 0.0 && c.abs() <= rho {
+                    let (cos_phi, sin_phi) = (a / rho, b / rho);
+                    let cos_d = (c / rho).clamp(-1.0, 1.0);
+                    let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
                     let phi = b.atan2(a);
-                    let delta = (c / rho).clamp(-1.0, 1.0).acos();
-                    for cand in [phi - delta, phi + delta] {
-                        let t = start_angle + (cand - start_angle).rem_euclid(2.0 * PI);
-                        if t > start_angle && t < end_angle && !(count == 1 && t == out[0]) {
-                            out[count] = t;
+                    let delta = sin_d.atan2(cos_d);
+                    for (cand, sign) in [(phi - delta, -1.0), (phi + delta, 1.0)] {
+                        let t = start_angle + wrap_positive(cand - start_angle);
+                        if t > start_angle && t < end_angle && !(count == 1 && t == out[0].t) {
+                            // cos(phi ± d), sin(phi ± d) by the addition formulas
+                            out[count] = Station {
+                                t,
+                                cos: cos_phi * cos_d - sign * sin_phi * sin_d,
+                                sin: sin_phi * cos_d + sign * cos_phi * sin_d,
+                            };
                             count += 1;
                         }
                     }
-                    if count == 2 && out[1] < out[0] {
+                    if count == 2 && out[1].t < out[0].t {
                         out.swap(0, 1);
                     }
                 }
             }
         }
         (out, count)
+    }
+
+    /// Point at a station (no trigonometry).
+    pub fn point_at(&self, st: Station) -> Vec2 {
+        match *self {
+            Segment::Line { .. } => self.point(st.t),
+            Segment::Arc { center, semi_y, semi_z, .. } => Vec2::new(center.y + semi_y * st.cos, center.z + semi_z * st.sin),
+        }
+    }
+
+    /// Stations at the two ends of the parameter range.
+    pub fn end_stations(&self) -> (Station, Station) {
+        match *self {
+            Segment::Line { .. } => (Station { t: 0.0, sin: 0.0, cos: 0.0 }, Station { t: 1.0, sin: 0.0, cos: 0.0 }),
+            Segment::Arc { start_angle, end_angle, .. } => (Station::new(start_angle), Station::new(end_angle)),
+        }
+    }
+
+    /// Green's-theorem contribution between two stations.
+    pub fn green_between(&self, a: Station, b: Station) -> AreaMoments {
+        match *self {
+            Segment::Line { .. } => line_green(self.point(a.t), self.point(b.t)),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_green(center, semi_y, semi_z, a, b),
+        }
     }
 
     /// Minimum and maximum of `n·p` over the segment.
@@ -170,7 +219,7 @@ impl Segment {
     pub fn green(&self, ta: f64, tb: f64) -> AreaMoments {
         match *self {
             Segment::Line { .. } => line_green(self.point(ta), self.point(tb)),
-            Segment::Arc { center, semi_y, semi_z, .. } => arc_green(center, semi_y, semi_z, ta, tb),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_green(center, semi_y, semi_z, Station::new(ta), Station::new(tb)),
         }
     }
 
@@ -213,6 +262,21 @@ impl Segment {
     }
 }
 
+/// `x` reduced to [0, 2 pi) (cheap for the small multiples of 2 pi that occur here).
+fn wrap_positive(mut x: f64) -> f64 {
+    const TAU: f64 = 2.0 * PI;
+    if !(x.abs() < 64.0 * TAU) {
+        return x.rem_euclid(TAU);
+    }
+    while x < 0.0 {
+        x += TAU;
+    }
+    while x >= TAU {
+        x -= TAU;
+    }
+    x
+}
+
 /// Exact Green's integrals along the straight line p0 → p1.
 pub(crate) fn line_green(p0: Vec2, p1: Vec2) -> AreaMoments {
     let d = p1 - p0;
@@ -230,86 +294,41 @@ pub(crate) fn line_green(p0: Vec2, p1: Vec2) -> AreaMoments {
     m
 }
 
-/// Polynomial in (cos t, sin t): `coef[m][n]` multiplies cosᵐ t sinⁿ t; total degree ≤ 4.
-type TrigPoly = [[f64; 5]; 5];
-
-fn tp_mul(a: &TrigPoly, b: &TrigPoly) -> TrigPoly {
-    let mut r = [[0.0; 5]; 5];
-    for i in 0..5 {
-        for j in 0..5 - i {
-            if a[i][j] == 0.0 {
-                continue;
-            }
-            for k in 0..5 - i - j {
-                for l in 0..5 - i - j - k {
-                    if b[k][l] != 0.0 {
-                        r[i + k][j + l] += a[i][j] * b[k][l];
-                    }
-                }
-            }
-        }
-    }
-    r
-}
-
-fn tp_dot(a: &TrigPoly, table: &TrigPoly) -> f64 {
-    let mut s = 0.0;
-    for i in 0..5 {
-        for j in 0..5 - i {
-            s += a[i][j] * table[i][j];
-        }
-    }
-    s
-}
-
-/// `J[m][n] = ∫_{t0}^{t1} cosᵐ t sinⁿ t dt` for m + n ≤ 4 (reduction formulas).
-fn monomial_integrals(t0: f64, t1: f64) -> TrigPoly {
-    let (s0, c0) = t0.sin_cos();
-    let (s1, c1) = t1.sin_cos();
-    let pw = |x: f64, k: usize| x.powi(k as i32);
-    // bracket [cᵖ sᵠ] = value at t1 - value at t0
-    let br = |p: usize, q: usize| pw(c1, p) * pw(s1, q) - pw(c0, p) * pw(s0, q);
-    let mut j = [[0.0; 5]; 5];
-    for m in 0..5 {
-        // n = 0
-        j[m][0] = match m {
-            0 => t1 - t0,
-            1 => s1 - s0,
-            _ => (br(m - 1, 1) + (m as f64 - 1.0) * j[m - 2][0]) / m as f64,
-        };
-        if m <= 3 {
-            j[m][1] = -br(m + 1, 0) / (m as f64 + 1.0);
-        }
-        let mut n = 2;
-        while m + n <= 4 {
-            j[m][n] = ((n as f64 - 1.0) * j[m][n - 2] - br(m + 1, n - 1)) / (m + n) as f64;
-            n += 1;
-        }
-    }
-    j
-}
-
-/// Exact Green's integrals along an elliptic arc.
-fn arc_green(center: Vec2, a: f64, b: f64, t0: f64, t1: f64) -> AreaMoments {
-    let mut y: TrigPoly = [[0.0; 5]; 5];
-    y[0][0] = center.y;
-    y[1][0] = a;
-    let mut z: TrigPoly = [[0.0; 5]; 5];
-    z[0][0] = center.z;
-    z[0][1] = b;
-    let mut dy: TrigPoly = [[0.0; 5]; 5];
-    dy[0][1] = -a;
-    let mut dz: TrigPoly = [[0.0; 5]; 5];
-    dz[1][0] = b;
-    let y2 = tp_mul(&y, &y);
-    let z2 = tp_mul(&z, &z);
-    let j = monomial_integrals(t0, t1);
+/// Exact Green's integrals along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t`.
+///
+/// Expanding the integrands gives the trigonometric moments `J_mn = ∫cosᵐt sinⁿt dt`
+/// (m + n ≤ 4), taken here in closed form.
+fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMoments {
+    let (s0, c0) = (st0.sin, st0.cos);
+    let (s1, c1) = (st1.sin, st1.cos);
+    let dt = st1.t - st0.t;
+    let ds = s1 - s0;
+    let dc = c1 - c0;
+    let dsc = s1 * c1 - s0 * c0; // [sin t cos t] = [sin 2t]/2
+    let d_s3 = s1 * s1 * s1 - s0 * s0 * s0;
+    let d_c3 = c1 * c1 * c1 - c0 * c0 * c0;
+    // [sin 4t] = [4 sin t cos t (cos²t - sin²t)]
+    let d_sin4 = 4.0 * (s1 * c1 * (c1 * c1 - s1 * s1) - s0 * c0 * (c0 * c0 - s0 * s0));
+    let j10 = ds;
+    let j20 = 0.5 * (dt + dsc);
+    let j30 = ds - d_s3 / 3.0;
+    let j40 = 0.375 * dt + 0.5 * dsc + d_sin4 / 32.0;
+    let j01 = -dc;
+    let j02 = 0.5 * (dt - dsc);
+    let j03 = -dc + d_c3 / 3.0;
+    let j04 = 0.375 * dt - 0.5 * dsc + d_sin4 / 32.0;
+    let j11 = 0.5 * (s1 * s1 - s0 * s0);
+    let j21 = -d_c3 / 3.0;
+    let j31 = -0.25 * (c1.powi(4) - c0.powi(4));
+    let (cy, cz) = (center.y, center.z);
     AreaMoments {
-        area: tp_dot(&tp_mul(&y, &dz), &j),
-        first_y: 0.5 * tp_dot(&tp_mul(&y2, &dz), &j),
-        first_z: -0.5 * tp_dot(&tp_mul(&z2, &dy), &j),
-        second_yy: tp_dot(&tp_mul(&tp_mul(&y2, &y), &dz), &j) / 3.0,
-        second_zz: -tp_dot(&tp_mul(&tp_mul(&z2, &z), &dy), &j) / 3.0,
-        second_yz: 0.5 * tp_dot(&tp_mul(&tp_mul(&y2, &z), &dz), &j),
+        area: b * (cy * j10 + a * j20),
+        first_y: 0.5 * b * (cy * cy * j10 + 2.0 * cy * a * j20 + a * a * j30),
+        first_z: 0.5 * a * (cz * cz * j01 + 2.0 * cz * b * j02 + b * b * j03),
+        second_yy: b * (cy * cy * cy * j10 + 3.0 * cy * cy * a * j20 + 3.0 * cy * a * a * j30 + a * a * a * j40) / 3.0,
+        second_zz: a * (cz * cz * cz * j01 + 3.0 * cz * cz * b * j02 + 3.0 * cz * b * b * j03 + b * b * b * j04) / 3.0,
+        second_yz: 0.5
+            * b
+            * (cy * cy * cz * j10 + cy * cy * b * j11 + 2.0 * cy * a * cz * j20 + 2.0 * cy * a * b * j21 + a * a * cz * j30 + a * a * b * j31),
     }
 }
