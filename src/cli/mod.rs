@@ -1,6 +1,9 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod section;
+mod slosh;
+
 #[derive(Parser)]
 #[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
 struct Cli {
@@ -12,6 +15,10 @@ struct Cli {
 enum Command {
     /// Package the FMUs into fmu/*.fmu
     Package(PackageArgs),
+    /// Characteristics of a tank cross-section and a PNG with its free surface
+    Section(section::SectionArgs),
+    /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
+    Slosh(slosh::SloshArgs),
 }
 
 #[derive(clap::Args)]
@@ -25,5 +32,7 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
+        Command::Section(a) => section::run(a),
+        Command::Slosh(a) => slosh::run(a),
     }
 }
