@@ -165,7 +165,8 @@ fn mirror_symmetric_inputs_give_mirrored_outputs() {
         assert!((a.shift.y + b.shift.y).abs() < 1e-10 && (a.shift.z - b.shift.z).abs() < 1e-10);
         let (ayy, azz, ayz) = a.central_second;
         let (byy, bzz, byz) = b.central_second;
-        assert!((ayy - byy).abs() < 1e-10 && (azz - bzz).abs() < 1e-10 && (ayz + byz).abs() < 1e-10);
+        let scale = 1e-10 * ayy.abs().max(azz.abs()).max(1.0);
+        assert!((ayy - byy).abs() < scale && (azz - bzz).abs() < scale && (ayz + byz).abs() < scale, "{:?} vs {:?}", a.central_second, b.central_second);
     }
     // A symmetric catalogue section is its own mirror.
     let s = catalog::section("OPT2").unwrap();

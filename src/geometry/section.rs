@@ -310,7 +310,10 @@ impl Section {
         if target_area <= 0.0 {
             return Ok((lo, Clip::default()));
         }
-        let tol = 1e-15 * self.full.area.max(1e-300);
+        // The Green's-theorem sums carry rounding of a few 1e-15 x the section area (measured
+        // 2e-15..7e-15 relative on the catalogue sections); a tolerance below that floor never
+        // triggers and the loop runs on until the bracket collapses (10+ clips instead of 4).
+        let tol = 1e-14 * self.full.area.max(1e-300);
         // Initial guess: linear in the fill fraction.
         let mut d = lo + (hi - lo) * (target_area / self.full.area);
         let mut best = (d, Clip::default(), f64::INFINITY);

@@ -54,11 +54,77 @@ pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
     Ok(fill)
 }
 
-/// Wetted region of `section` at fill ratio `fill` under the free-surface unit normal `normal`
-/// ("apparent up"): (offset, centroid, moments, surface chord).
-fn wetted(section: &Section, fill: f64, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-    let (offset, clip) = section.offset_for_area(normal, fill * section.area())?;
+/// Wetted region of `section` holding `area` under the free-surface unit normal `normal`
+/// ("apparent up"): (offset, moments, surface chord).
+fn wetted(section: &Section, area: f64, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+    let (offset, clip) = section.offset_for_area(normal, area)?;
     Ok((offset, clip.moments, clip.surface))
+}
+
+/// A section at a fixed fill ratio with its static (level, unaccelerated) liquid solved once,
+/// for repeated evaluations (the vehicle models keep the fill constant during a run).
+#[derive(Debug, Clone, Copy)]
+pub struct RollPlane<'a> {
+    section: &'a Section,
+    fill: f64,
+    /// Wetted area β A, m².
+    target_area: f64,
+    /// Static liquid c.g. (eq. 2.16), m.
+    static_cg: Vec2,
+    /// Static free-surface height h (eq. 2.15), m.
+    static_level: f64,
+}
+
+impl<'a> RollPlane<'a> {
+    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
+    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+        let fill = check_fill(fill)?;
+        let target_area = fill * section.area();
+        let (static_level, moments, _) = wetted(section, target_area, Vec2::new(0.0, 1.0))?;
+        let static_cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+        Ok(Self { section, fill, target_area, static_cg, static_level })
+    }
+    pub fn fill(&self) -> f64 {
+        self.fill
+    }
+    /// Static liquid c.g., m.
+    pub fn static_cg(&self) -> Vec2 {
+        self.static_cg
+    }
+    /// Static free-surface height above the lowest point, m.
+    pub fn static_level(&self) -> f64 {
+        self.static_level
+    }
+
+    /// Load shift at lateral acceleration `lateral_accel_g` (g, positive toward +y) and roll
+    /// `roll` (rad, positive right side down); see [`roll_plane_shift`].
+    pub fn shift(&self, lateral_accel_g: f64, roll: f64) -> Result<RollPlaneShift, SloshError> {
+        if !lateral_accel_g.is_finite() {
+            return Err(SloshError::NonFinite { what: "lateral acceleration (g)", value: lateral_accel_g });
+        }
+        if !roll.is_finite() {
+            return Err(SloshError::NonFinite { what: "roll angle (rad)", value: roll });
+        }
+        // Exact free-surface angle (eq. 2.1-2.3): tan φ = (a_y cos θ + sin θ)/(cos θ - a_y sin θ).
+        let surface_angle = lateral_accel_g.atan() + roll;
+        let (s, c) = surface_angle.sin_cos();
+        let normal = Vec2::new(s, c);
+        let (offset, moments, surface_points) = wetted(self.section, self.target_area, normal)?;
+        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.fill))?;
+        Ok(RollPlaneShift {
+            surface_angle,
+            surface: HalfPlane { normal, offset },
+            // u·p = offset on y = 0  =>  z = offset / cos φ.
+            free_surface_intercept: (c.abs() > VERTICAL_COS).then(|| offset / c),
+            surface_points,
+            cg,
+            static_cg: self.static_cg,
+            shift: cg - self.static_cg,
+            wetted: moments,
+            central_second: moments.central_second(),
+            area: moments.area,
+        })
+    }
 }
 
 /// Quasi-static load shift of the liquid in `section` at fill ratio `fill` (β, wetted area /
@@ -72,24 +138,5 @@ pub fn roll_plane_shift(section: &Section, fill: f64, lateral_accel_g: f64, roll
     if !roll.is_finite() {
         return Err(SloshError::NonFinite { what: "roll angle (rad)", value: roll });
     }
-    let surface_angle = lateral_accel_g.atan() + roll;
-    let (s, c) = surface_angle.sin_cos();
-    let normal = Vec2::new(s, c);
-    let (offset, moments, surface_points) = wetted(section, fill, normal)?;
-    let (_, static_moments, _) = wetted(section, fill, Vec2::new(0.0, 1.0))?;
-    let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-    let static_cg = static_moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-    Ok(RollPlaneShift {
-        surface_angle,
-        surface: HalfPlane { normal, offset },
-        // u·p = offset on y = 0  =>  z = offset / cos φ.
-        free_surface_intercept: (c.abs() > VERTICAL_COS).then(|| offset / c),
-        surface_points,
-        cg,
-        static_cg,
-        shift: cg - static_cg,
-        wetted: moments,
-        central_second: moments.central_second(),
-        area: moments.area,
-    })
+    RollPlane::new(section, fill)?.shift(lateral_accel_g, roll)
 }
