@@ -10,6 +10,8 @@ const EXCEPTED: [&str; 3] = ["opt_4", "opt_5", "uzcg0_0.96"];
 fn catalogue_reproduces_printed_cg_heights_and_perimeters() {
     let names = catalog::names();
     assert_eq!(names.len(), 22);
+    let row_names: Vec<String> = catalog::rows().into_iter().map(|r| r.name).collect();
+    assert_eq!(names, row_names);
     println!("{:<16} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9}  angles a1..a5 (deg)", "name", "cg_pr", "cg", "d_cg", "P_pr", "P", "d_P", "max_res");
     let mut failures = Vec::new();
     for n in &names {
