@@ -94,3 +94,20 @@ fn reconstruction_recovers_known_angles() {
         Err(GeometryError::NonFinite { what: "width H1", .. })
     ));
 }
+
+#[test]
+fn conventional_shapes_refuse_bad_dimensions() {
+    use tankdyn::geometry::shapes;
+    assert!(matches!(shapes::circle(f64::NAN), Err(GeometryError::NonFinite { value, .. }) if value.is_nan()));
+    assert!(matches!(shapes::circle(-1.0), Err(GeometryError::InvalidParameter { value, .. }) if value == -1.0));
+    assert!(matches!(shapes::ellipse(2.0, 0.0), Err(GeometryError::InvalidParameter { what: "ellipse height", .. })));
+    assert!(matches!(shapes::rounded_rectangle(2.0, 1.0, 0.6), Err(GeometryError::InvalidParameter { what: "blend radius", value, .. }) if value == 0.6));
+    // A rounded rectangle with the largest blend on its short side is a stadium.
+    let s = shapes::rounded_rectangle(3.0, 1.0, 0.5).unwrap();
+    assert!((s.area() - (2.0 * 1.0 + PI * 0.25)).abs() < 1e-12);
+    // Rounded rectangle area and perimeter in closed form.
+    let (w, h, r) = (2.26, 1.5, 0.39);
+    let s = shapes::rounded_rectangle(w, h, r).unwrap();
+    assert!((s.area() - (w * h - (4.0 - PI) * r * r)).abs() < 1e-12);
+    assert!((s.perimeter() - (2.0 * (w + h) - 8.0 * r + 2.0 * PI * r)).abs() < 1e-12);
+}

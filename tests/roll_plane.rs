@@ -214,3 +214,17 @@ fn bad_input_gives_typed_errors() {
     let msg = roll_plane_shift(&s, 1.5, 0.0, 0.0).unwrap_err().to_string();
     assert!(msg.contains("1.5"), "{msg}");
 }
+
+#[test]
+fn cached_static_solver_matches_one_shot() {
+    use tankdyn::slosh::roll_plane::RollPlane;
+    let s = catalog::section("modified_oval").unwrap();
+    let rp = RollPlane::new(&s, 0.7).unwrap();
+    for (ay, roll) in [(0.0, 0.0), (0.25, 0.02), (-0.4, -0.1)] {
+        let a = rp.shift(ay, roll).unwrap();
+        let b = roll_plane_shift(&s, 0.7, ay, roll).unwrap();
+        assert_eq!(a, b);
+    }
+    assert!((rp.static_cg() - s.centroid()).norm() > 0.0 && rp.static_cg().y.abs() < 1e-12);
+    assert!(matches!(RollPlane::new(&s, 0.0), Err(SloshError::FillOutOfRange(v)) if v == 0.0));
+}
