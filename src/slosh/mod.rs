@@ -30,3 +30,6 @@ pub enum SloshError {
     #[error(transparent)]
     Geometry(#[from] GeometryError),
 }
+
+pub mod loads;
+pub mod tank3d;
