@@ -31,4 +31,6 @@ pub enum SloshError {
     Geometry(#[from] GeometryError),
 }
 
+pub mod loads;
 pub mod roll_plane;
+pub mod tank3d;
