@@ -40,6 +40,9 @@ fn cornering_stiffness_matches_reference_table() {
         let h = 1e-5;
         let slope = -(tire.fy_pure(fz, h, 0.0, 1.0) - tire.fy_pure(fz, -h, 0.0, 1.0)) / (2.0 * h) * DEG;
         assert!((slope - reference).abs() / reference < 0.02, "Fz {fz}: curve slope {slope} N/deg vs {reference}");
+        let mu_y = -tire.lateral_friction(fz, 0.0, 1.0);
+        let mu_x = tire.longitudinal_friction(fz, 1.0);
+        eprintln!("Fz {fz:8.0} N: Ky {per_deg:7.1} N/deg (curve slope {slope:7.1}), mu_y {mu_y:.4}, mu_x {mu_x:.4}");
     }
 }
 
