@@ -99,40 +99,153 @@ pub struct TireForces {
     pub mz: f64,
 }
 
-/// Load-dependent quantities shared by all force components.
-#[derive(Debug, Clone, Copy)]
-struct Operating {
+/// Load-, camber- and friction-dependent Magic Formula coefficients of one tire at one
+/// operating point: computed once by [`MagicFormula::coefficients`] and reused for any slip
+/// (the transient slip model needs Kx and Ky before it evaluates the forces).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadCoefficients {
     fz: f64,
-    /// Fz0' = FNOMIN * LFZO (eq. 4.E1).
     fz0: f64,
-    /// dfz = (Fz - Fz0')/Fz0' (eq. 4.E2a).
     dfz: f64,
-    gamma: f64,
-    /// LMUX * mu_road.
-    lmux: f64,
-    /// LMUY * mu_road.
-    lmuy: f64,
-}
-
-/// Pure longitudinal slip quantities (eqs. 4.E9-4.E18).
-#[derive(Debug, Clone, Copy)]
-struct LongitudinalPure {
-    fx0: f64,
-    /// Longitudinal slip stiffness Kx = dFx0/dkappa at kappa = -SHx, N.
+    gamma_z: f64,
+    // Pure Fx (4.E9-4.E18).
+    shx: f64,
+    cx: f64,
+    dx: f64,
+    /// Ex for kappa_x >= 0 and < 0 (4.E14, the PEX4 sign term).
+    ex_pos: f64,
+    ex_neg: f64,
     kx: f64,
+    bx: f64,
+    svx: f64,
+    // Pure Fy (4.E19-4.E30).
+    shy: f64,
+    cy: f64,
+    mu_y: f64,
+    dy: f64,
+    ey_pos: f64,
+    ey_neg: f64,
+    ky: f64,
+    by: f64,
+    svy: f64,
+    // Combined Fx (4.E50-4.E57), without the kappa-dependent B factor.
+    rbx1_lxal: f64,
+    rbx2: f64,
+    cxa: f64,
+    exa: f64,
+    shxa: f64,
+    // Combined Fy (4.E58-4.E67).
+    dvyk_base: f64,
+    rvy4: f64,
+    rvy5: f64,
+    rvy6: f64,
+    lvyka: f64,
+    shyk: f64,
+    rby1_lyka: f64,
+    rby2: f64,
+    rby3: f64,
+    cyk: f64,
+    eyk: f64,
+    // Mz (4.E31-4.E49).
+    sht: f64,
+    shf: f64,
+    bt: f64,
+    ct: f64,
+    dt: f64,
+    et_base: f64,
+    et_sign: f64,
+    br: f64,
+    dr: f64,
+    s_base: f64,
+    s_fy: f64,
+    /// Kx/K'y for the equivalent slip angles (4.E77-4.E78).
+    kx_over_ky: f64,
 }
 
-/// Pure lateral slip quantities (eqs. 4.E19-4.E30).
-#[derive(Debug, Clone, Copy)]
-struct LateralPure {
-    fy0: f64,
-    mu_y: f64,
-    by: f64,
-    cy: f64,
-    /// Cornering stiffness Ky = dFy0/dalpha at alpha = -SHy, N/rad (negative for ISO files).
-    ky: f64,
-    shy: f64,
-    svy: f64,
+impl LoadCoefficients {
+    /// Normal load used (clamped at 0), N.
+    pub fn fz(&self) -> f64 {
+        self.fz
+    }
+    /// Longitudinal slip stiffness Kx (4.E15), N per unit slip.
+    pub fn kx(&self) -> f64 {
+        self.kx
+    }
+    /// Cornering stiffness Ky (4.E25), N/rad (negative for ISO-convention files).
+    pub fn ky(&self) -> f64 {
+        self.ky
+    }
+    /// Lateral friction coefficient mu_y (4.E23), signed as in the file.
+    pub fn mu_y(&self) -> f64 {
+        self.mu_y
+    }
+    /// Longitudinal friction coefficient mu_x = Dx/Fz (4.E13).
+    pub fn mu_x(&self) -> f64 {
+        if self.fz > 0.0 {
+            self.dx / self.fz
+        } else {
+            0.0
+        }
+    }
+
+    /// Pure longitudinal force Fx0(kappa) (4.E9), N.
+    #[inline]
+    pub fn fx0(&self, kappa: f64) -> f64 {
+        let kappa_x = kappa + self.shx; // 4.E10
+        let ex = if kappa_x >= 0.0 { self.ex_pos } else { self.ex_neg };
+        self.dx * mf_argument(self.bx, self.cx, ex, kappa_x).sin() + self.svx
+    }
+
+    /// Pure lateral force Fy0(alpha) (4.E19), N.
+    #[inline]
+    pub fn fy0(&self, alpha: f64) -> f64 {
+        let alpha_y = alpha + self.shy; // 4.E20
+        let ey = if alpha_y >= 0.0 { self.ey_pos } else { self.ey_neg };
+        self.dy * mf_argument(self.by, self.cy, ey, alpha_y).sin() + self.svy
+    }
+
+    /// G_x,alpha (4.E51).
+    #[inline]
+    fn g_x_alpha(&self, kappa: f64, alpha: f64) -> f64 {
+        if self.rbx1_lxal == 0.0 || self.cxa == 0.0 {
+            return 1.0;
+        }
+        let bxa = self.rbx1_lxal / (self.rbx2 * kappa).hypot(1.0); // 4.E54, cos(atan x) = 1/sqrt(1+x^2)
+        let g0 = mf_argument(bxa, self.cxa, self.exa, self.shxa).cos(); // 4.E52
+        mf_argument(bxa, self.cxa, self.exa, alpha + self.shxa).cos() / away_from_zero(g0)
+    }
+
+    /// (G_y,kappa, SV_y,kappa) (4.E59, 4.E66).
+    #[inline]
+    fn g_y_kappa(&self, kappa: f64, alpha: f64) -> (f64, f64) {
+        let svyk = if self.dvyk_base == 0.0 {
+            0.0
+        } else {
+            self.dvyk_base / (self.rvy4 * alpha).hypot(1.0) * (self.rvy5 * (self.rvy6 * kappa).atan()).sin() * self.lvyka
+        };
+        if self.rby1_lyka == 0.0 || self.cyk == 0.0 {
+            return (1.0, svyk);
+        }
+        let byk = self.rby1_lyka / (self.rby2 * (alpha - self.rby3)).hypot(1.0); // 4.E62
+        let g0 = mf_argument(byk, self.cyk, self.eyk, self.shyk).cos(); // 4.E60
+        (mf_argument(byk, self.cyk, self.eyk, kappa + self.shyk).cos() / away_from_zero(g0), svyk)
+    }
+
+    /// Aligning moment, combined-slip form (4.E71-4.E78); `fy_prime` = Fy - SV_y,kappa.
+    #[inline]
+    fn aligning_moment(&self, kappa: f64, alpha: f64, fx: f64, fy_prime: f64) -> f64 {
+        let alpha_t = alpha + self.sht; // 4.E34
+        let alpha_r = alpha + self.shf; // 4.E37
+        let et = (self.et_base * (1.0 + self.et_sign * (self.bt * self.ct * alpha_t).atan())).min(1.0); // 4.E44
+        let r = self.kx_over_ky * kappa;
+        let alpha_t_eq = alpha_t.tan().hypot(r).atan() * sign0(alpha_t); // 4.E77
+        let alpha_r_eq = alpha_r.tan().hypot(r).atan() * sign0(alpha_r); // 4.E78
+        let cos_alpha = alpha.cos();
+        let trail = self.dt * mf_argument(self.bt, self.ct, et, alpha_t_eq).cos() * cos_alpha; // 4.E73
+        let mzr = self.dr / (self.br * alpha_r_eq).hypot(1.0) * cos_alpha; // 4.E75, cos(atan x) = 1/sqrt(1+x^2)
+        let arm = self.s_base + self.s_fy * fy_prime; // 4.E76
+        -trail * fy_prime + mzr + arm * fx // 4.E71
+    }
 }
 
 /// The Magic Formula tire: coefficients from a `.tir` file and the combined-slip method.
@@ -155,78 +268,92 @@ impl MagicFormula {
         Self::new(TirProperties::default_tire())
     }
 
-    fn operating(&self, fz: f64, gamma: f64, mu_road: f64) -> Operating {
-        let fz0 = self.props.nominal_load();
+    /// Coefficients at load `fz` (N, clamped at 0), camber `gamma` (rad) and road friction
+    /// `mu_road` (inputs assumed finite).
+    pub fn coefficients(&self, fz: f64, gamma: f64, mu_road: f64) -> LoadCoefficients {
+        let pr = &self.props;
+        let (l, y, q, s) = (&pr.longitudinal, &pr.lateral, &pr.aligning, &pr.scaling);
+        let r0 = pr.dimension.unloaded_radius;
+        let fz0 = pr.nominal_load(); // 4.E1
         let fz = fz.max(0.0);
-        let s = &self.props.scaling;
-        Operating { fz, fz0, dfz: (fz - fz0) / fz0, gamma, lmux: s.lmux * mu_road, lmuy: s.lmuy * mu_road }
-    }
-
-    /// Pure longitudinal force (eqs. 4.E9-4.E18).
-    fn longitudinal_pure(&self, op: &Operating, kappa: f64) -> LongitudinalPure {
-        let p = &self.props.longitudinal;
-        let s = &self.props.scaling;
-        let dfz = op.dfz;
-        let shx = (p.phx1 + p.phx2 * dfz) * s.lhx; // 4.E17
-        let kappa_x = kappa + shx; // 4.E10
-        let cx = p.pcx1 * s.lcx; // 4.E11
-        let mu_x = (p.pdx1 + p.pdx2 * dfz) * op.lmux; // 4.E13
-        let dx = mu_x * op.fz; // 4.E12
-        let ex = ((p.pex1 + p.pex2 * dfz + p.pex3 * dfz * dfz) * (1.0 - p.pex4 * sign0(kappa_x)) * s.lex).min(1.0); // 4.E14
-        let kx = op.fz * (p.pkx1 + p.pkx2 * dfz) * (p.pkx3 * dfz).exp() * s.lkx; // 4.E15
+        let dfz = (fz - fz0) / fz0; // 4.E2a
+        let lmux = s.lmux * mu_road;
+        let lmuy = s.lmuy * mu_road;
+        // Pure Fx.
+        let shx = (l.phx1 + l.phx2 * dfz) * s.lhx; // 4.E17
+        let cx = l.pcx1 * s.lcx; // 4.E11
+        let dx = (l.pdx1 + l.pdx2 * dfz) * lmux * fz; // 4.E12-13
+        let ex_load = (l.pex1 + l.pex2 * dfz + l.pex3 * dfz * dfz) * s.lex; // 4.E14
+        let kx = fz * (l.pkx1 + l.pkx2 * dfz) * (l.pkx3 * dfz).exp() * s.lkx; // 4.E15
         let bx = kx / away_from_zero(cx * dx); // 4.E16
-        let svx = op.fz * (p.pvx1 + p.pvx2 * dfz) * s.lvx * op.lmux; // 4.E18
-        let fx0 = dx * mf_argument(bx, cx, ex, kappa_x).sin() + svx; // 4.E9
-        LongitudinalPure { fx0, kx }
-    }
-
-    /// Pure lateral force (eqs. 4.E19-4.E30).
-    fn lateral_pure(&self, op: &Operating, alpha: f64) -> LateralPure {
-        let p = &self.props.lateral;
-        let s = &self.props.scaling;
-        let dfz = op.dfz;
-        let gamma_y = op.gamma * s.lgay; // 4.E4
-        let shy = (p.phy1 + p.phy2 * dfz) * s.lhy + p.phy3 * gamma_y; // 4.E27
-        let alpha_y = alpha + shy; // 4.E20
-        let cy = p.pcy1 * s.lcy; // 4.E21
-        let mu_y = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gamma_y * gamma_y) * op.lmuy; // 4.E23
-        let dy = mu_y * op.fz; // 4.E22
-        let ey = ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gamma_y) * sign0(alpha_y)) * s.ley).min(1.0); // 4.E24
-        let ky = p.pky1 * op.fz0 * (2.0 * (op.fz / (p.pky2 * op.fz0)).atan()).sin() * (1.0 - p.pky3 * gamma_y.abs()) * s.lky; // 4.E25
+        let svx = fz * (l.pvx1 + l.pvx2 * dfz) * s.lvx * lmux; // 4.E18
+        // Pure Fy.
+        let gamma_y = gamma * s.lgay; // 4.E4
+        let shy = (y.phy1 + y.phy2 * dfz) * s.lhy + y.phy3 * gamma_y; // 4.E27
+        let cy = y.pcy1 * s.lcy; // 4.E21
+        let mu_y = (y.pdy1 + y.pdy2 * dfz) * (1.0 - y.pdy3 * gamma_y * gamma_y) * lmuy; // 4.E23
+        let dy = mu_y * fz; // 4.E22
+        let ey_load = (y.pey1 + y.pey2 * dfz) * s.ley;
+        let ey_sign = y.pey3 + y.pey4 * gamma_y; // 4.E24
+        let ky = y.pky1 * fz0 * (2.0 * (fz / (y.pky2 * fz0)).atan()).sin() * (1.0 - y.pky3 * gamma_y.abs()) * s.lky; // 4.E25
         let by = ky / away_from_zero(cy * dy); // 4.E26
-        let svy = op.fz * ((p.pvy1 + p.pvy2 * dfz) * s.lvy + (p.pvy3 + p.pvy4 * dfz) * gamma_y) * op.lmuy; // 4.E29
-        let fy0 = dy * mf_argument(by, cy, ey, alpha_y).sin() + svy; // 4.E19
-        LateralPure { fy0, mu_y, by, cy, ky, shy, svy }
-    }
-
-    /// Combined-slip weighting G_x,alpha (eqs. 4.E50-4.E57).
-    fn g_x_alpha(&self, op: &Operating, kappa: f64, alpha: f64) -> f64 {
-        let p = &self.props.longitudinal;
-        let s = &self.props.scaling;
-        let shxa = p.rhx1; // 4.E57
-        let alpha_s = alpha + shxa; // 4.E53
-        let bxa = p.rbx1 * (p.rbx2 * kappa).atan().cos() * s.lxal; // 4.E54
-        let cxa = p.rcx1; // 4.E55
-        let exa = (p.rex1 + p.rex2 * op.dfz).min(1.0); // 4.E56
-        let g0 = mf_argument(bxa, cxa, exa, shxa).cos(); // 4.E52
-        mf_argument(bxa, cxa, exa, alpha_s).cos() / away_from_zero(g0) // 4.E51
-    }
-
-    /// Combined-slip weighting G_y,kappa and the kappa-induced side force SV_y,kappa
-    /// (eqs. 4.E58-4.E67).
-    fn g_y_kappa(&self, op: &Operating, lat: &LateralPure, kappa: f64, alpha: f64) -> (f64, f64) {
-        let p = &self.props.lateral;
-        let s = &self.props.scaling;
-        let dfz = op.dfz;
-        let dvyk = lat.mu_y * op.fz * (p.rvy1 + p.rvy2 * dfz + p.rvy3 * op.gamma) * (p.rvy4 * alpha).atan().cos(); // 4.E67
-        let svyk = dvyk * (p.rvy5 * (p.rvy6 * kappa).atan()).sin() * s.lvyka; // 4.E66
-        let shyk = p.rhy1 + p.rhy2 * dfz; // 4.E65
-        let kappa_s = kappa + shyk; // 4.E61
-        let byk = p.rby1 * (p.rby2 * (alpha - p.rby3)).atan().cos() * s.lyka; // 4.E62
-        let cyk = p.rcy1; // 4.E63
-        let eyk = (p.rey1 + p.rey2 * dfz).min(1.0); // 4.E64
-        let g0 = mf_argument(byk, cyk, eyk, shyk).cos(); // 4.E60
-        (mf_argument(byk, cyk, eyk, kappa_s).cos() / away_from_zero(g0), svyk) // 4.E59
+        let svy = fz * ((y.pvy1 + y.pvy2 * dfz) * s.lvy + (y.pvy3 + y.pvy4 * dfz) * gamma_y) * lmuy; // 4.E29
+        // Mz.
+        let gamma_z = gamma * s.lgaz;
+        let lmuy_safe = away_from_zero(lmuy);
+        let ky_prime = away_from_zero(ky); // 4.E39
+        let bt = (q.qbz1 + q.qbz2 * dfz + q.qbz3 * dfz * dfz) * (1.0 + q.qbz4 * gamma_z + q.qbz5 * gamma_z.abs()) * s.lky / lmuy_safe; // 4.E40
+        LoadCoefficients {
+            fz,
+            fz0,
+            dfz,
+            gamma_z,
+            shx,
+            cx,
+            dx,
+            ex_pos: (ex_load * (1.0 - l.pex4)).min(1.0),
+            ex_neg: (ex_load * (1.0 + l.pex4)).min(1.0),
+            kx,
+            bx,
+            svx,
+            shy,
+            cy,
+            mu_y,
+            dy,
+            ey_pos: (ey_load * (1.0 - ey_sign)).min(1.0),
+            ey_neg: (ey_load * (1.0 + ey_sign)).min(1.0),
+            ky,
+            by,
+            svy,
+            rbx1_lxal: l.rbx1 * s.lxal,
+            rbx2: l.rbx2,
+            cxa: l.rcx1, // 4.E55
+            exa: (l.rex1 + l.rex2 * dfz).min(1.0), // 4.E56
+            shxa: l.rhx1, // 4.E57
+            dvyk_base: mu_y * fz * (y.rvy1 + y.rvy2 * dfz + y.rvy3 * gamma), // 4.E67
+            rvy4: y.rvy4,
+            rvy5: y.rvy5,
+            rvy6: y.rvy6,
+            lvyka: s.lvyka,
+            shyk: y.rhy1 + y.rhy2 * dfz, // 4.E65
+            rby1_lyka: y.rby1 * s.lyka,
+            rby2: y.rby2,
+            rby3: y.rby3,
+            cyk: y.rcy1, // 4.E63
+            eyk: (y.rey1 + y.rey2 * dfz).min(1.0), // 4.E64
+            sht: q.qhz1 + q.qhz2 * dfz + (q.qhz3 + q.qhz4 * dfz) * gamma_z, // 4.E35
+            shf: shy + svy / ky_prime, // 4.E38
+            bt,
+            ct: q.qcz1, // 4.E41
+            dt: fz * (q.qdz1 + q.qdz2 * dfz) * (1.0 + q.qdz3 * gamma_z + q.qdz4 * gamma_z * gamma_z) * (r0 / fz0) * s.ltr, // 4.E42
+            et_base: q.qez1 + q.qez2 * dfz + q.qez3 * dfz * dfz, // 4.E44
+            et_sign: (q.qez4 + q.qez5 * gamma_z) * FRAC_2_PI,
+            br: q.qbz9 * s.lky / lmuy_safe + q.qbz10 * by * cy, // 4.E45
+            dr: fz * ((q.qdz6 + q.qdz7 * dfz) * s.lres + (q.qdz8 + q.qdz9 * dfz) * gamma_z) * r0 * lmuy, // 4.E47
+            s_base: r0 * (q.ssz1 + (q.ssz3 + q.ssz4 * dfz) * gamma_z) * s.ls, // 4.E76
+            s_fy: r0 * q.ssz2 / fz0 * s.ls,
+            kx_over_ky: kx / ky_prime,
+        }
     }
 
     /// Forces and aligning moment, combined slip (the method in [`Self::combined`]).
@@ -247,66 +374,38 @@ impl MagicFormula {
         if input.fz <= 0.0 {
             return TireForces::default();
         }
-        let op = self.operating(input.fz, input.gamma, input.mu_road);
-        let (kappa, alpha) = (input.kappa, input.alpha);
-        let lon = self.longitudinal_pure(&op, kappa);
-        let lat = self.lateral_pure(&op, alpha);
+        let c = self.coefficients(input.fz, input.gamma, input.mu_road);
+        self.forces_with(&c, input.kappa, input.alpha)
+    }
+
+    /// Forces at slip (kappa, alpha) with precomputed coefficients.
+    pub fn forces_with(&self, c: &LoadCoefficients, kappa: f64, alpha: f64) -> TireForces {
+        if c.fz <= 0.0 {
+            return TireForces::default();
+        }
         let (fx, fy, svyk) = match self.combined {
             CombinedSlipMethod::WeightingFunctions => {
-                let (gyk, svyk) = self.g_y_kappa(&op, &lat, kappa, alpha);
-                (self.g_x_alpha(&op, kappa, alpha) * lon.fx0, gyk * lat.fy0 + svyk, svyk) // 4.E50, 4.E58
+                let (gyk, svyk) = c.g_y_kappa(kappa, alpha);
+                (c.g_x_alpha(kappa, alpha) * c.fx0(kappa), gyk * c.fy0(alpha) + svyk, svyk) // 4.E50, 4.E58
             }
             CombinedSlipMethod::FrictionEllipse => {
                 let tan_alpha = alpha.tan();
                 let sigma = kappa.hypot(tan_alpha);
-                let fx_zero = self.longitudinal_pure(&op, 0.0).fx0;
-                let fy_zero = self.lateral_pure(&op, 0.0).fy0;
+                let fx_zero = if c.shx == 0.0 { c.svx } else { c.fx0(0.0) };
+                let fy_zero = if c.shy == 0.0 { c.svy } else { c.fy0(0.0) };
                 if sigma == 0.0 {
                     (fx_zero, fy_zero, 0.0)
                 } else {
-                    let fx_sigma = self.longitudinal_pure(&op, kappa.signum() * sigma).fx0;
-                    let fy_sigma = self.lateral_pure(&op, alpha.signum() * sigma.atan()).fy0;
+                    let fx_sigma = c.fx0(kappa.signum() * sigma);
+                    let fy_sigma = c.fy0(alpha.signum() * sigma.atan());
                     let fx = fx_zero + kappa.abs() / sigma * (fx_sigma - fx_zero);
                     let fy = fy_zero + tan_alpha.abs() / sigma * (fy_sigma - fy_zero);
                     (fx, fy, 0.0)
                 }
             }
         };
-        let mz = self.aligning_moment(&op, &lon, &lat, kappa, alpha, fx, fy - svyk);
+        let mz = c.aligning_moment(kappa, alpha, fx, fy - svyk);
         TireForces { fx, fy, mz }
-    }
-
-    /// Aligning moment, combined-slip form (eqs. 4.E31-4.E49 pure, 4.E71-4.E78 combined):
-    /// Mz = -t Fy' + Mzr + s Fx with the pneumatic trail t and residual torque Mzr read at
-    /// the equivalent slip angles alpha_eq = atan(sqrt(tan^2 alpha + (Kx/Ky)^2 kappa^2)) sgn(alpha).
-    /// `fy_prime` is Fy without the kappa-induced side force (4.E74).
-    #[allow(clippy::too_many_arguments)]
-    fn aligning_moment(&self, op: &Operating, lon: &LongitudinalPure, lat: &LateralPure, kappa: f64, alpha: f64, fx: f64, fy_prime: f64) -> f64 {
-        let q = &self.props.aligning;
-        let s = &self.props.scaling;
-        let r0 = self.props.dimension.unloaded_radius;
-        let dfz = op.dfz;
-        let gamma_z = op.gamma * s.lgaz; // 4.E4
-        let lmuy = away_from_zero(op.lmuy);
-        let sht = q.qhz1 + q.qhz2 * dfz + (q.qhz3 + q.qhz4 * dfz) * gamma_z; // 4.E35
-        let alpha_t = alpha + sht; // 4.E34
-        let ky_prime = away_from_zero(lat.ky); // 4.E39 (K'y = Ky + eps)
-        let shf = lat.shy + lat.svy / ky_prime; // 4.E38
-        let alpha_r = alpha + shf; // 4.E37
-        let bt = (q.qbz1 + q.qbz2 * dfz + q.qbz3 * dfz * dfz) * (1.0 + q.qbz4 * gamma_z + q.qbz5 * gamma_z.abs()) * s.lky / lmuy; // 4.E40
-        let ct = q.qcz1; // 4.E41
-        let dt = op.fz * (q.qdz1 + q.qdz2 * dfz) * (1.0 + q.qdz3 * gamma_z + q.qdz4 * gamma_z * gamma_z) * (r0 / op.fz0) * s.ltr; // 4.E42
-        let et = ((q.qez1 + q.qez2 * dfz + q.qez3 * dfz * dfz) * (1.0 + (q.qez4 + q.qez5 * gamma_z) * FRAC_2_PI * (bt * ct * alpha_t).atan())).min(1.0); // 4.E44
-        let br = q.qbz9 * s.lky / lmuy + q.qbz10 * lat.by * lat.cy; // 4.E45
-        let dr = op.fz * ((q.qdz6 + q.qdz7 * dfz) * s.lres + (q.qdz8 + q.qdz9 * dfz) * gamma_z) * r0 * op.lmuy; // 4.E47
-        let stiffness_ratio_kappa = lon.kx / ky_prime * kappa;
-        let alpha_t_eq = (alpha_t.tan().hypot(stiffness_ratio_kappa)).atan() * sign0(alpha_t); // 4.E77
-        let alpha_r_eq = (alpha_r.tan().hypot(stiffness_ratio_kappa)).atan() * sign0(alpha_r); // 4.E78
-        let cos_alpha = alpha.cos();
-        let trail = dt * mf_argument(bt, ct, et, alpha_t_eq).cos() * cos_alpha; // 4.E73
-        let mzr = dr * (br * alpha_r_eq).atan().cos() * cos_alpha; // 4.E75
-        let arm = r0 * (q.ssz1 + q.ssz2 * (fy_prime / op.fz0) + (q.ssz3 + q.ssz4 * dfz) * gamma_z) * s.ls; // 4.E76
-        -trail * fy_prime + mzr + arm * fx // 4.E71
     }
 
     /// Pure longitudinal force Fx0(kappa), N.
@@ -314,7 +413,7 @@ impl MagicFormula {
         if fz <= 0.0 {
             return 0.0;
         }
-        self.longitudinal_pure(&self.operating(fz, 0.0, mu_road), kappa).fx0
+        self.coefficients(fz, 0.0, mu_road).fx0(kappa)
     }
 
     /// Pure lateral force Fy0(alpha, gamma), N.
@@ -322,28 +421,28 @@ impl MagicFormula {
         if fz <= 0.0 {
             return 0.0;
         }
-        self.lateral_pure(&self.operating(fz, gamma, mu_road), alpha).fy0
+        self.coefficients(fz, gamma, mu_road).fy0(alpha)
     }
 
     /// Cornering stiffness Ky (eq. 4.E25), N/rad; negative for ISO-convention files.
     pub fn cornering_stiffness(&self, fz: f64, gamma: f64) -> f64 {
-        self.lateral_pure(&self.operating(fz, gamma, 1.0), 0.0).ky
+        self.coefficients(fz, gamma, 1.0).ky
     }
 
     /// Longitudinal slip stiffness Kx (eq. 4.E15), N per unit slip.
     pub fn longitudinal_stiffness(&self, fz: f64) -> f64 {
-        self.longitudinal_pure(&self.operating(fz, 0.0, 1.0), 0.0).kx
+        self.coefficients(fz, 0.0, 1.0).kx
     }
 
     /// Lateral friction (peak) coefficient mu_y = Dy/Fz (eq. 4.E23), signed as in the file.
     pub fn lateral_friction(&self, fz: f64, gamma: f64, mu_road: f64) -> f64 {
-        self.lateral_pure(&self.operating(fz, gamma, mu_road), 0.0).mu_y
+        self.coefficients(fz, gamma, mu_road).mu_y
     }
 
     /// Longitudinal friction (peak) coefficient mu_x = Dx/Fz (eq. 4.E13).
     pub fn longitudinal_friction(&self, fz: f64, mu_road: f64) -> f64 {
-        let p = &self.props.longitudinal;
-        let op = self.operating(fz, 0.0, mu_road);
-        (p.pdx1 + p.pdx2 * op.dfz) * op.lmux
+        let l = &self.props.longitudinal;
+        let fz0 = self.props.nominal_load();
+        (l.pdx1 + l.pdx2 * (fz.max(0.0) - fz0) / fz0) * self.props.scaling.lmux * mu_road
     }
 }

@@ -21,7 +21,7 @@ pub mod magic_formula;
 pub mod slip;
 pub mod tir;
 
-pub use magic_formula::{CombinedSlipMethod, MagicFormula, SlipInput, TireForces};
+pub use magic_formula::{CombinedSlipMethod, LoadCoefficients, MagicFormula, SlipInput, TireForces};
 
 pub use slip::{ContactVelocity, TransientSlip, TransientSlipOutput, TransientSlipParams, TransientSlipState};
 pub use tir::TirProperties;

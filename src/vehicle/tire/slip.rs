@@ -35,7 +35,7 @@
 //! C_Fy), with the lateral carcass stiffness of Kang's Table 3.1 (876 kN/m).
 #![forbid(unsafe_code)]
 
-use super::magic_formula::{MagicFormula, SlipInput, TireForces};
+use super::magic_formula::{LoadCoefficients, MagicFormula, TireForces};
 use super::{finite, TireError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -131,9 +131,15 @@ impl TransientSlip {
     /// File form (MF 5.2): sigma_kappa = Fz (PTX1 + PTX2 dfz) exp(-PTX3 dfz) R0/Fz0' LSGKP,
     /// sigma_alpha = PTY1 sin(2 atan(Fz/(PTY2 Fz0'))) (1 - PKY3 |gamma|) R0 LFZO LSGAL.
     pub fn relaxation_lengths(&self, tire: &MagicFormula, fz: f64, gamma: f64) -> (f64, f64) {
+        let c = tire.coefficients(fz, gamma, 1.0);
+        self.relaxation_lengths_with(tire, &c, gamma)
+    }
+
+    /// [`Self::relaxation_lengths`] with precomputed coefficients (for Kx, Ky).
+    fn relaxation_lengths_with(&self, tire: &MagicFormula, c: &LoadCoefficients, gamma: f64) -> (f64, f64) {
+        let fz = c.fz();
         let p = &tire.props;
         let s = &p.scaling;
-        let fz = fz.max(0.0);
         let fz0 = p.nominal_load();
         let dfz = (fz - fz0) / fz0;
         let r0 = p.dimension.unloaded_radius;
@@ -141,13 +147,13 @@ impl TransientSlip {
         let sigma_kappa = if lon.ptx1 != 0.0 {
             fz * (lon.ptx1 + lon.ptx2 * dfz) * (-lon.ptx3 * dfz).exp() * r0 / fz0 * s.lsgkp
         } else {
-            tire.longitudinal_stiffness(fz).abs() / self.params.longitudinal_carcass_stiffness * s.lsgkp
+            c.kx().abs() / self.params.longitudinal_carcass_stiffness * s.lsgkp
         };
         let lat = &p.lateral;
         let sigma_alpha = if lat.pty1 != 0.0 && lat.pty2 != 0.0 {
             lat.pty1 * (2.0 * (fz / (lat.pty2 * fz0)).atan()).sin() * (1.0 - lat.pky3 * (gamma * s.lgay).abs()) * r0 * s.lfzo * s.lsgal
         } else {
-            tire.cornering_stiffness(fz, gamma).abs() / self.params.lateral_carcass_stiffness * s.lsgal
+            c.ky().abs() / self.params.lateral_carcass_stiffness * s.lsgal
         };
         let floor = self.params.min_relaxation_length;
         (sigma_kappa.abs().max(floor), sigma_alpha.abs().max(floor))
@@ -201,7 +207,8 @@ impl TransientSlip {
             return Err(TireError::InvalidInput { name: "mu_road", value: mu_road, reason: "must be finite and >= 0" });
         }
         let re = tire.props.effective_rolling_radius(fz);
-        let (sigma_kappa, sigma_alpha) = self.relaxation_lengths(tire, fz, gamma);
+        let coefficients = tire.coefficients(fz, gamma, mu_road);
+        let (sigma_kappa, sigma_alpha) = self.relaxation_lengths_with(tire, &coefficients, gamma);
         let speed = v.vx.abs();
         let v_sx = v.omega * re - v.vx;
         let v_sy = v.vy;
@@ -221,13 +228,13 @@ impl TransientSlip {
         let (mut kappa, mut lateral) = (state.kappa, state.lateral);
         if weight > 0.0 && fz > 0.0 {
             let t = self.params.low_speed_damping_time * weight;
-            let kx = tire.longitudinal_stiffness(fz).abs().max(1.0);
-            let ky = tire.cornering_stiffness(fz, gamma).abs().max(1.0);
+            let kx = coefficients.kx().abs().max(1.0);
+            let ky = coefficients.ky().abs().max(1.0);
             kappa += self.params.longitudinal_carcass_stiffness * t * v_sx / kx;
             lateral += self.params.lateral_carcass_stiffness * t * v_sy / ky;
         }
         let alpha = lateral.atan();
-        let forces = tire.forces_unchecked(&SlipInput { fz, kappa, alpha, gamma, mu_road });
+        let forces = tire.forces_with(&coefficients, kappa, alpha);
         Ok(TransientSlipOutput { derivative, kappa, alpha, sigma_kappa, sigma_alpha, rolling_radius: re, forces })
     }
 }
