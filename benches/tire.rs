@@ -7,6 +7,8 @@ fn bench(c: &mut Criterion) {
     let fe = MagicFormula::default_tire();
     let wf = MagicFormula { combined: CombinedSlipMethod::WeightingFunctions, ..fe.clone() };
     let input = SlipInput { fz: 27e3, kappa: -0.07, alpha: 0.03, gamma: 0.01, mu_road: 0.9 };
+    // Machine calibration: one atan + one sin (the pure-slip curve costs about 3 such pairs).
+    c.bench_function("calibration_sin_atan", |b| b.iter(|| black_box(black_box(0.37_f64).atan()).sin()));
     c.bench_function("mf_combined_friction_ellipse", |b| b.iter(|| fe.forces_unchecked(black_box(&input))));
     c.bench_function("mf_combined_weighting_functions", |b| b.iter(|| wf.forces_unchecked(black_box(&input))));
     c.bench_function("mf_checked_friction_ellipse", |b| b.iter(|| fe.forces(black_box(&input)).unwrap()));

@@ -70,6 +70,14 @@ fn peak_friction_matches_reference() {
         brake = brake.max(-fx);
     }
     assert!((drive - 0.84).abs() < 0.005 && (brake - 0.84).abs() < 0.005, "drive {drive} brake {brake}");
+    // For information: the largest |Fy0|/Fz inside the file's slip-angle range (PCY1 < 1, so
+    // the curve is still rising at ALPMAX and stays below mu_y).
+    for fz in [10e3, 29.9e3, 40e3] {
+        let max_fy = (0..=2000).map(|i| tire.fy_pure(fz, -0.19392 + 0.39079 * i as f64 / 2000.0, 0.0, 1.0).abs() / fz).fold(0.0, f64::max);
+        assert!(max_fy < -tire.lateral_friction(fz, 0.0, 1.0));
+        eprintln!("Fz {fz:8.0} N: max |Fy0|/Fz within ALPMIN..ALPMAX = {max_fy:.4}");
+    }
+    eprintln!("Fz0: peak Fx/Fz driving {drive:.4}, braking {brake:.4}");
 }
 
 #[test]

@@ -21,7 +21,7 @@ use super::{finite, TireError};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::FRAC_2_PI;
 
-/// Small number that keeps denominators away from zero (Pacejka's epsilon, eq. 4.E?).
+/// Small number that keeps denominators away from zero (the epsilon_x, epsilon_y of 4.E16, 4.E26).
 const EPSILON: f64 = 1e-9;
 
 /// `x` with its magnitude raised to at least `EPSILON`, keeping its sign (+ for 0).
@@ -48,7 +48,7 @@ fn sign0(x: f64) -> f64 {
     }
 }
 
-/// The Magic Formula sine/cosine core `C atan(B x - E (B x - atan(B x)))` (eq. 4.E? "y = D sin(...)").
+/// The Magic Formula sine/cosine core `C atan(B x - E (B x - atan(B x)))` (the basic Magic Formula y = D sin(...), Pacejka 2012 section 4.3.1).
 #[inline]
 fn mf_argument(b: f64, c: f64, e: f64, x: f64) -> f64 {
     let bx = b * x;

@@ -2,7 +2,7 @@
 //! velocities, finite at and near standstill, written as an ODE right-hand side.
 //!
 //! Model: the first-order "stretched string / single contact point" transient tire of
-//! Pacejka (2012) section 7.2 (eqs. 7.8-7.12 in the 3rd edition; Pacejka & Besselink 1997),
+//! Pacejka (2012) section 7.2 (single contact point transient model; Pacejka & Besselink 1997),
 //! written for the transient slips themselves:
 //!
 //! ```text
@@ -19,7 +19,7 @@
 //! Low-speed damping: at standstill the carcass spring alone makes an undamped wheel-spin
 //! oscillation. As proposed by Bernard & Clover (1995, SAE 950311, "Tire modeling for
 //! low-speed and high-speed calculations") and done in MF-Tyre below `VXLOW` (Pacejka 2012
-//! section 8.?, the `k_Vlow` term), a viscous term is added to the slip used for the forces
+//! MF-Tyre/MF-Swift low-speed treatment, the `k_Vlow` term), a viscous term is added to the slip used for the forces
 //! and faded out with speed:
 //!
 //! ```text
@@ -31,7 +31,7 @@
 //! so the damping force is `c_low * v_s` against the sliding velocity in the linear range.
 //!
 //! Relaxation lengths: from the file (PTX1-3, PTY1-2, MF 5.2) when they are non-zero, else
-//! sigma = slip stiffness / carcass stiffness (Pacejka 2012 eq. 7.? sigma_alpha = C_Falpha /
+//! sigma = slip stiffness / carcass stiffness (Pacejka 2012 section 7.2: sigma_alpha = C_Falpha /
 //! C_Fy), with the lateral carcass stiffness of Kang's Table 3.1 (876 kN/m).
 #![forbid(unsafe_code)]
 
