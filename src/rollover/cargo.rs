@@ -1,0 +1,138 @@
+//! The cargo of the tank: one sprung weight per compartment (thesis 3.2, last assumption),
+//! each with its own roll-plane c.g. model, and the two load modes of the thesis' figures.
+#![forbid(unsafe_code)]
+
+use super::params::VehicleParams;
+use super::RolloverError;
+use crate::geometry::{Section, Vec2};
+use crate::STANDARD_GRAVITY;
+
+/// Roll-plane c.g. of the cargo of one compartment.
+pub trait RollPlaneCargo: std::fmt::Debug + Send + Sync {
+    /// c.g. in the tank frame (origin at the lowest point of the section, y left, z up) under
+    /// the horizontal lateral acceleration `lateral_accel_g` (in g, positive toward +y, a left
+    /// turn) and the tank roll angle `roll` (rad, positive right side down).
+    fn cg(&self, lateral_accel_g: f64, roll: f64) -> Result<Vec2, RolloverError>;
+    /// c.g. at rest (level, no acceleration).
+    fn static_cg(&self) -> Result<Vec2, RolloverError> {
+        self.cg(0.0, 0.0)
+    }
+}
+
+/// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18): the free surface
+/// is normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ` (exact form), and the wetted area
+/// is `fill x` the section area.
+#[derive(Debug, Clone)]
+pub struct QuasiStaticLiquid {
+    pub section: Section,
+    /// Fill volume ratio β = wetted area / section area, in (0, 1].
+    pub fill: f64,
+}
+
+impl QuasiStaticLiquid {
+    pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
+        if !fill.is_finite() || !(fill > 0.0 && fill <= 1.0) {
+            return Err(RolloverError::FillOutOfRange(fill));
+        }
+        Ok(Self { section, fill })
+    }
+}
+
+impl RollPlaneCargo for QuasiStaticLiquid {
+    fn cg(&self, lateral_accel_g: f64, roll: f64) -> Result<Vec2, RolloverError> {
+        // TEMPORARY until tankdyn::slosh::roll_plane::roll_plane_shift lands in main (H-geom):
+        // the same computation through the core's exact clipping.
+        let phi = lateral_accel_g.atan() + roll;
+        let normal = Vec2::new(phi.sin(), phi.cos());
+        let (_, clip) = self.section.offset_for_area(normal, self.fill * self.section.area())?;
+        clip.moments.centroid().ok_or(RolloverError::NonFinite { what: "liquid centroid (empty wetted region)", value: clip.moments.area })
+    }
+}
+
+/// A cargo whose c.g. is fixed in the tank frame: the equivalent rigid cargo (c.g. frozen
+/// at the liquid's static position) or any point mass.
+#[derive(Debug, Clone, Copy)]
+pub struct FixedCg(pub Vec2);
+
+impl RollPlaneCargo for FixedCg {
+    fn cg(&self, _lateral_accel_g: f64, _roll: f64) -> Result<Vec2, RolloverError> {
+        Ok(self.0)
+    }
+}
+
+/// One compartment's sprung weight.
+#[derive(Debug)]
+pub struct Compartment {
+    /// Cargo weight, N.
+    pub weight_n: f64,
+    /// Longitudinal position of the compartment's c.g. behind the kingpin, m (sets the
+    /// fifth-wheel / trailer-axle split of its weight).
+    pub x_behind_kingpin_m: f64,
+    pub cargo: Box<dyn RollPlaneCargo>,
+}
+
+/// Mass of the cargo as a function of fill.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LoadMode {
+    /// Fixed density (`cargo.variable_load_density_kg_m3`): mass proportional to fill.
+    VariableLoad,
+    /// Fixed mass (`cargo.constant_load_mass_kg`): density = mass / (fill x volume).
+    ConstantLoad,
+}
+
+/// How the cargo's c.g. responds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CargoModel {
+    /// Quasi-static liquid.
+    Liquid,
+    /// Equivalent rigid cargo: same mass, c.g. frozen at the static liquid c.g.
+    EquivalentRigid,
+}
+
+/// Compartment layout front to rear: (length m, fill ratio). The lengths must add up to the
+/// tank length.
+pub fn cleanbore(params: &VehicleParams, fill: f64) -> Vec<(f64, f64)> {
+    vec![(params.trailer.tank_length_m, fill)]
+}
+
+/// Build the compartments' sprung weights for a tank of cross-section `section`.
+pub fn build_compartments(
+    params: &VehicleParams,
+    section: &Section,
+    layout: &[(f64, f64)],
+    mode: LoadMode,
+    model: CargoModel,
+) -> Result<Vec<Compartment>, RolloverError> {
+    if layout.is_empty() {
+        return Err(RolloverError::InvalidParameter { what: "compartment count", value: 0.0, reason: "need at least one compartment" });
+    }
+    let total_len: f64 = layout.iter().map(|c| c.0).sum();
+    if !(total_len - params.trailer.tank_length_m).abs().le(&1e-6) {
+        return Err(RolloverError::InvalidParameter { what: "compartment lengths (sum, m)", value: total_len, reason: "must equal trailer.tank_length_m" });
+    }
+    let area = section.area();
+    let filled_volume: f64 = layout.iter().map(|&(l, f)| l * f * area).sum();
+    let density = match mode {
+        LoadMode::VariableLoad => params.cargo.variable_load_density_kg_m3,
+        LoadMode::ConstantLoad => params.cargo.constant_load_mass_kg / filled_volume,
+    };
+    let mut front = -params.trailer.tank_front_ahead_of_kingpin_m;
+    let mut out = Vec::with_capacity(layout.len());
+    for &(length, fill) in layout {
+        if !length.is_finite() || length <= 0.0 {
+            return Err(RolloverError::InvalidParameter { what: "compartment length (m)", value: length, reason: "must be > 0" });
+        }
+        let liquid = QuasiStaticLiquid::new(section.clone(), fill)?;
+        let cargo: Box<dyn RollPlaneCargo> = match model {
+            CargoModel::Liquid => Box::new(liquid),
+            CargoModel::EquivalentRigid => Box::new(FixedCg(liquid.static_cg()?)),
+        };
+        out.push(Compartment {
+            weight_n: density * fill * area * length * STANDARD_GRAVITY,
+            x_behind_kingpin_m: front + 0.5 * length,
+            cargo,
+        });
+        front += length;
+    }
+    Ok(out)
+}
