@@ -1,28 +1,216 @@
-//! Static roll-plane model: physics checks (thesis ch. 3; vehicle.md "Exact checks").
-use std::f64::consts::PI;
-use tankdyn::geometry::{Section, Segment, Vec2};
+//! Static roll-plane model (thesis 3.2-3.3): checks against closed forms, limits and
+//! conservation laws (vehicle.md "Exact checks that follow from the physics").
+use tankdyn::geometry::{catalog, Section, Vec2};
 use tankdyn::rollover::*;
+use tankdyn::STANDARD_GRAVITY;
 
-fn circle(r: f64) -> Section {
-    Section::from_segments(vec![Segment::circular_arc(Vec2::new(0.0, r), r, -PI / 2.0, 2.0 * PI)], true).unwrap()
+fn sec(name: &str) -> Section {
+    catalog::section(name).unwrap()
+}
+
+fn run(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cargo: CargoModel, loading: Loading) -> RolloverResult {
+    threshold(p, s, fill, mode, cargo, loading).unwrap()
+}
+
+/// Same vehicle with the cargo replaced by a point mass at `cg` (tank frame).
+fn point_mass(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cg: Vec2, loading: Loading) -> RolloverResult {
+    let mut comps = build_compartments(p, s, &cleanbore(p, fill), mode, CargoModel::EquivalentRigid).unwrap();
+    for c in &mut comps {
+        c.cargo = Box::new(FixedCg(cg));
+    }
+    let model = RollPlaneModel::new(p, comps).unwrap();
+    solve(&model, &options(p, loading)).unwrap()
+}
+
+/// Composite c.g. height of the whole vehicle, computed from the parameters alone.
+fn cg_height(p: &VehicleParams, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64) {
+    let mut wh = p.tractor.sprung_weight_n * p.tractor.sprung_cg_height_m
+        + p.trailer.empty_sprung_weight_n * p.trailer.sprung_cg_height_m
+        + cargo_weight * (p.trailer.tank_bottom_height_m + cargo_cg_z);
+    let mut w = p.tractor.sprung_weight_n + p.trailer.empty_sprung_weight_n + cargo_weight;
+    for a in &p.axles {
+        wh += a.unsprung_weight_n * a.unsprung_cg_height_m;
+        w += a.unsprung_weight_n;
+    }
+    (wh / w, w)
 }
 
 #[test]
-fn smoke_print() {
+fn default_vehicle_file_is_valid_and_bad_input_is_typed() {
     let p = VehicleParams::default();
-    let s = circle(1.015);
-    for fill in [0.3, 0.5, 0.8, 1.0] {
-        let r = threshold(&p, &s, fill, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn).unwrap();
-        println!("fill {fill}: thr {:.4} g at roll {:.3} deg, {:?}, pts {}, newton {} lifts {:?}", r.threshold_g, r.threshold_trailer_roll.to_degrees(), r.termination, r.history.len(), r.newton_iterations, r.lift_offs);
+    assert_eq!(p.axles.len(), 3);
+    assert_eq!(p.tractor.sprung_weight_n, 46882.0); // Table 3.1
+    assert_eq!(p.trailer.tank_length_m, 12.19);
+    let e = VehicleParams::load(std::path::Path::new("/nonexistent/vehicle.toml")).unwrap_err();
+    assert!(matches!(e, RolloverError::ParameterFile { .. }), "{e}");
+    let e = VehicleParams::from_toml_str("[tractor]\nsprung_weight_n = 'x'", "broken").unwrap_err();
+    assert!(matches!(e, RolloverError::ParameterFile { .. }), "{e}");
+    let bad = params::DEFAULT_VEHICLE_TOML.replace("stiffness_nm_per_rad = 3.5503e6", "stiffness_nm_per_rad = -1.0");
+    let e = VehicleParams::from_toml_str(&bad, "neg").unwrap_err();
+    assert!(matches!(e, RolloverError::InvalidParameter { value, .. } if value == -1.0), "{e}");
+    let bad = params::DEFAULT_VEHICLE_TOML.replace("tire_vertical_n_per_m = 788e3             # [T3.1] per tire\n", "tire_vertical_n_per_m = nan\n");
+    assert!(matches!(VehicleParams::from_toml_str(&bad, "nan").unwrap_err(), RolloverError::NonFinite { .. }));
+    let s = sec("circular");
+    for f in [f64::NAN, 0.0, 1.5, -0.2] {
+        let e = threshold(&p, &s, f, LoadMode::VariableLoad, CargoModel::Liquid, Loading::SteadyTurn).unwrap_err();
+        assert!(matches!(e, RolloverError::Slosh(_)), "fill {f}: {e}");
     }
 }
 
 #[test]
-fn debug_path() {
+fn load_modes_mass() {
     let p = VehicleParams::default();
-    let s = circle(1.015);
-    let r = threshold(&p, &s, 0.5, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn).unwrap();
-    for pt in r.history.iter().rev().take(6) {
-        println!("th3 {:.4} a {:.4} ts {:?} tu {:?} loads {:?} springs {:?} 5w {:.0} fr {:.0}", pt.trailer_roll.to_degrees(), pt.lateral_accel_g, pt.sprung_roll.map(|v| (v.to_degrees()*1000.0).round()/1000.0), pt.unsprung_roll.map(|v| (v.to_degrees()*1000.0).round()/1000.0), pt.tire_loads.iter().map(|l| l.iter().map(|v| v.round()).collect::<Vec<_>>()).collect::<Vec<_>>(), pt.spring_forces, pt.fifth_wheel_torque, pt.frame_torque);
+    let s = sec("modified_oval");
+    let vol = s.area() * p.trailer.tank_length_m;
+    for fill in [0.3, 0.55, 1.0] {
+        let c = build_compartments(&p, &s, &cleanbore(&p, fill), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
+        let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
+        assert!((m - p.cargo.constant_load_mass_kg).abs() < 1e-6, "{m}");
+        let c = build_compartments(&p, &s, &cleanbore(&p, fill), LoadMode::VariableLoad, CargoModel::Liquid).unwrap();
+        let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
+        assert!((m - p.cargo.variable_load_density_kg_m3 * fill * vol).abs() < 1e-6 * m, "{m}");
     }
+    // three compartments with identical fill carry the same total as the cleanbore tank
+    let three = [(4.0, 0.6), (4.19, 0.6), (4.0, 0.6)];
+    let c = build_compartments(&p, &s, &three, LoadMode::VariableLoad, CargoModel::Liquid).unwrap();
+    let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
+    assert!((m - p.cargo.variable_load_density_kg_m3 * 0.6 * vol).abs() < 1e-6 * m);
+    assert!(build_compartments(&p, &s, &[(5.0, 0.5)], LoadMode::VariableLoad, CargoModel::Liquid).is_err());
+}
+
+#[test]
+fn rigid_limit_half_track_over_cg_height() {
+    // single tires at the same half track t on every axle (with duals the stiff-limit pivot
+    // is not unique: the load split between the two outside tires is scale invariant): the
+    // rigid vehicle tips at a = t / h_cg
+    let mut p = VehicleParams::default();
+    let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m; // dual-centre half track
+    for a in &mut p.axles {
+        a.inner_half_track_m = t;
+        a.dual_spacing_m = 0.0;
+    }
+    let stiff = p.stiffened(1e4);
+    let s = sec("circular");
+    for (fill, mode) in [(0.6, LoadMode::VariableLoad), (0.9, LoadMode::ConstantLoad)] {
+        let comps = build_compartments(&stiff, &s, &cleanbore(&stiff, fill), mode, CargoModel::EquivalentRigid).unwrap();
+        let w_cargo: f64 = comps.iter().map(|c| c.weight_n).sum();
+        let z_cargo = comps[0].cargo.static_cg().unwrap().z;
+        let (h, _) = cg_height(&stiff, w_cargo, z_cargo);
+        let model = RollPlaneModel::new(&stiff, comps).unwrap();
+        for loading in [Loading::SteadyTurn, Loading::TiltTable] {
+            let r = solve(&model, &options(&stiff, loading)).unwrap();
+            let exact = t / h;
+            let rel = (r.threshold_g - exact) / exact;
+            println!("rigid limit fill {fill} {loading:?}: {:.5} g vs t/h = {:.5} g ({:+.4} %), {:?}", r.threshold_g, exact, 100.0 * rel, r.termination);
+            assert!(rel.abs() < 0.005, "{rel}");
+        }
+        // the nominal (compliant) vehicle is well below the rigid limit
+        let soft = threshold(&p, &s, fill, mode, CargoModel::EquivalentRigid, Loading::SteadyTurn).unwrap();
+        assert!(soft.threshold_g < 0.9 * t / h);
+    }
+}
+
+#[test]
+fn circular_tank_liquid_equals_point_mass_at_centre() {
+    let p = VehicleParams::default();
+    let s = sec("circular");
+    let centre = Vec2::new(0.0, 0.5 * s.height());
+    let mut constant = Vec::new();
+    for fill in [0.3, 0.5, 0.7, 0.9] {
+        for mode in [LoadMode::VariableLoad, LoadMode::ConstantLoad] {
+            let liq = run(&p, &s, fill, mode, CargoModel::Liquid, Loading::SteadyTurn);
+            let pm = point_mass(&p, &s, fill, mode, centre, Loading::SteadyTurn);
+            let rel = (liq.threshold_g - pm.threshold_g) / pm.threshold_g;
+            println!("circular fill {fill} {mode:?}: liquid {:.6} point mass {:.6} ({rel:.1e})", liq.threshold_g, pm.threshold_g);
+            assert!(rel.abs() < 1e-7, "{rel}");
+            if mode == LoadMode::ConstantLoad {
+                constant.push(liq.threshold_g);
+            }
+            // the rigid (frozen) cargo is safer than the liquid at partial fill
+            let rigid = run(&p, &s, fill, mode, CargoModel::EquivalentRigid, Loading::SteadyTurn);
+            assert!(rigid.threshold_g > liq.threshold_g, "{} {}", rigid.threshold_g, liq.threshold_g);
+        }
+    }
+    // constant cargo load: same mass at the same point for every fill -> same threshold
+    for c in &constant {
+        assert!((c - constant[0]).abs() < 1e-7 * constant[0], "{constant:?}");
+    }
+    // full tank: liquid = equivalent rigid cargo
+    for name in ["circular", "modified_oval"] {
+        let s = sec(name);
+        let liq = run(&p, &s, 1.0, LoadMode::VariableLoad, CargoModel::Liquid, Loading::SteadyTurn);
+        let rig = run(&p, &s, 1.0, LoadMode::VariableLoad, CargoModel::EquivalentRigid, Loading::SteadyTurn);
+        assert!(((liq.threshold_g - rig.threshold_g) / rig.threshold_g).abs() < 1e-9, "{name}: {} {}", liq.threshold_g, rig.threshold_g);
+    }
+}
+
+#[test]
+fn halving_the_roll_increment_changes_threshold_below_0_2_percent() {
+    let p = VehicleParams::default();
+    for name in ["modified_oval", "circular"] {
+        let s = sec(name);
+        for fill in [0.4, 0.8] {
+            let comps = |p: &VehicleParams| build_compartments(p, &s, &cleanbore(p, fill), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
+            let model = RollPlaneModel::new(&p, comps(&p)).unwrap();
+            let o = options(&p, Loading::SteadyTurn);
+            let a = solve(&model, &o).unwrap().threshold_g;
+            let b = solve(&model, &SolveOptions { roll_increment: 0.5 * o.roll_increment, ..o }).unwrap().threshold_g;
+            let rel = (a - b) / b;
+            println!("{name} fill {fill}: {a:.6} (dθ) vs {b:.6} (dθ/2): {:+.2e}", rel);
+            assert!(rel.abs() < 0.002, "{rel}");
+        }
+    }
+}
+
+#[test]
+fn loaded_tanker_plausible_and_history_conserves_load() {
+    let p = VehicleParams::default();
+    for name in ["circular", "modified_oval"] {
+        let s = sec(name);
+        for (fill, mode) in [(1.0, LoadMode::VariableLoad), (0.9, LoadMode::VariableLoad), (1.0, LoadMode::ConstantLoad)] {
+            let r = run(&p, &s, fill, mode, CargoModel::Liquid, Loading::SteadyTurn);
+            println!("{name} fill {fill} {mode:?}: {:.4} g ({:?}); Canada's minimum for tank trucks 0.40 g", r.threshold_g, r.termination);
+            assert!((0.30..=0.50).contains(&r.threshold_g), "{}", r.threshold_g);
+            // eq. 3.8: the tires carry the whole weight at every point of the history
+            let comps = build_compartments(&p, &s, &cleanbore(&p, fill), mode, CargoModel::Liquid).unwrap();
+            let model = RollPlaneModel::new(&p, comps).unwrap();
+            for pt in &r.history {
+                let sum: f64 = pt.tire_loads.iter().flatten().sum();
+                assert!((sum - model.total_weight).abs() < 1e-6 * model.total_weight, "{sum} {}", model.total_weight);
+                assert!(pt.tire_loads.iter().flatten().all(|&f| f >= 0.0));
+            }
+            // the first lift-off is an inside tire, and at every located lift-off that tire carries nothing
+            assert!(!r.lift_offs.is_empty());
+            for pt in r.history.iter().filter(|p| p.lift_off.is_some()) {
+                let (i, j) = pt.lift_off.unwrap();
+                assert!(pt.tire_positions[i][j] > 0.0);
+                assert!(pt.tire_loads[i][j] < 1e-3, "{}", pt.tire_loads[i][j]);
+            }
+        }
+    }
+}
+
+#[test]
+fn tilt_table_mode() {
+    let p = VehicleParams::default();
+    let s = sec("modified_oval");
+    let comps = build_compartments(&p, &s, &cleanbore(&p, 0.7), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
+    let model = RollPlaneModel::new(&p, comps).unwrap();
+    let o = options(&p, Loading::SteadyTurn);
+    let turn = solve(&model, &o).unwrap();
+    let tilt = tilt::tilt_table(&model, &o).unwrap();
+    println!("modified_oval 0.7 constant load: steady turn {:.4} g, tilt table {:.4} g (angle {:.2} deg)", turn.threshold_g, tilt.threshold_g, tilt.table_angle.to_degrees());
+    assert!((tilt.table_angle.tan() - tilt.threshold_g).abs() < 1e-12);
+    // the table's normal load is W cos(alpha) < W: smaller compliant roll, higher threshold
+    assert!(tilt.threshold_g > turn.threshold_g);
+    assert!(tilt.threshold_g < 1.1 * turn.threshold_g);
+}
+
+#[test]
+fn full_tank_modified_oval_beats_circular_under_constant_load() {
+    // same mass, same vehicle, rigid at fill 1.0: the lower section c.g. (0.825 vs 1.015 m) wins
+    let p = VehicleParams::default();
+    let c = run(&p, &sec("circular"), 1.0, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn);
+    let o = run(&p, &sec("modified_oval"), 1.0, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn);
+    assert!(o.threshold_g > c.threshold_g, "{} {}", o.threshold_g, c.threshold_g);
 }

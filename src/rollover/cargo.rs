@@ -5,6 +5,7 @@
 use super::params::VehicleParams;
 use super::RolloverError;
 use crate::geometry::{Section, Vec2};
+use crate::slosh::roll_plane::{check_fill, roll_plane_shift};
 use crate::STANDARD_GRAVITY;
 
 /// Roll-plane c.g. of the cargo of one compartment.
@@ -19,9 +20,8 @@ pub trait RollPlaneCargo: std::fmt::Debug + Send + Sync {
     }
 }
 
-/// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18): the free surface
-/// is normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ` (exact form), and the wetted area
-/// is `fill x` the section area.
+/// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18), computed by
+/// [`roll_plane_shift`]: free surface normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ`.
 #[derive(Debug, Clone)]
 pub struct QuasiStaticLiquid {
     pub section: Section,
@@ -31,21 +31,13 @@ pub struct QuasiStaticLiquid {
 
 impl QuasiStaticLiquid {
     pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
-        if !fill.is_finite() || !(fill > 0.0 && fill <= 1.0) {
-            return Err(RolloverError::FillOutOfRange(fill));
-        }
-        Ok(Self { section, fill })
+        Ok(Self { section, fill: check_fill(fill)? })
     }
 }
 
 impl RollPlaneCargo for QuasiStaticLiquid {
     fn cg(&self, lateral_accel_g: f64, roll: f64) -> Result<Vec2, RolloverError> {
-        // TEMPORARY until tankdyn::slosh::roll_plane::roll_plane_shift lands in main (H-geom):
-        // the same computation through the core's exact clipping.
-        let phi = lateral_accel_g.atan() + roll;
-        let normal = Vec2::new(phi.sin(), phi.cos());
-        let (_, clip) = self.section.offset_for_area(normal, self.fill * self.section.area())?;
-        clip.moments.centroid().ok_or(RolloverError::NonFinite { what: "liquid centroid (empty wetted region)", value: clip.moments.area })
+        Ok(roll_plane_shift(&self.section, self.fill, lateral_accel_g, roll)?.cg)
     }
 }
 

@@ -96,9 +96,6 @@ pub struct Hysteretic {
     pub friction: f64,
     /// Decay length β (same unit as x), > 0.
     pub decay: f64,
-    /// Lower bound of the force (0 for a suspension spring, which cannot pull; -inf for a
-    /// torsion element): the unloading envelope is `max(F_b - F_c, floor)`.
-    pub floor: f64,
 }
 
 impl Hysteretic {
@@ -111,13 +108,13 @@ impl Hysteretic {
             vec![[-1.0, -stiffness], [1.0, stiffness]]
         };
         let backbone = Table::new(&pts, "torsion backbone").expect("generated torsion table is valid");
-        Self { backbone, friction, decay, floor: f64::NEG_INFINITY }
+        Self { backbone, friction, decay }
     }
 
-    /// Suspension spring per side: tabular backbone (compression m, force N), friction band,
-    /// force never below zero.
+    /// Suspension spring per side: tabular backbone (compression m, force N; negative =
+    /// tension: the springs transmit compressive and tensile forces, thesis 3.2), friction band.
     pub fn spring(table: &[[f64; 2]], friction: f64, decay: f64) -> Result<Self, RolloverError> {
-        Ok(Self { backbone: Table::new(table, "spring_table")?, friction, decay, floor: 0.0 })
+        Ok(Self { backbone: Table::new(table, "spring_table")?, friction, decay })
     }
 
     /// A state on the backbone (the middle of the friction band) at `x`.
@@ -132,8 +129,8 @@ impl Hysteretic {
             return state.force;
         }
         let band = if dx > 0.0 { self.friction } else { -self.friction };
-        let envelope = |v: f64| (self.backbone.eval(v).0 + band).max(self.floor);
-        (envelope(x) + (state.force - envelope(state.x)) * (-dx.abs() / self.decay).exp()).max(self.floor)
+        let envelope = |v: f64| self.backbone.eval(v).0 + band;
+        envelope(x) + (state.force - envelope(state.x)) * (-dx.abs() / self.decay).exp()
     }
 
     /// State after moving to `x`.

@@ -35,8 +35,6 @@ pub enum RolloverError {
     NonFinite { what: &'static str, value: f64 },
     #[error("invalid {what}: {value} ({reason})")]
     InvalidParameter { what: &'static str, value: f64, reason: &'static str },
-    #[error("fill ratio {0} is outside (0, 1]")]
-    FillOutOfRange(f64),
     #[error("cannot read vehicle parameter file {path}: {reason}")]
     ParameterFile { path: String, reason: String },
     #[error("no static equilibrium at trailer roll {trailer_roll} rad (residual {residual:.3e})")]

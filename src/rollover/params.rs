@@ -87,9 +87,9 @@ pub struct AxleParams {
     pub tire_lateral_n_per_m: f64,
     /// Camber roll-moment stiffness KOVT per outboard tire, N m/rad.
     pub tire_camber_moment_nm_per_rad: f64,
-    /// Composite spring backbone per side: (compression m, force N), strictly increasing
-    /// compression; linear between points and beyond the ends (end slopes). The lash is a
-    /// zero-force stretch.
+    /// Composite spring backbone per side: (compression m, force N; negative = tension),
+    /// strictly increasing compression; linear between points and beyond the ends (end
+    /// slopes). The lash is a zero-force stretch at the force reversal.
     pub spring_table: Vec<[f64; 2]>,
     /// Half-width of the interleaf-friction band per side, N.
     pub spring_friction_n: f64,
@@ -215,8 +215,11 @@ impl VehicleParams {
         Ok(())
     }
 
-    /// Multiply every stiffness (springs, tires, torsion, camber) by `factor` and remove all
-    /// lash and friction: the rigid limit used by the tests (threshold -> half track / c.g. height).
+    /// Multiply every stiffness (springs, tire vertical and lateral, torsion) by `factor` and
+    /// remove all lash and friction: the rigid limit used by the tests (threshold -> half
+    /// track / c.g. height). The camber stiffness KOVT is left as is, so its moment KOVT θu
+    /// vanishes with the roll (a scaled KOVT would model a rigid tire of finite width, which
+    /// tips about its outer edge rather than its centre).
     pub fn stiffened(&self, factor: f64) -> Self {
         let mut p = self.clone();
         for t in [&mut p.tractor.frame_torsion, &mut p.trailer.fifth_wheel_torsion] {
@@ -227,11 +230,10 @@ impl VehicleParams {
         for a in &mut p.axles {
             a.tire_vertical_n_per_m *= factor;
             a.tire_lateral_n_per_m *= factor;
-            a.tire_camber_moment_nm_per_rad *= factor;
             a.spring_friction_n = 0.0;
             // keep the static force the same: scale the force axis, remove the lash stretch
             let k = a.spring_table.windows(2).map(|w| (w[1][1] - w[0][1]) / (w[1][0] - w[0][0])).fold(0.0, f64::max);
-            a.spring_table = vec![[0.0, 0.0], [1.0, k * factor]];
+            a.spring_table = vec![[-1.0, -k * factor], [1.0, k * factor]];
         }
         p
     }

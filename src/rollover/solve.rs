@@ -235,8 +235,11 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
         }
     }
     let mut solver = Solver { model, tilt: opts.loading == Loading::TiltTable, tol: opts.newton_tolerance, iterations: 0, cg: Vec::new(), cg_da: Vec::new() };
-    let (x0, mut states) = model.upright()?;
-    let (mut x, mut ev) = solver.equilibrium(0.0, x0, &states)?;
+    // upright: the symmetric static solution (no Newton: every hysteretic element sits at its
+    // reversal point there)
+    let (mut x, mut states) = model.upright()?;
+    model.cargo_cgs(0.0, 0.0, &mut solver.cg)?;
+    let mut ev = model.evaluate(0.0, &x, &states, &solver.cg, solver.tilt);
     let mut theta = 0.0;
     let mut history = vec![point(model, theta, &x, &ev, &solver.cg, None)];
     let mut lift_offs = Vec::new();
@@ -257,7 +260,8 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
                     guess[k] = x[k] + f * (x[k] - prev_x[k]);
                 }
             }
-            match solver.equilibrium(t1, guess, &states) {
+            let attempt = solver.equilibrium(t1, guess, &states).or_else(|_| solver.equilibrium(t1, x, &states));
+            match attempt {
                 Ok((x1, ev1)) => break (x1, ev1, t1),
                 Err(e) => {
                     if dtheta < opts.roll_increment / 64.0 {
@@ -277,48 +281,62 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
         let status1 = contact_status(&ev1);
         let changed: Vec<usize> = (0..status.len()).filter(|&k| status[k] != status1[k]).collect();
         if !changed.is_empty() {
-            // earliest change by linear interpolation of the compressions, then locate it
             let comp = |e: &Evaluation, k: usize| { let (i, j) = tire_index[k]; e.tire_compressions[i][j] };
-            let (k_first, _) = changed.iter().map(|&k| {
-                let (d0, d1) = (comp(&ev, k), comp(&ev1, k));
-                (k, if d0 != d1 { d0 / (d0 - d1) } else { 0.5 })
-            }).fold((changed[0], f64::INFINITY), |best, c| if c.1 < best.1 { c } else { best });
-            // Illinois method on the compression of tire k_first over [theta, t1]
-            let (mut ta, mut ga) = (theta, comp(&ev, k_first));
-            let (mut tb, mut gb) = (t1, comp(&ev1, k_first));
-            let (mut xa, mut xb) = (x, x1);
-            let mut side = 0;
-            let mut found = (t1, x1, ev1.clone());
-            for _ in 0..60 {
-                let tc = if ga != gb { (ta * gb - tb * ga) / (gb - ga) } else { 0.5 * (ta + tb) };
-                let tc = tc.clamp(ta.min(tb), ta.max(tb));
-                let w = if tb != ta { (tc - ta) / (tb - ta) } else { 0.5 };
-                let mut guess = xa;
-                for kk in 0..N_UNKNOWNS {
-                    guess[kk] = xa[kk] + w * (xb[kk] - xa[kk]);
+            // locate the earliest contact change in (theta, t1]: Illinois root finding on the
+            // compression of the candidate tire; if another tire changed before the located
+            // point, shrink the bracket to it and locate that one instead
+            let (mut t_hi, mut x_hi, mut ev_hi) = (t1, x1, ev1.clone());
+            let mut candidates = changed.clone();
+            let mut found;
+            let mut k_first;
+            loop {
+                k_first = candidates.iter().map(|&k| {
+                    let (d0, d1) = (comp(&ev, k), comp(&ev_hi, k));
+                    (k, if d0 != d1 { d0 / (d0 - d1) } else { 0.5 })
+                }).fold((candidates[0], f64::INFINITY), |best, c| if c.1 < best.1 { c } else { best }).0;
+                let (mut ta, mut ga) = (theta, comp(&ev, k_first));
+                let (mut tb, mut gb) = (t_hi, comp(&ev_hi, k_first));
+                let (mut xa, mut xb) = (x, x_hi);
+                let mut side = 0;
+                found = (t_hi, x_hi, ev_hi.clone());
+                for _ in 0..80 {
+                    let tc = if ga != gb { (ta * gb - tb * ga) / (gb - ga) } else { 0.5 * (ta + tb) };
+                    let tc = tc.clamp(ta.min(tb), ta.max(tb));
+                    let w = if tb != ta { (tc - ta) / (tb - ta) } else { 0.5 };
+                    let mut guess = xa;
+                    for kk in 0..N_UNKNOWNS {
+                        guess[kk] = xa[kk] + w * (xb[kk] - xa[kk]);
+                    }
+                    let Ok((xc, evc)) = solver.equilibrium(tc, guess, &states) else { break };
+                    let gc = comp(&evc, k_first);
+                    found = (tc, xc, evc);
+                    if gc.abs() < 1e-13 || (tb - ta).abs() < 1e-14 {
+                        break;
+                    }
+                    if (gc > 0.0) == (ga > 0.0) {
+                        ta = tc; ga = gc; xa = xc;
+                        if side == -1 { gb *= 0.5; }
+                        side = -1;
+                    } else {
+                        tb = tc; gb = gc; xb = xc;
+                        if side == 1 { ga *= 0.5; }
+                        side = 1;
+                    }
                 }
-                let (xc, evc) = solver.equilibrium(tc, guess, &states)?;
-                let gc = comp(&evc, k_first);
-                found = (tc, xc, evc);
-                if gc.abs() < 1e-12 || (tb - ta).abs() < 1e-13 {
+                let st = contact_status(&found.2);
+                let earlier: Vec<usize> = (0..status.len()).filter(|&k| k != k_first && st[k] != status[k]).collect();
+                if earlier.is_empty() || found.0 <= theta {
                     break;
                 }
-                if (gc > 0.0) == (ga > 0.0) {
-                    ta = tc; ga = gc; xa = xc;
-                    if side == -1 { gb *= 0.5; }
-                    side = -1;
-                } else {
-                    tb = tc; gb = gc; xb = xc;
-                    if side == 1 { ga *= 0.5; }
-                    side = 1;
-                }
+                candidates = earlier;
+                t_hi = found.0; x_hi = found.1; ev_hi = found.2.clone();
             }
             let (tc, xc, evc) = found;
             let (ai, tj) = tire_index[k_first];
             lift_offs.push((ai, tj, xc[IDX_ACCEL], tc));
             history.push(point(model, tc, &xc, &evc, &solver.cg, Some((ai, tj))));
-            let mut status_c = contact_status(&evc);
-            status_c[k_first] = status1[k_first];
+            let mut status_c = status.clone();
+            status_c[k_first] = !status[k_first];
             prev_x = x; prev_theta = theta;
             states = model.advance_states(tc, &xc, &states);
             x = xc; ev = evc; theta = tc; status = status_c;
