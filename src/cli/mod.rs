@@ -1,6 +1,8 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod optimize;
+
 #[derive(Parser)]
 #[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
 struct Cli {
@@ -12,6 +14,8 @@ struct Cli {
 enum Command {
     /// Package the FMUs into fmu/*.fmu
     Package(PackageArgs),
+    /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
+    Optimize(optimize::OptimizeArgs),
 }
 
 #[derive(clap::Args)]
@@ -25,5 +29,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
+        Command::Optimize(a) => optimize::run(a),
     }
 }

@@ -1,1 +1,48 @@
-//! (not yet implemented; see the open issues)
+//! Tank cross-section shape optimisation (thesis sections 2.5-2.6).
+//!
+//! * [`objectives`]: the optimisation functions U_y (eq. 2.20) and its fill-range form
+//!   (2.21), the weighted U_yz (2.22) and range form (2.23), the overturning moment U_m
+//!   (2.24, 2.25) and range form (2.26), and the overturning moment arm L_o (2.27).
+//! * [`constraints`]: the limit constraints of section 2.5.2 (area, height, width, radii,
+//!   optional perimeter and cross-section c.g. height Z_cg0) and a pre-check that rejects a
+//!   constraint set no convex section can satisfy.
+//! * [`solver`]: the design families (general 8-arc, and the modified-oval family symmetric
+//!   about both axes of section 2.6.2), multi-start SQP (Kraft's SLSQP, `slsqp` crate) with
+//!   forward-difference gradients and a derivative-free COBYLA cross-check (`cobyla` crate).
+//! * [`problems`]: the thesis problems (Opt.1-5 of Table 2.2, Tables 2.3 and 2.4, the
+//!   optimal oval of Figure 2.17) and their printed reference shapes in the catalogue.
+//!
+//! Sign conventions are those of [`crate::slosh::roll_plane`]: y left, z up, origin at the
+//! lowest point; a positive lateral acceleration (left turn) and positive roll (right side
+//! down) move the liquid toward -y, the outside of the turn.
+#![forbid(unsafe_code)]
+
+pub mod constraints;
+pub mod objectives;
+pub mod problems;
+pub mod solver;
+
+use crate::geometry::GeometryError;
+use crate::slosh::SloshError;
+use thiserror::Error;
+
+/// Typed optimisation errors; each names the offending value.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum OptimizeError {
+    #[error("fill ratio {0} is outside (0, 1]")]
+    FillOutOfRange(f64),
+    #[error("fill range [{low}, {high}] is invalid: {reason}")]
+    InvalidFillRange { low: f64, high: f64, reason: &'static str },
+    #[error("invalid {what}: {value} ({reason})")]
+    InvalidParameter { what: &'static str, value: f64, reason: &'static str },
+    #[error("infeasible constraint set: {constraint} = {value} ({reason})")]
+    InfeasibleConstraints { constraint: &'static str, value: f64, reason: String },
+    #[error("no feasible optimum found for {problem}: smallest constraint violation {violation:.3e} ({constraint})")]
+    NoFeasibleOptimum { problem: String, violation: f64, constraint: String },
+    #[error("unknown problem {name:?}; known: {known}")]
+    UnknownProblem { name: String, known: String },
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    #[error(transparent)]
+    Slosh(#[from] SloshError),
+}

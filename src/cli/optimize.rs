@@ -1,0 +1,276 @@
+//! `tankdyn optimize`: tank cross-section shape optimisation (thesis sections 2.5-2.6).
+#![forbid(unsafe_code)]
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use tankdyn::geometry::{catalog, Section};
+use tankdyn::optimize::constraints::DesignLimits;
+use tankdyn::optimize::objectives::{CargoParams, FillSet, LoadCase, Objective, ObjectiveKind};
+use tankdyn::optimize::problems::{self, ProblemReport, ShapeProblem, TABLE_ZCG0};
+use tankdyn::optimize::solver::{Family, SolverOptions};
+use tankdyn::optimize::OptimizeError;
+use tankdyn::plot::{line_chart, Series};
+
+#[derive(clap::Args, Debug)]
+pub struct OptimizeArgs {
+    /// Problem: opt1..opt5, table2.2, table2.3, table2.4, table2.3_zcg0_0.84, OPT1, OPT2,
+    /// OPT1u, OPT2u, optimal_oval, all, or custom (with the options below)
+    #[arg(long)]
+    problem: String,
+    /// Output directory (JSON, CSV, PNG)
+    #[arg(long, default_value = "optimize_out")]
+    out: PathBuf,
+    /// Number of SQP starts
+    #[arg(long, default_value_t = 12)]
+    starts: usize,
+    /// Lateral acceleration a_y in g (thesis 0.3-0.4)
+    #[arg(long, default_value_t = 0.35)]
+    ay: f64,
+    /// Tank roll angle in degrees (thesis 7-9)
+    #[arg(long, default_value_t = 8.0)]
+    roll_deg: f64,
+    /// Skip the COBYLA cross-check
+    #[arg(long)]
+    no_cobyla: bool,
+    /// No progress bar
+    #[arg(long)]
+    quiet: bool,
+    /// custom: objective uy (2.20/2.21), uyz (2.22/2.23) or um (2.24/2.26)
+    #[arg(long, default_value = "um")]
+    objective: String,
+    /// custom: single fill ratio (else --fill-min/--fill-max/--fill-step)
+    #[arg(long)]
+    fill: Option<f64>,
+    #[arg(long, default_value_t = 0.5)]
+    fill_min: f64,
+    #[arg(long, default_value_t = 0.9)]
+    fill_max: f64,
+    #[arg(long, default_value_t = 0.1)]
+    fill_step: f64,
+    /// custom: c.g. height limit Z_cg0 (m)
+    #[arg(long)]
+    zcg0: Option<f64>,
+    /// custom: perimeter limit (m), e.g. 6.63
+    #[arg(long)]
+    max_perimeter: Option<f64>,
+    /// custom: width limit (m)
+    #[arg(long, default_value_t = 2.44)]
+    max_width: f64,
+    /// custom: height limit (m)
+    #[arg(long, default_value_t = 2.03)]
+    max_height: f64,
+    /// custom: smallest radius (m)
+    #[arg(long, default_value_t = 0.39)]
+    min_radius: f64,
+    /// custom: cross-section area (m2)
+    #[arg(long, default_value_t = 3.2586)]
+    area: f64,
+    /// custom: weights gamma1,gamma2,gamma3 of U_yz
+    #[arg(long, default_value = "1,1,0.5", value_delimiter = ',')]
+    gamma: Vec<f64>,
+    /// custom: search the symmetric modified-oval family
+    #[arg(long)]
+    symmetric: bool,
+}
+
+type BoxError = Box<dyn std::error::Error>;
+
+fn custom_problem(a: &OptimizeArgs, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+    let limits = DesignLimits { area: a.area, max_height: a.max_height, max_width: a.max_width, min_radius: a.min_radius, max_perimeter: a.max_perimeter, max_cg_height: a.zcg0, ..DesignLimits::default() };
+    limits.check()?;
+    let fills = match a.fill {
+        Some(f) => FillSet::single(f)?,
+        None => FillSet::range(a.fill_min, a.fill_max, a.fill_step)?,
+    };
+    let kind = match a.objective.as_str() {
+        "uy" => ObjectiveKind::LateralShift,
+        "um" => ObjectiveKind::OverturningMoment,
+        "uyz" => {
+            if a.gamma.len() != 3 {
+                return Err(OptimizeError::InvalidParameter { what: "number of gamma weights", value: a.gamma.len() as f64, reason: "need three: gamma1,gamma2,gamma3" });
+            }
+            ObjectiveKind::Weighted { gammas: [a.gamma[0], a.gamma[1], a.gamma[2]] }
+        }
+        other => return Err(OptimizeError::UnknownProblem { name: format!("objective {other}"), known: "uy, uyz, um".into() }),
+    };
+    Ok(ShapeProblem {
+        name: "custom".into(),
+        description: format!("custom: objective {} over fills {:?}", a.objective, fills.fills),
+        family: if a.symmetric { Family::Symmetric } else { Family::General },
+        objective: Objective::new(kind, fills, load, cargo, limits.area)?,
+        limits,
+        reference: None,
+    })
+}
+
+fn fmt_radii(r: &Option<[f64; 5]>) -> String {
+    r.map_or("-".into(), |r| r.iter().map(|v| format!("{v:.2}")).collect::<Vec<_>>().join("/"))
+}
+
+fn print_report(r: &ProblemReport) {
+    let o = &r.optimum;
+    println!("== {} : {}", r.problem.name, r.problem.description);
+    println!("   objective eq. {} = {:.6e} ({} of {} local runs feasible, solver {}, {} evaluations, {:.2} s)", r.equation, o.objective, o.runs.iter().filter(|x| x.feasible).count(), o.runs.len(), o.solver, o.evaluations, o.elapsed_s);
+    let p = &o.params;
+    println!("   R1..R5 = {} m; a1..a5 = {} deg", fmt_radii(&Some(p.radii)), p.angles.iter().map(|a| format!("{:.2}", a.to_degrees())).collect::<Vec<_>>().join("/"));
+    let s = &r.shape;
+    println!("   H1 = {:.4} m, H2 = {:.4} m, Z_cg = {:.4} m, L_p = {:.4} m, A = {:.5} m2, all constraints satisfied: {}", s.width, s.height, s.cg_height, s.perimeter, s.area, o.feasible);
+    if let Some(c) = &o.cobyla {
+        println!("   COBYLA cross-check from the best start: {:.6e} (feasible {}, {} evaluations, rel. diff {:+.2e})", c.objective, c.feasible, c.evaluations, (c.objective - o.objective) / o.objective.abs().max(1e-300));
+    }
+    if let Some(t) = &r.reference {
+        println!(
+            "   thesis shape {}: objective {:.6e} (ours/thesis = {:.4}); H1 {:.4}, H2 {:.4}, Z_cg {:.4}, L_p {:.4}, R {}; satisfies our constraints: {}",
+            t.name,
+            t.objective,
+            o.objective / t.objective,
+            t.shape.width,
+            t.shape.height,
+            t.shape.cg_height,
+            t.shape.perimeter,
+            fmt_radii(&t.shape.radii),
+            t.feasible
+        );
+    }
+}
+
+fn fills_grid() -> Vec<f64> {
+    (0..=8).map(|i| 0.5 + 0.05 * i as f64).collect()
+}
+
+fn write_csv(path: &Path, header: &str, rows: &[Vec<f64>], labels: Option<&[String]>) -> Result<(), BoxError> {
+    let mut s = String::from(header);
+    s.push('\n');
+    for (i, r) in rows.iter().enumerate() {
+        if let Some(l) = labels {
+            let _ = write!(s, "{},", l[i]);
+        }
+        s.push_str(&r.iter().map(|v| format!("{v:.6}")).collect::<Vec<_>>().join(","));
+        s.push('\n');
+    }
+    std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(())
+}
+
+fn outline(label: &str, section: &Section) -> Series {
+    let mut pts: Vec<(f64, f64)> = section.sample_boundary(48).iter().map(|p| (p.y, p.z)).collect();
+    if let Some(&first) = pts.first() {
+        pts.push(first);
+    }
+    Series::new(label, pts)
+}
+
+/// Outputs of one problem: JSON, section comparison PNG, moment-arm CSV + PNG.
+fn write_problem(out: &Path, r: &ProblemReport, load: &LoadCase) -> Result<(), BoxError> {
+    let name = &r.problem.name;
+    std::fs::write(out.join(format!("{name}.json")), serde_json::to_string_pretty(r)?)?;
+    let ours = r.optimum.params.section()?;
+    let mut shapes: Vec<(String, Section)> = vec![(format!("optimum {name}"), ours)];
+    if let Some(t) = &r.reference {
+        shapes.push((format!("thesis {}", t.name), catalog::section(&t.name)?));
+    }
+    shapes.push(("circular".into(), catalog::section("circular")?));
+    shapes.push(("modified oval".into(), catalog::section("modified_oval")?));
+    let series: Vec<Series> = shapes.iter().map(|(l, s)| outline(l, s)).collect();
+    line_chart(&out.join(format!("{name}_sections.png")), &format!("{name}: optimum vs thesis, circular, modified oval"), "y (m)", "z (m)", &series)?;
+    let fills = fills_grid();
+    let curves = problems::moment_arm_curves(&shapes, &fills, load)?;
+    let header = format!("fill,{}", curves.iter().map(|(l, _)| format!("L_o {l} (m)")).collect::<Vec<_>>().join(","));
+    let rows: Vec<Vec<f64>> = fills.iter().enumerate().map(|(i, &f)| std::iter::once(f).chain(curves.iter().map(|(_, c)| c[i].1)).collect()).collect();
+    write_csv(&out.join(format!("{name}_moment_arms.csv")), &header, &rows, None)?;
+    let series: Vec<Series> = curves.iter().map(|(l, c)| Series::new(l.clone(), c.clone())).collect();
+    line_chart(&out.join(format!("{name}_moment_arms.png")), &format!("{name}: moment arm L_o (eq. 2.27) vs fill"), "fill ratio", "L_o (m)", &series)?;
+    Ok(())
+}
+
+/// Figures 2.11/2.12 (2.15/2.16) for a table group: L_o vs fill of the six optima, and the
+/// mean (50-90 %) and sums (50-70 %, 70-90 %) of the arms vs Z_cg0.
+fn write_table_group(out: &Path, group: &str, reports: &[&ProblemReport], load: &LoadCase) -> Result<(), BoxError> {
+    let fills = fills_grid();
+    let mut shapes = Vec::new();
+    for r in reports {
+        shapes.push((format!("Z_cg0={:.2}", r.problem.limits.max_cg_height.unwrap_or(f64::NAN)), r.optimum.params.section()?));
+    }
+    let curves = problems::moment_arm_curves(&shapes, &fills, load)?;
+    let header = format!("fill,{}", curves.iter().map(|(l, _)| format!("L_o {l} (m)")).collect::<Vec<_>>().join(","));
+    let rows: Vec<Vec<f64>> = fills.iter().enumerate().map(|(i, &f)| std::iter::once(f).chain(curves.iter().map(|(_, c)| c[i].1)).collect()).collect();
+    write_csv(&out.join(format!("{group}_moment_arms.csv")), &header, &rows, None)?;
+    let series: Vec<Series> = curves.iter().map(|(l, c)| Series::new(l.clone(), c.clone())).collect();
+    line_chart(&out.join(format!("{group}_moment_arms.png")), &format!("{group}: moment arm L_o of the optima vs fill (Fig. 2.11/2.15)"), "fill ratio", "L_o (m)", &series)?;
+    // Means and sums at fills 0.5..0.9 step 0.1.
+    let coarse = [0.5, 0.6, 0.7, 0.8, 0.9];
+    let mut sums = Vec::new();
+    for (r, (_, s)) in reports.iter().zip(&shapes) {
+        let c = tankdyn::optimize::objectives::moment_arm_curve(s, &coarse, load)?;
+        let v: Vec<f64> = c.iter().map(|p| p.1).collect();
+        let z = r.shape.cg_height;
+        let zcg0 = r.problem.limits.max_cg_height.unwrap_or(f64::NAN);
+        sums.push(vec![zcg0, z, v.iter().sum::<f64>() / v.len() as f64, v[0] + v[1] + v[2], v[2] + v[3] + v[4]]);
+    }
+    write_csv(&out.join(format!("{group}_moment_arm_sums.csv")), "Z_cg0 (m),Z_cg (m),mean L_o 50-90% (m),sum L_o 50-70% (m),sum L_o 70-90% (m)", &sums, None)?;
+    let col = |k: usize| sums.iter().map(|r| (r[0], r[k])).collect::<Vec<_>>();
+    line_chart(
+        &out.join(format!("{group}_moment_arm_sums.png")),
+        &format!("{group}: moment arms vs Z_cg0 (Fig. 2.11/2.12, 2.15/2.16)"),
+        "Z_cg0 (m)",
+        "moment arm (m)",
+        &[Series::new("mean 50-90 %", col(2)), Series::new("sum 50-70 %", col(3)), Series::new("sum 70-90 %", col(4))],
+    )?;
+    Ok(())
+}
+
+pub fn run(a: OptimizeArgs) -> Result<(), BoxError> {
+    if !a.roll_deg.is_finite() {
+        return Err(Box::new(OptimizeError::InvalidParameter { what: "roll angle (deg)", value: a.roll_deg, reason: "must be finite" }));
+    }
+    let load = LoadCase { lateral_accel_g: a.ay, roll: a.roll_deg.to_radians() };
+    load.validate()?;
+    let cargo = CargoParams::default();
+    let list = if a.problem == "custom" { vec![custom_problem(&a, load, cargo)?] } else { problems::named(&a.problem, load, cargo)? };
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let opts = SolverOptions { starts: a.starts, cobyla_check: !a.no_cobyla, progress: !a.quiet, ..SolverOptions::default() };
+    println!("load case: a_y = {} g, roll = {} deg; {} problem(s), {} SQP starts each", a.ay, a.roll_deg, list.len(), a.starts);
+    let mut reports = Vec::new();
+    for p in &list {
+        let r = problems::solve(p, &opts)?;
+        print_report(&r);
+        write_problem(&a.out, &r, &load)?;
+        reports.push(r);
+    }
+    for (group, prefix) in [("table2.3", "table2.3_zcg0_"), ("table2.4", "table2.4_zcg0_")] {
+        let g: Vec<&ProblemReport> = reports.iter().filter(|r| r.problem.name.starts_with(prefix)).collect();
+        if g.len() == TABLE_ZCG0.len() {
+            write_table_group(&a.out, group, &g, &load)?;
+        }
+    }
+    std::fs::write(a.out.join("summary.md"), summary_markdown(&reports))?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
+/// Side-by-side table (docs/optimisation.md is built from it).
+pub fn summary_markdown(reports: &[ProblemReport]) -> String {
+    let mut s = String::from("| problem | eq. | our objective | thesis shape | its objective (our model) | ours/thesis | our H1, H2, Z_cg, L_p (m) | thesis H1, H2, Z_cg, L_p (m) | our R1..R5 (m) | thesis R1..R5 (m) | ours feasible | thesis feasible | COBYLA / SQP - 1 | time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for r in reports {
+        let o = &r.optimum;
+        let sh = &r.shape;
+        let (tn, tv, ratio, tshape, tr, tf) = match &r.reference {
+            Some(t) => (
+                t.name.clone(),
+                format!("{:.5e}", t.objective),
+                format!("{:.4}", o.objective / t.objective),
+                format!("{:.3}, {:.3}, {:.3}, {:.3}", t.shape.width, t.shape.height, t.shape.cg_height, t.shape.perimeter),
+                fmt_radii(&t.shape.radii),
+                if t.feasible { "yes".to_string() } else { format!("no ({})", tankdyn::optimize::constraints::worst(&t.constraints).1) },
+            ),
+            None => ("-".into(), "-".into(), "-".into(), "-".into(), "-".into(), "-".into()),
+        };
+        let cob = o.cobyla.as_ref().map_or("-".into(), |c| format!("{:+.1e}", (c.objective - o.objective) / o.objective.abs().max(1e-300)));
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.5e} | {} | {} | {} | {:.3}, {:.3}, {:.3}, {:.3} | {} | {} | {} | {} | {} | {} | {:.1} |",
+            r.problem.name, r.equation, o.objective, tn, tv, ratio, sh.width, sh.height, sh.cg_height, sh.perimeter, tshape, fmt_radii(&Some(o.params.radii)), tr, if o.feasible { "yes" } else { "no" }, tf, cob, o.elapsed_s
+        );
+    }
+    s
+}

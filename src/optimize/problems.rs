@@ -1,0 +1,243 @@
+//! The thesis' optimisation problems (sections 2.6.1-2.6.2) and their printed reference
+//! shapes (data/tank_catalog.csv, reconstructed by [`crate::geometry::catalog`]).
+//!
+//! | problem | objective | fills | limits beyond 2.5.2 a-d | thesis shape |
+//! |---|---|---|---|---|
+//! | `opt1`..`opt5` | U_m (2.24) | 0.4, 0.5, 0.6, 0.7, 1.0 | none | Table 2.2 Opt.1-5 |
+//! | `table2.3_zcg0_Z` | U_y range (2.21) | 0.5-0.9, step 0.1, equal W_β | L_p ≤ 6.63, Z_cg ≤ Z | Table 2.3 (Z = 0.84: OPT2, 0.92: OPT1) |
+//! | `table2.4_zcg0_Z` | U_y range (2.21) | 0.5-0.9 | Z_cg ≤ Z | Table 2.4 (0.80: OPT2u, 0.88: OPT1u) |
+//! | `optimal_oval` | U_m range (2.26), symmetric family | 0.5-0.9 | none | Figure 2.17 |
+//!
+//! The thesis does not print which function produced the optimal oval of Figure 2.17 ("a
+//! symmetric optimal cross-section ... obtained for 50% to 90% fill volume range"); the
+//! overturning-moment range form (2.26) is used here, the one function that needs no Z_cg0.
+#![forbid(unsafe_code)]
+
+use super::constraints::{all_satisfied, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
+use super::objectives::{moment_arm_curve, CargoParams, FillSet, LoadCase, Objective, ObjectiveKind};
+use super::solver::{optimise, Family, Optimum, SolverOptions};
+use super::OptimizeError;
+use crate::geometry::catalog;
+use crate::geometry::eight_arc::EightArcParams;
+use crate::geometry::Section;
+use serde::{Deserialize, Serialize};
+
+/// Z_cg0 values of Tables 2.3 and 2.4, m.
+pub const TABLE_ZCG0: [f64; 6] = [0.76, 0.80, 0.84, 0.88, 0.92, 0.96];
+/// Catalogue rows of Table 2.3 in the order of [`TABLE_ZCG0`].
+pub const TABLE_2_3_REFERENCES: [&str; 6] = ["zcg0_0.76", "zcg0_0.80", "OPT2", "zcg0_0.88", "OPT1", "zcg0_0.96"];
+/// Catalogue rows of Table 2.4 in the order of [`TABLE_ZCG0`].
+pub const TABLE_2_4_REFERENCES: [&str; 6] = ["uzcg0_0.76", "OPT2u", "uzcg0_0.84", "OPT1u", "uzcg0_0.92", "uzcg0_0.96"];
+/// Fills of Opt.1-5 (Table 2.2).
+pub const TABLE_2_2_FILLS: [f64; 5] = [0.4, 0.5, 0.6, 0.7, 1.0];
+/// The MC306 perimeter limit of section 2.6.2, m.
+pub const MC306_PERIMETER: f64 = 6.63;
+
+/// One optimisation problem.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ShapeProblem {
+    pub name: String,
+    pub description: String,
+    pub family: Family,
+    pub objective: Objective,
+    pub limits: DesignLimits,
+    /// Catalogue row of the thesis' printed optimum, if any.
+    pub reference: Option<String>,
+}
+
+/// Characteristic parameters of a shape (section 2.3.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShapeSummary {
+    pub width: f64,
+    pub height: f64,
+    pub perimeter: f64,
+    pub area: f64,
+    pub cg_height: f64,
+    pub radii: Option<[f64; 5]>,
+    /// a1..a5, rad.
+    pub angles: Option<[f64; 5]>,
+}
+
+impl ShapeSummary {
+    pub fn new(section: &Section, params: Option<&EightArcParams>) -> Self {
+        Self {
+            width: section.width(),
+            height: section.height(),
+            perimeter: section.perimeter(),
+            area: section.area(),
+            cg_height: section.centroid().z,
+            radii: params.map(|p| p.radii),
+            angles: params.map(|p| p.angles),
+        }
+    }
+}
+
+/// The thesis' printed shape evaluated by our model.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ReferenceEvaluation {
+    pub name: String,
+    pub shape: ShapeSummary,
+    pub objective: f64,
+    pub constraints: Vec<ConstraintValue>,
+    pub feasible: bool,
+}
+
+/// Solved problem with the side-by-side comparison.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ProblemReport {
+    pub problem: ShapeProblem,
+    pub equation: String,
+    pub optimum: Optimum,
+    pub shape: ShapeSummary,
+    pub reference: Option<ReferenceEvaluation>,
+}
+
+impl ProblemReport {
+    /// Our objective is at most the printed shape's (within 1e-9 relative).
+    pub fn not_worse_than_reference(&self) -> Option<bool> {
+        self.reference.as_ref().map(|r| self.optimum.objective <= r.objective * (1.0 + 1e-9) + 1e-12)
+    }
+}
+
+fn table_fills() -> Result<FillSet, OptimizeError> {
+    FillSet::range(0.5, 0.9, 0.1)
+}
+
+fn zcg_name(table: &str, z: f64) -> String {
+    format!("{table}_zcg0_{z:.2}")
+}
+
+/// All problem names accepted by [`named`] (groups and aliases included).
+pub fn problem_names() -> Vec<String> {
+    let mut v: Vec<String> = (1..=5).map(|k| format!("opt{k}")).collect();
+    v.extend(TABLE_ZCG0.iter().map(|&z| zcg_name("table2.3", z)));
+    v.extend(TABLE_ZCG0.iter().map(|&z| zcg_name("table2.4", z)));
+    v.push("optimal_oval".into());
+    for g in ["table2.2", "table2.3", "table2.4", "OPT1", "OPT2", "OPT1u", "OPT2u", "all"] {
+        v.push(g.into());
+    }
+    v
+}
+
+/// Opt.k of Table 2.2: U_m at the k-th fill (k = 1..5).
+pub fn opt_problem(k: usize, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+    let fill = *TABLE_2_2_FILLS.get(k.wrapping_sub(1)).ok_or(OptimizeError::InvalidParameter { what: "Opt. number", value: k as f64, reason: "must be 1..5" })?;
+    let limits = DesignLimits::default();
+    Ok(ShapeProblem {
+        name: format!("opt{k}"),
+        description: format!("Opt.{k} (Table 2.2): minimal overturning moment U_m (eq. 2.24) at {:.0} % fill", fill * 100.0),
+        family: Family::General,
+        objective: Objective::new(ObjectiveKind::OverturningMoment, FillSet::single(fill)?, load, cargo, limits.area)?,
+        limits,
+        reference: Some(format!("opt_{k}")),
+    })
+}
+
+/// A row of Table 2.3 (`perimeter_limited`) or 2.4: U_y range form over 50-90 % fill with
+/// Z_cg <= `zcg0`.
+pub fn table_problem(zcg0: f64, perimeter_limited: bool, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+    let limits = DesignLimits { max_perimeter: perimeter_limited.then_some(MC306_PERIMETER), max_cg_height: Some(zcg0), ..DesignLimits::default() };
+    let (table, refs) = if perimeter_limited { ("table2.3", TABLE_2_3_REFERENCES) } else { ("table2.4", TABLE_2_4_REFERENCES) };
+    let reference = TABLE_ZCG0.iter().position(|&z| (z - zcg0).abs() < 1e-9).map(|i| refs[i].to_string());
+    Ok(ShapeProblem {
+        name: zcg_name(table, zcg0),
+        description: format!(
+            "Table {} row Z_cg0 = {zcg0:.2} m: minimal lateral load shift over 50-90 % fill (eq. 2.21){}",
+            if perimeter_limited { "2.3" } else { "2.4" },
+            if perimeter_limited { ", perimeter <= 6.63 m" } else { ", no perimeter limit" }
+        ),
+        family: Family::General,
+        objective: Objective::new(ObjectiveKind::LateralShift, table_fills()?, load, cargo, limits.area)?,
+        limits,
+        reference,
+    })
+}
+
+/// The symmetric optimal oval of Figure 2.17 (modified-oval family, 50-90 % fill, U_m range).
+pub fn optimal_oval_problem(load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+    let limits = DesignLimits::default();
+    Ok(ShapeProblem {
+        name: "optimal_oval".into(),
+        description: "Optimal oval (Figure 2.17): modified-oval family symmetric about both axes, minimal overturning moment over 50-90 % fill (eq. 2.26)".into(),
+        family: Family::Symmetric,
+        objective: Objective::new(ObjectiveKind::OverturningMoment, table_fills()?, load, cargo, limits.area)?,
+        limits,
+        reference: Some("optimal_oval".into()),
+    })
+}
+
+/// Problems by name (see [`problem_names`]); groups expand to several problems.
+pub fn named(name: &str, load: LoadCase, cargo: CargoParams) -> Result<Vec<ShapeProblem>, OptimizeError> {
+    let lower = name.to_ascii_lowercase();
+    let table = |perimeter: bool| TABLE_ZCG0.iter().map(|&z| table_problem(z, perimeter, load, cargo)).collect::<Result<Vec<_>, _>>();
+    // The thesis' names of Tables 2.3/2.4 rows (case-sensitive: `opt1` is Table 2.2's Opt.1).
+    match name {
+        "OPT1" => return Ok(vec![table_problem(0.92, true, load, cargo)?]),
+        "OPT2" => return Ok(vec![table_problem(0.84, true, load, cargo)?]),
+        "OPT1u" => return Ok(vec![table_problem(0.88, false, load, cargo)?]),
+        "OPT2u" => return Ok(vec![table_problem(0.80, false, load, cargo)?]),
+        _ => {}
+    }
+    match lower.as_str() {
+        "table2.2" => (1..=5).map(|k| opt_problem(k, load, cargo)).collect(),
+        "table2.3" => table(true),
+        "table2.4" => table(false),
+        "optimal_oval" => Ok(vec![optimal_oval_problem(load, cargo)?]),
+        "all" => {
+            let mut v = named("table2.2", load, cargo)?;
+            v.extend(table(true)?);
+            v.extend(table(false)?);
+            v.push(optimal_oval_problem(load, cargo)?);
+            Ok(v)
+        }
+        l if l.starts_with("opt") && l.len() == 4 => match l[3..].parse::<usize>().ok().filter(|k| (1..=5).contains(k)) {
+            Some(k) => Ok(vec![opt_problem(k, load, cargo)?]),
+            None => Err(unknown(name)),
+        },
+        l if l.starts_with("table2.3_zcg0_") || l.starts_with("table2.4_zcg0_") => {
+            let z: f64 = l[14..].parse().map_err(|_| unknown(name))?;
+            Ok(vec![table_problem(z, l.starts_with("table2.3"), load, cargo)?])
+        }
+        _ => Err(unknown(name)),
+    }
+}
+
+fn unknown(name: &str) -> OptimizeError {
+    OptimizeError::UnknownProblem { name: name.into(), known: problem_names().join(", ") }
+}
+
+/// Evaluate the thesis' printed shape of `problem` (catalogue reconstruction) by our model.
+pub fn evaluate_reference(problem: &ShapeProblem) -> Result<Option<ReferenceEvaluation>, OptimizeError> {
+    let Some(name) = &problem.reference else { return Ok(None) };
+    let entry = catalog::entry(name)?;
+    let radii = entry.params.map(|p| p.radii);
+    let constraints = match &entry.params {
+        Some(p) => problem.limits.evaluate(p),
+        None => problem.limits.evaluate_section(&entry.section, radii),
+    };
+    Ok(Some(ReferenceEvaluation {
+        name: name.clone(),
+        shape: ShapeSummary::new(&entry.section, entry.params.as_ref()),
+        objective: problem.objective.evaluate(&entry.section)?,
+        feasible: all_satisfied(&constraints, FEASIBILITY_TOLERANCE),
+        constraints,
+    }))
+}
+
+/// Solve `problem` and compare with its printed shape.
+pub fn solve(problem: &ShapeProblem, opts: &SolverOptions) -> Result<ProblemReport, OptimizeError> {
+    let optimum = optimise(&problem.name, problem.family, &problem.objective, &problem.limits, opts)?;
+    let section = optimum.params.section()?;
+    Ok(ProblemReport {
+        equation: problem.objective.equation().into(),
+        shape: ShapeSummary::new(&section, Some(&optimum.params)),
+        reference: evaluate_reference(problem)?,
+        optimum,
+        problem: problem.clone(),
+    })
+}
+
+/// Moment-arm curves L_o(β) (eq. 2.27) of named sections (Figures 2.11, 2.15).
+pub fn moment_arm_curves(sections: &[(String, Section)], fills: &[f64], load: &LoadCase) -> Result<Vec<(String, Vec<(f64, f64)>)>, OptimizeError> {
+    sections.iter().map(|(n, s)| Ok((n.clone(), moment_arm_curve(s, fills, load)?))).collect()
+}

@@ -1,0 +1,526 @@
+//! Design families and the multi-start constrained optimiser.
+//!
+//! **Parametrisation.** The thesis (section 2.3.1) eliminates R3 and a3 with eqs 2.7-2.9 and
+//! treats the area as an equality. Here the two closure conditions are eliminated exactly
+//! and the area by similarity, so that every iterate is a closed section of exactly the
+//! design area and only inequality constraints remain:
+//! * [`Family::General`]: raw vector `x = (R1, R2, R3, R4, a1, a2, a3, a4)`; a5 = π − Σ
+//!   (eq. 2.9); R5 = Y4 / sin a5 puts the end of arc 5 on the centre line (Y4 = lateral
+//!   coordinate of the joint of arcs 4 and 5, eq. 2.5). 7 degrees of freedom after scaling,
+//!   as in the thesis' design vector (R1, a1, R2, R3, R4, R5, a5).
+//! * [`Family::Symmetric`] (modified-oval family, section 2.6.2): `x = (R1, R2, R3, a1, a2)`
+//!   with R5 = R1, R4 = R2, a5 = a1, a4 = a2, a3 = π − 2(a1 + a2); closes by symmetry.
+//!   4 degrees of freedom after scaling (the thesis' five parameters less the area).
+//!
+//! Then all radii are multiplied by √(A / A_raw) (a similarity keeps the angles and the
+//! closure and scales the area by the square of the factor).
+//!
+//! **Solvers.** Kraft's SLSQP (sequential quadratic programming with a BFGS Hessian and an
+//! L1 merit line search; the `slsqp` crate, a pure-Rust translation of NLopt 2.7.1) with
+//! forward-difference gradients, from several deterministic (Halton) starting shapes; the
+//! best feasible optimum is polished by one restart. A derivative-free cross-check runs
+//! Powell's COBYLA (`cobyla` crate) from the best start.
+#![forbid(unsafe_code)]
+
+use super::constraints::{all_satisfied, worst, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
+use super::objectives::Objective;
+use super::OptimizeError;
+use crate::geometry::catalog;
+use crate::geometry::eight_arc::EightArcParams;
+use serde::{Deserialize, Serialize};
+use std::cell::{Cell, RefCell};
+use std::f64::consts::PI;
+use std::time::Instant;
+
+/// Smallest angle of the top arc a5 (general family), rad: keeps R5 = Y4 / sin a5 finite.
+const MIN_TOP_ANGLE: f64 = 1e-3;
+/// Smallest bottom half angle a1, rad.
+const MIN_BOTTOM_ANGLE: f64 = 1e-3;
+/// Raw radius bounds, m (the true limits are nonlinear constraints on the scaled radii).
+const RAW_RADIUS_BOUNDS: (f64, f64) = (0.02, 400.0);
+/// Normalised objective returned at an invalid (non-closing) raw vector.
+const INVALID_OBJECTIVE: f64 = 1e3;
+/// Constraint value returned at an invalid raw vector (violated).
+const INVALID_CONSTRAINT: f64 = 1e3;
+
+/// Which shapes are searched.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Family {
+    /// The generic 8-arc section (7 free parameters).
+    General,
+    /// Symmetric about both axes (modified-oval family, 4 free parameters).
+    Symmetric,
+}
+
+impl Family {
+    /// Length of the raw design vector.
+    pub fn dimension(self) -> usize {
+        match self {
+            Family::General => 8,
+            Family::Symmetric => 5,
+        }
+    }
+
+    fn unscaled(self, x: &[f64]) -> Option<EightArcParams> {
+        if x.len() != self.dimension() || x.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let p = match self {
+            Family::General => {
+                let a5 = PI - (x[4] + x[5] + x[6] + x[7]);
+                if !(a5 >= MIN_TOP_ANGLE * 0.5) || !(x[4] > 0.0) || x[5..8].iter().any(|&a| a < 0.0) {
+                    return None;
+                }
+                let mut p = EightArcParams::new([x[0], x[1], x[2], x[3], 1.0], [x[4], x[5], x[6], x[7], a5]);
+                let y4 = p.characteristic_points().joints[4].y;
+                let r5 = y4 / a5.sin();
+                if !(r5 > 0.0 && r5.is_finite()) {
+                    return None;
+                }
+                p.radii[4] = r5;
+                p
+            }
+            Family::Symmetric => {
+                let a3 = PI - 2.0 * (x[3] + x[4]);
+                if !(a3 >= 0.0) || !(x[3] > 0.0) || !(x[4] >= 0.0) {
+                    return None;
+                }
+                EightArcParams::new([x[0], x[1], x[2], x[1], x[0]], [x[3], x[4], a3, x[4], x[3]])
+            }
+        };
+        if p.radii.iter().any(|&r| !(r > 0.0)) {
+            return None;
+        }
+        Some(p)
+    }
+
+    /// The closed shape of area `area` for the raw vector `x` (None if `x` gives no closed
+    /// convex section).
+    pub fn params(self, x: &[f64], area: f64) -> Option<EightArcParams> {
+        let mut p = self.unscaled(x)?;
+        let a0 = p.characteristics().area;
+        if !(a0 > 0.0 && a0.is_finite()) {
+            return None;
+        }
+        let s = (area / a0).sqrt();
+        for r in &mut p.radii {
+            *r *= s;
+        }
+        Some(p)
+    }
+
+    /// Raw vector of a shape of this family (the inverse of [`Self::params`] up to scale).
+    pub fn encode(self, p: &EightArcParams) -> Vec<f64> {
+        let (r, a) = (p.radii, p.angles);
+        match self {
+            Family::General => vec![r[0], r[1], r[2], r[3], a[0], a[1], a[2], a[3]],
+            Family::Symmetric => vec![r[0], r[1], r[2], a[0], a[1]],
+        }
+    }
+
+    fn bounds(self) -> Vec<(f64, f64)> {
+        let nr = match self {
+            Family::General => 4,
+            Family::Symmetric => 3,
+        };
+        let na = self.dimension() - nr;
+        let mut b = vec![RAW_RADIUS_BOUNDS; nr];
+        b.push((MIN_BOTTOM_ANGLE, PI));
+        b.extend(std::iter::repeat_n((0.0, PI), na - 1));
+        b
+    }
+
+    /// Linear angle constraint (≤ 0): a5 >= MIN_TOP_ANGLE, resp. a3 >= 0.
+    fn angle_constraint(self, x: &[f64]) -> f64 {
+        match self {
+            Family::General => x[4] + x[5] + x[6] + x[7] - (PI - MIN_TOP_ANGLE),
+            Family::Symmetric => 2.0 * (x[3] + x[4]) - PI,
+        }
+    }
+
+    /// Indices of the independent radii whose limits are constraints.
+    fn constrained_radii(self) -> &'static [usize] {
+        match self {
+            Family::General => &[0, 1, 2, 3, 4],
+            Family::Symmetric => &[0, 1, 2],
+        }
+    }
+}
+
+/// Options of [`optimise`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// Number of SLSQP starts (the best `starts` of `candidates_per_start × starts` Halton
+    /// shapes by constraint violation, after the circular and modified-oval seeds).
+    pub starts: usize,
+    pub candidates_per_start: usize,
+    /// Objective evaluations allowed per SLSQP run (each gradient costs n + 1).
+    pub max_evaluations: usize,
+    /// Run the COBYLA cross-check.
+    pub cobyla_check: bool,
+    pub cobyla_max_evaluations: usize,
+    /// Show a progress bar on stderr.
+    pub progress: bool,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        Self { starts: 12, candidates_per_start: 16, max_evaluations: 2500, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
+    }
+}
+
+/// One local solve.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct LocalRun {
+    pub solver: String,
+    pub start: usize,
+    /// Objective value at the returned point (the objective's own unit).
+    pub objective: f64,
+    /// Largest constraint violation at the returned point.
+    pub max_violation: f64,
+    pub feasible: bool,
+    pub status: String,
+    /// Objective evaluations (including finite-difference ones).
+    pub evaluations: usize,
+    /// Raw design vector at the returned point.
+    pub x: Vec<f64>,
+}
+
+/// Result of [`optimise`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Optimum {
+    pub family: Family,
+    pub params: EightArcParams,
+    pub objective: f64,
+    pub constraints: Vec<ConstraintValue>,
+    pub feasible: bool,
+    /// Which local solver produced the optimum ("SLSQP" or, if it did better, "COBYLA").
+    pub solver: String,
+    pub runs: Vec<LocalRun>,
+    /// The derivative-free cross-check from the best start.
+    pub cobyla: Option<LocalRun>,
+    pub evaluations: usize,
+    pub elapsed_s: f64,
+}
+
+/// Objective, constraints and family bundled for the local solvers.
+struct Evaluator<'a> {
+    family: Family,
+    objective: &'a Objective,
+    limits: &'a DesignLimits,
+    evaluations: Cell<usize>,
+    /// Cached constraint values and forward-difference Jacobian at the last x.
+    cache: RefCell<Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>>,
+}
+
+impl<'a> Evaluator<'a> {
+    fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits) -> Self {
+        Self { family, objective, limits, evaluations: Cell::new(0), cache: RefCell::new(None) }
+    }
+
+    /// Objective value (own unit) or None at an invalid point.
+    fn raw_objective(&self, x: &[f64]) -> Option<f64> {
+        self.evaluations.set(self.evaluations.get() + 1);
+        let p = self.family.params(x, self.limits.area)?;
+        let s = p.section().ok()?;
+        self.objective.evaluate(&s).ok().filter(|v| v.is_finite())
+    }
+
+    /// Constraint vector, each ≤ 0 when satisfied, in metres (None at an invalid point).
+    fn constraint_vector(&self, x: &[f64]) -> Option<Vec<f64>> {
+        let p = self.family.params(x, self.limits.area)?;
+        let c = p.characteristics();
+        let l = self.limits;
+        let mut g = vec![c.width - l.max_width, c.height - l.max_height];
+        for &i in self.family.constrained_radii() {
+            g.push(l.min_radius - p.radii[i]);
+            // Upper radius limits are scaled to O(1) like the others.
+            g.push((p.radii[i] - l.max_radius[i]) / l.max_radius[i].max(1.0));
+        }
+        g.push(self.family.angle_constraint(x));
+        if let Some(pm) = l.max_perimeter {
+            g.push(c.perimeter - pm);
+        }
+        if let Some(z) = l.max_cg_height {
+            g.push(c.cg_height - z);
+        }
+        Some(g)
+    }
+
+    fn constraint_count(&self) -> usize {
+        2 + 2 * self.family.constrained_radii().len() + 1 + self.limits.max_perimeter.is_some() as usize + self.limits.max_cg_height.is_some() as usize
+    }
+
+    fn violation(&self, x: &[f64]) -> f64 {
+        self.constraint_vector(x).map_or(f64::INFINITY, |g| g.iter().fold(0.0f64, |m, &v| m.max(v)))
+    }
+
+    fn step(x: f64) -> f64 {
+        1e-7 * x.abs().max(1.0)
+    }
+
+    /// Constraint i and its forward-difference gradient (cached per x).
+    fn constraint(&self, x: &[f64], i: usize, grad: Option<&mut [f64]>) -> f64 {
+        let hit = matches!(&*self.cache.borrow(), Some((cx, _, _)) if cx.as_slice() == x);
+        if !hit {
+            let m = self.constraint_count();
+            let g0 = self.constraint_vector(x);
+            let (g, jac) = match g0 {
+                None => (vec![INVALID_CONSTRAINT; m], vec![vec![0.0; x.len()]; m]),
+                Some(g) => {
+                    let mut jac = vec![vec![0.0; x.len()]; m];
+                    let mut xp = x.to_vec();
+                    for k in 0..x.len() {
+                        let h = Self::step(x[k]);
+                        xp[k] = x[k] + h;
+                        if let Some(gp) = self.constraint_vector(&xp) {
+                            for j in 0..m {
+                                jac[j][k] = (gp[j] - g[j]) / h;
+                            }
+                        }
+                        xp[k] = x[k];
+                    }
+                    (g, jac)
+                }
+            };
+            *self.cache.borrow_mut() = Some((x.to_vec(), g, jac));
+        }
+        let cache = self.cache.borrow();
+        let (_, g, jac) = cache.as_ref().expect("filled above");
+        if let Some(gr) = grad {
+            gr.copy_from_slice(&jac[i]);
+        }
+        g[i]
+    }
+
+    /// Normalised objective and its forward-difference gradient.
+    fn scaled_objective(&self, x: &[f64], grad: Option<&mut [f64]>, scale: f64) -> f64 {
+        let f0 = match self.raw_objective(x) {
+            Some(v) => v / scale,
+            None => {
+                if let Some(g) = grad {
+                    g.iter_mut().for_each(|v| *v = 0.0);
+                }
+                return INVALID_OBJECTIVE;
+            }
+        };
+        if let Some(g) = grad {
+            let mut xp = x.to_vec();
+            for k in 0..x.len() {
+                let h = Self::step(x[k]);
+                xp[k] = x[k] + h;
+                g[k] = match self.raw_objective(&xp) {
+                    Some(v) => (v / scale - f0) / h,
+                    None => {
+                        // Backward difference at the edge of the valid region.
+                        xp[k] = x[k] - h;
+                        self.raw_objective(&xp).map_or(0.0, |v| (f0 - v / scale) / h)
+                    }
+                };
+                xp[k] = x[k];
+            }
+        }
+        f0
+    }
+
+    fn summarise(&self, solver: &str, start: usize, x: Vec<f64>, status: String, evaluations: usize) -> LocalRun {
+        let objective = self.raw_objective(&x).unwrap_or(f64::INFINITY);
+        let max_violation = self.family.params(&x, self.limits.area).map_or(f64::INFINITY, |p| worst(&self.limits.evaluate(&p)).0.max(self.family.angle_constraint(&x).max(0.0)));
+        LocalRun { solver: solver.into(), start, objective, max_violation, feasible: max_violation <= FEASIBILITY_TOLERANCE, status, evaluations, x }
+    }
+
+    fn clamp(&self, x: &[f64]) -> Vec<f64> {
+        x.iter().zip(self.family.bounds()).map(|(&v, (lo, hi))| v.clamp(lo, hi)).collect()
+    }
+
+    fn slsqp(&self, start: usize, x0: &[f64], max_evaluations: usize) -> LocalRun {
+        let x0 = self.clamp(x0);
+        let scale = self.raw_objective(&x0).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        let before = self.evaluations.get();
+        let m = self.constraint_count();
+        let closures: Vec<Box<dyn slsqp::Func<()> + '_>> =
+            (0..m).map(|i| Box::new(move |x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.constraint(x, i, g)) as Box<dyn slsqp::Func<()> + '_>).collect();
+        let cons: Vec<&dyn slsqp::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
+        let n = x0.len();
+        let tols = slsqp::StopTols { ftol_rel: 1e-10, xtol_rel: 1e-9, ..Default::default() };
+        // maxeval counts callback calls (one per iterate; the FD gradient is n more objective
+        // evaluations inside the call).
+        let calls = (max_evaluations / (n + 1)).max(10);
+        let out = slsqp::minimize(|x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.scaled_objective(x, g, scale), &x0, &self.family.bounds(), &cons, (), calls, Some(tols));
+        let (x, status) = match out {
+            Ok((s, x, _)) => (x, format!("{s:?}")),
+            Err((s, x, _)) => (x, format!("{s:?}")),
+        };
+        let evals = self.evaluations.get() - before;
+        self.summarise("SLSQP", start, x, status, evals)
+    }
+
+    fn cobyla(&self, start: usize, x0: &[f64], max_evaluations: usize) -> LocalRun {
+        let x0 = self.clamp(x0);
+        let scale = self.raw_objective(&x0).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        let before = self.evaluations.get();
+        let m = self.constraint_count();
+        // COBYLA wants c(x) >= 0.
+        let closures: Vec<Box<dyn cobyla::Func<()> + '_>> =
+            (0..m).map(|i| Box::new(move |x: &[f64], _: &mut ()| -self.constraint_vector(x).map_or(INVALID_CONSTRAINT, |g| g[i])) as Box<dyn cobyla::Func<()> + '_>).collect();
+        let cons: Vec<&dyn cobyla::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
+        let nr = self.family.constrained_radii().len().min(self.family.dimension() - 2);
+        let nr = if self.family == Family::General { 4 } else { nr };
+        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, &v)| if k < nr { 0.05 * v.abs().max(0.39) } else { 0.03 }).collect();
+        let tols = cobyla::StopTols { ftol_rel: 1e-11, xtol_rel: 1e-10, ..Default::default() };
+        let out = cobyla::minimize(
+            |x: &[f64], _: &mut ()| self.raw_objective(x).map_or(INVALID_OBJECTIVE, |v| v / scale),
+            &x0,
+            &self.family.bounds(),
+            &cons,
+            (),
+            max_evaluations,
+            cobyla::RhoBeg::Set(rho),
+            Some(tols),
+        );
+        let (x, status) = match out {
+            Ok((s, x, _)) => (x, format!("{s:?}")),
+            Err((s, x, _)) => (x, format!("{s:?}")),
+        };
+        let evals = self.evaluations.get() - before;
+        self.summarise("COBYLA", start, x, status, evals)
+    }
+}
+
+/// Radical inverse in base `b` (Halton sequence).
+fn halton(mut i: usize, b: usize) -> f64 {
+    let (mut f, mut r) = (1.0, 0.0);
+    while i > 0 {
+        f /= b as f64;
+        r += f * (i % b) as f64;
+        i /= b;
+    }
+    r
+}
+
+const PRIMES: [usize; 9] = [2, 3, 5, 7, 11, 13, 17, 19, 23];
+
+fn log_uniform(u: f64, lo: f64, hi: f64) -> f64 {
+    (lo.ln() + u * (hi.ln() - lo.ln())).exp()
+}
+
+/// Deterministic candidate starting vectors: the circle, the modified oval, then Halton shapes.
+fn candidates(family: Family, count: usize) -> Vec<Vec<f64>> {
+    let mut out = Vec::with_capacity(count + 2);
+    let circle = EightArcParams::new([1.0; 5], [PI / 5.0; 5]);
+    out.push(family.encode(&circle));
+    if let Ok(e) = catalog::entry("modified_oval") {
+        if let Some(p) = e.params {
+            out.push(family.encode(&p));
+        }
+    }
+    for i in 1..=count {
+        let u = |k: usize| halton(i, PRIMES[k]);
+        match family {
+            Family::General => {
+                let r = [log_uniform(u(0), 0.5, 25.0), log_uniform(u(1), 0.39, 2.0), log_uniform(u(2), 0.5, 50.0), log_uniform(u(3), 0.39, 2.0)];
+                let w: Vec<f64> = (4..9).map(|k| 0.15 + u(k)).collect();
+                let sum: f64 = w.iter().sum();
+                let a: Vec<f64> = w.iter().map(|v| PI * v / sum).collect();
+                out.push(vec![r[0], r[1], r[2], r[3], a[0], a[1], a[2], a[3]]);
+            }
+            Family::Symmetric => {
+                let r = [log_uniform(u(0), 0.5, 25.0), log_uniform(u(1), 0.39, 2.0), log_uniform(u(2), 0.5, 50.0)];
+                let w: Vec<f64> = (3..6).map(|k| 0.15 + u(k)).collect();
+                let sum: f64 = w.iter().sum();
+                // a1 + a2 + a3/2 = π/2.
+                out.push(vec![r[0], r[1], r[2], 0.5 * PI * w[0] / sum, 0.5 * PI * w[1] / sum]);
+            }
+        }
+    }
+    out
+}
+
+/// Minimise `objective` over `family` subject to `limits`. Errors: an infeasible constraint
+/// set (checked before solving) or no feasible local optimum.
+pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &DesignLimits, opts: &SolverOptions) -> Result<Optimum, OptimizeError> {
+    limits.check()?;
+    if opts.starts == 0 {
+        return Err(OptimizeError::InvalidParameter { what: "number of starts", value: 0.0, reason: "must be >= 1" });
+    }
+    let t0 = Instant::now();
+    let ev = Evaluator::new(family, objective, limits);
+    // Starting shapes: the two seeds, then the least-violating Halton candidates.
+    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1));
+    let (seeds, rest) = cands.split_at(2.min(cands.len()));
+    let mut ranked: Vec<(f64, usize)> = rest.iter().enumerate().filter_map(|(i, x)| ev.family.params(x, limits.area).map(|_| (ev.violation(x), i))).collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut starts: Vec<Vec<f64>> = seeds.to_vec();
+    starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
+    starts.truncate(opts.starts.max(1));
+
+    let bar = if opts.progress {
+        let b = indicatif::ProgressBar::new(starts.len() as u64 + 1 + opts.cobyla_check as u64);
+        b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
+        b.set_prefix(name.to_string());
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let mut runs = Vec::with_capacity(starts.len() + 1);
+    let better = |a: &LocalRun, b: &LocalRun| match (a.feasible, b.feasible) {
+        (true, false) => true,
+        (false, true) => false,
+        (true, true) => a.objective < b.objective,
+        (false, false) => a.max_violation < b.max_violation,
+    };
+    let mut best: Option<LocalRun> = None;
+    for (k, x0) in starts.iter().enumerate() {
+        let run = ev.slsqp(k, x0, opts.max_evaluations);
+        if best.as_ref().is_none_or(|b| better(&run, b)) {
+            best = Some(run.clone());
+        }
+        if let Some(b) = &best {
+            bar.set_message(format!("best {:.6e}{}", b.objective, if b.feasible { "" } else { " (infeasible)" }));
+        }
+        runs.push(run);
+        bar.inc(1);
+    }
+    let mut best = best.expect("at least one start");
+    // Polish: restart SLSQP from the best point (fresh BFGS Hessian).
+    let polish = ev.slsqp(best.start, &best.x.clone(), opts.max_evaluations);
+    if better(&polish, &best) {
+        best = polish.clone();
+        best.status = format!("{} (polished)", polish.status);
+    }
+    runs.push(polish);
+    bar.inc(1);
+    let mut solver = String::from("SLSQP");
+    let cobyla = if opts.cobyla_check {
+        let start = best.start;
+        let c = ev.cobyla(start, &starts[start.min(starts.len() - 1)], opts.cobyla_max_evaluations);
+        bar.inc(1);
+        if better(&c, &best) && c.feasible {
+            best = c.clone();
+            solver = String::from("COBYLA");
+        }
+        Some(c)
+    } else {
+        None
+    };
+    bar.finish_and_clear();
+    let params = family.params(&best.x, limits.area).ok_or_else(|| OptimizeError::NoFeasibleOptimum { problem: name.into(), violation: f64::INFINITY, constraint: "no closed section".into() })?;
+    let constraints = limits.evaluate(&params);
+    let (violation, constraint) = worst(&constraints);
+    let feasible = all_satisfied(&constraints, FEASIBILITY_TOLERANCE);
+    if !feasible {
+        return Err(OptimizeError::NoFeasibleOptimum { problem: name.into(), violation, constraint });
+    }
+    Ok(Optimum {
+        family,
+        params,
+        objective: best.objective,
+        constraints,
+        feasible,
+        solver,
+        runs,
+        cobyla,
+        evaluations: ev.evaluations.get(),
+        elapsed_s: t0.elapsed().as_secs_f64(),
+    })
+}
