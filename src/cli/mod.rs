@@ -3,6 +3,7 @@ use clap::{Parser, Subcommand};
 
 mod section;
 mod slosh;
+mod optimize;
 
 #[derive(Parser)]
 #[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
@@ -19,6 +20,8 @@ enum Command {
     Section(section::SectionArgs),
     /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
     Slosh(slosh::SloshArgs),
+    /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
+    Optimize(optimize::OptimizeArgs),
 }
 
 #[derive(clap::Args)]
@@ -34,5 +37,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
+        Command::Optimize(a) => optimize::run(a),
     }
 }
