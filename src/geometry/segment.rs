@@ -142,7 +142,8 @@ impl Segment {
                 let b = normal.z * semi_z;
                 let c = offset - normal.dot(center);
                 let rho = (a * a + b * b).sqrt();
-                if rho > 0.0 && c.abs() <= rho {
+                // |c| = rho is a tangency (touching, not crossing): no sign change, no crossing.
+                if rho > 0.0 && c.abs() < rho {
                     let (cos_phi, sin_phi) = (a / rho, b / rho);
                     let cos_d = (c / rho).clamp(-1.0, 1.0);
                     let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
