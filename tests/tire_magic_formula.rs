@@ -184,7 +184,7 @@ fn road_friction_scaling() {
         assert!((tire.longitudinal_friction(fz, mu) - mu * tire.longitudinal_friction(fz, 1.0)).abs() < 1e-12);
         assert!((tire.lateral_friction(fz, 0.0, mu) - mu * tire.lateral_friction(fz, 0.0, 1.0)).abs() < 1e-12);
         // Brute-force peak of Fx scales with mu.
-        let peak = |m: f64| (0..=4000).map(|i| tire.fx_pure(fz, -1.0 * i as f64 / 4000.0, m).abs()).fold(0.0, f64::max);
+        let peak = |m: f64| (0..=4000).map(|i| tire.fx_pure(fz, -(i as f64) / 4000.0, m).abs()).fold(0.0, f64::max);
         assert!((peak(mu) / peak(1.0) - mu).abs() < 1e-3, "{mu}");
         // The slip stiffnesses (slopes at zero slip, shift-free tire: exactly B C D = K) are
         // unchanged by the road friction.

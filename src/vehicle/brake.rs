@@ -177,7 +177,7 @@ impl BrakeSystem {
             if !(a.pushout_pressure >= 0.0 && a.pushout_pressure.is_finite()) {
                 return bad(field("pushout_pressure"), a.pushout_pressure, "must be finite and >= 0");
             }
-            axle_of_wheel_end.extend(std::iter::repeat(i).take(a.wheel_ends));
+            axle_of_wheel_end.extend(std::iter::repeat_n(i, a.wheel_ends));
         }
         Ok(Self { params, axle_of_wheel_end })
     }

@@ -36,18 +36,6 @@ fn away_from_zero(x: f64) -> f64 {
     }
 }
 
-/// sign(x) with sign(0) = 0 (as in the MF equations).
-#[inline]
-fn sign0(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
 /// The Magic Formula sine/cosine core `C atan(B x - E (B x - atan(B x)))` (the basic Magic Formula y = D sin(...), Pacejka 2012 section 4.3.1).
 #[inline]
 fn mf_argument(b: f64, c: f64, e: f64, x: f64) -> f64 {
@@ -64,8 +52,13 @@ pub enum CombinedSlipMethod {
     WeightingFunctions,
     /// Similarity / slip-vector combination, used when the file sets `FE_METHOD = 'YES'`
     /// (its R coefficients are not fitted). With the practical slip vector
-    /// s = (kappa, tan alpha), |s| = sigma: Fx = Fx0(0) + (|kappa|/sigma)(Fx0(sgn(kappa) sigma)
-    /// - Fx0(0)), Fy = Fy0(0) + (|tan alpha|/sigma)(Fy0(sgn(alpha) atan sigma) - Fy0(0)):
+    /// s = (kappa, tan alpha), |s| = sigma:
+    ///
+    /// ```text
+    /// Fx = Fx0(0) + (|kappa|/sigma)     (Fx0(sgn(kappa) sigma)      - Fx0(0))
+    /// Fy = Fy0(0) + (|tan alpha|/sigma) (Fy0(sgn(alpha) atan sigma) - Fy0(0))
+    /// ```
+    ///
     /// each pure curve is read at the combined slip magnitude and the force is directed
     /// along the slip vector (after Bakker, Nyborg & Pacejka 1987, SAE 870421; this is not
     /// TNO's proprietary friction-ellipse code). Exact pure-slip limits; a locked wheel
@@ -238,8 +231,10 @@ impl LoadCoefficients {
         let alpha_r = alpha + self.shf; // 4.E37
         let et = (self.et_base * (1.0 + self.et_sign * (self.bt * self.ct * alpha_t).atan())).min(1.0); // 4.E44
         let r = self.kx_over_ky * kappa;
-        let alpha_t_eq = alpha_t.tan().hypot(r).atan() * sign0(alpha_t); // 4.E77
-        let alpha_r_eq = alpha_r.tan().hypot(r).atan() * sign0(alpha_r); // 4.E78
+        // sgn(0) taken as +1 here (not 0): trail and residual torque are even in the equivalent
+        // angle, so this keeps Mz continuous across alpha_t = 0 when kappa != 0.
+        let alpha_t_eq = alpha_t.tan().hypot(r).atan().copysign(alpha_t); // 4.E77
+        let alpha_r_eq = alpha_r.tan().hypot(r).atan().copysign(alpha_r); // 4.E78
         let cos_alpha = alpha.cos();
         let trail = self.dt * mf_argument(self.bt, self.ct, et, alpha_t_eq).cos() * cos_alpha; // 4.E73
         let mzr = self.dr / (self.br * alpha_r_eq).hypot(1.0) * cos_alpha; // 4.E75, cos(atan x) = 1/sqrt(1+x^2)
