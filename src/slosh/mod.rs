@@ -30,3 +30,7 @@ pub enum SloshError {
     #[error(transparent)]
     Geometry(#[from] GeometryError),
 }
+
+pub mod loads;
+pub mod roll_plane;
+pub mod tank3d;
