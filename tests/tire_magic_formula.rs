@@ -228,3 +228,53 @@ fn unloaded_and_bad_inputs() {
         assert!(f.fx.is_finite() && f.fy.is_finite() && f.mz.is_finite(), "{k} {a} {f:?}");
     }
 }
+
+/// The default tire with fitted-looking combined-slip coefficients (the file's are unfitted:
+/// RBY1 = RCY1 = RVY* = 0), so that G_y,kappa, SV_y,kappa and the shifts are exercised.
+fn tire_with_combined_coefficients() -> MagicFormula {
+    let mut t = with_method(CombinedSlipMethod::WeightingFunctions);
+    let (l, y) = (&mut t.props.longitudinal, &mut t.props.lateral);
+    l.rhx1 = 0.01; l.rex1 = -0.3; l.rex2 = 0.2;
+    y.rby1 = 7.0; y.rby2 = 2.5; y.rby3 = 0.002; y.rcy1 = 1.05; y.rey1 = -0.2; y.rey2 = 0.1;
+    y.rhy1 = 0.005; y.rhy2 = 0.003; y.rvy1 = 0.03; y.rvy2 = 0.01; y.rvy3 = -0.2; y.rvy4 = 50.0;
+    y.rvy5 = 1.9; y.rvy6 = 10.0;
+    t
+}
+
+#[test]
+fn weighting_functions_with_fitted_coefficients() {
+    let tire = tire_with_combined_coefficients();
+    for fz in [10e3, 29.912e3, 40e3] {
+        for i in -10..=10 {
+            // Pure-slip limits stay exact with non-zero R shifts (G(shift)/G0 = 1, SVyk(0) = 0).
+            let kappa = i as f64 * 0.08;
+            let alpha = i as f64 * 1.1 * DEG;
+            let f = tire.forces(&input(fz, kappa, 0.0)).unwrap();
+            assert!((f.fx - tire.fx_pure(fz, kappa, 1.0)).abs() <= 1e-9 * fz);
+            let g = tire.forces(&input(fz, 0.0, alpha)).unwrap();
+            assert!((g.fy - tire.fy_pure(fz, alpha, 0.0, 1.0)).abs() <= 1e-9 * fz);
+        }
+        // Side force falls with braking slip; kappa-induced side force appears at alpha = 0.
+        let free = tire.forces(&input(fz, 0.0, 4.0 * DEG)).unwrap().fy;
+        let braked = tire.forces(&input(fz, -0.3, 4.0 * DEG)).unwrap().fy;
+        assert!(braked.abs() < 0.7 * free.abs(), "{braked} vs {free}");
+        let svyk = tire.forces(&input(fz, -0.3, 0.0)).unwrap().fy - tire.forces(&input(fz, 0.0, 0.0)).unwrap().fy;
+        assert!(svyk.abs() > 1.0);
+    }
+}
+
+#[test]
+fn aligning_moment_continuous_in_slip_angle_under_braking() {
+    // The equivalent-angle sign convention must not make Mz jump where alpha_t crosses 0.
+    for method in METHODS {
+        let tire = with_method(method);
+        let sht = {
+            let q = &tire.props.aligning;
+            q.qhz1 // at Fz = Fz0, gamma = 0: SHt = QHZ1
+        };
+        let a0 = -sht;
+        let m = |a: f64| tire.forces(&input(29912.0, -0.1, a)).unwrap().mz;
+        let (left, mid, right) = (m(a0 - 1e-9), m(a0), m(a0 + 1e-9));
+        assert!((left - mid).abs() < 1.0 && (right - mid).abs() < 1.0, "{method:?}: {left} {mid} {right}");
+    }
+}

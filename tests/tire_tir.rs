@@ -63,12 +63,12 @@ fn missing_file_names_the_path() {
 
 #[test]
 fn missing_required_coefficient_names_the_key() {
-    for (key, section) in [("PKY1 ", "LATERAL_COEFFICIENTS"), ("FNOMIN", "VERTICAL"), ("QBZ1 ", "ALIGNING_COEFFICIENTS")] {
-        let err = TirProperties::parse(&replace_line(key, None)).unwrap_err();
-        assert_eq!(err, TireError::MissingCoefficient { section: match section {
-            "LATERAL_COEFFICIENTS" => "LATERAL_COEFFICIENTS", "VERTICAL" => "VERTICAL", _ => "ALIGNING_COEFFICIENTS" }, key: match key.trim() {
-            "PKY1" => "PKY1", "FNOMIN" => "FNOMIN", _ => "QBZ1" } });
-        assert!(err.to_string().contains(key.trim()), "{err}");
+    let cases: [(&str, &str, &str); 3] =
+        [("PKY1 ", "LATERAL_COEFFICIENTS", "PKY1"), ("FNOMIN", "VERTICAL", "FNOMIN"), ("QBZ1 ", "ALIGNING_COEFFICIENTS", "QBZ1")];
+    for (prefix, section, key) in cases {
+        let err = TirProperties::parse(&replace_line(prefix, None)).unwrap_err();
+        assert!(matches!(&err, TireError::MissingCoefficient { section: s, key: k } if *s == section && *k == key), "{err:?}");
+        assert!(err.to_string().contains(key), "{err}");
     }
 }
 
