@@ -144,3 +144,14 @@ fn bad_inputs_are_typed_errors() {
     let e = model.evaluate(&tire, &TransientSlipState { kappa: f64::INFINITY, lateral: 0.0 }, &ContactVelocity::default(), 1e4, 0.0, 1.0);
     assert!(matches!(e, Err(TireError::InvalidInput { name: "kappa state", .. })));
 }
+
+#[test]
+fn params_load_from_toml_with_defaults() {
+    use tankdyn::vehicle::tire::TransientSlipParams;
+    let p: TransientSlipParams = toml::from_str("low_speed_damping_time = 0.05\nlow_speed = 2.0").unwrap();
+    assert_eq!(p.low_speed_damping_time, 0.05);
+    assert_eq!(p.low_speed, Some(2.0));
+    assert_eq!(p.lateral_carcass_stiffness, TransientSlipParams::default().lateral_carcass_stiffness);
+    let json = serde_json::to_string(&TransientSlipParams::default()).unwrap();
+    assert_eq!(serde_json::from_str::<TransientSlipParams>(&json).unwrap(), TransientSlipParams::default());
+}
