@@ -80,9 +80,9 @@ pub struct BrakeParams {
 
 impl AxleBrakeParams {
     /// Tractor axle defaults: delay 0.075 s and tau 0.125 s, the middle of the suggested
-    /// 0.05-0.10 s delay + 0.10-0.15 s lag (vehicle_defaults.md 5b, [unverified]; consistent
+    /// 0.05-0.10 s delay + 0.10-0.15 s lag (vehicle_defaults.md 5b, (unverified); consistent
     /// with the FMVSS 121 actuation limit of 0.45 s to 60 psi: 0.075 + 0.125 ln(1/0.4) = 0.19 s
-    /// for a 100 psi application). Push-out 35 kPa (5 psi, vehicle_defaults.md 5a, [unverified]).
+    /// for a 100 psi application). Push-out 35 kPa (5 psi, vehicle_defaults.md 5a, (unverified)).
     fn tractor(name: &str, torque_gain_per_kpa: f64) -> Self {
         Self {
             name: name.to_string(),
@@ -95,8 +95,8 @@ impl AxleBrakeParams {
     }
 
     /// Trailer axle defaults: delay 0.25 s and tau 0.25 s (middle of the suggested 0.2-0.3 s
-    /// each, vehicle_defaults.md 5b [unverified]; FMVSS 121 trailers: 0.50 s to 60 psi vs
-    /// 0.25 + 0.25 ln(1/0.4) = 0.48 s). Gain 20 N m/kPa per wheel end ([D] vehicle_defaults.md
+    /// each, vehicle_defaults.md 5b (unverified); FMVSS 121 trailers: 0.50 s to 60 psi vs
+    /// 0.25 + 0.25 ln(1/0.4) = 0.48 s). Gain 20 N m/kPa per wheel end (derived vehicle_defaults.md
     /// 5a: Chrono Kraz trailer 13 000 N m maximum over 689.5 - 34.5 kPa).
     fn trailer(name: &str) -> Self {
         Self { transport_delay: 0.25, time_constant: 0.25, ..Self::tractor(name, 20.0) }
@@ -105,7 +105,7 @@ impl AxleBrakeParams {
 
 impl Default for BrakeParams {
     /// The six axles of reference/vehicle.md (steer, tandem drive, tri-axle trailer; the file
-    /// calls the vehicle "5-axle" but lists 3 + 3 axles: configure as needed). Gains per wheel end ([D], vehicle_defaults.md
+    /// calls the vehicle "5-axle" but lists 3 + 3 axles: configure as needed). Gains per wheel end (derived, vehicle_defaults.md
     /// 5a): steer 10 N m/kPa (drive gain x type 20 / type 30 chamber area), drive 15 N m/kPa
     /// (Chrono Kraz tractor 10 000 N m over 689.5 - 34.5 kPa), trailer 20 N m/kPa.
     fn default() -> Self {

@@ -49,7 +49,7 @@ pub struct TransientSlipParams {
     /// "tire lateral spring rate" (reference/vehicle.md).
     pub lateral_carcass_stiffness: f64,
     /// Longitudinal carcass stiffness C_Fx, N/m, for sigma_kappa = Kx/C_Fx when the file has
-    /// no PTX coefficients. Default 876 kN/m: [unverified] assumption that it equals the
+    /// no PTX coefficients. Default 876 kN/m: (unverified) assumption that it equals the
     /// lateral rate (no open value found for this tire).
     pub longitudinal_carcass_stiffness: f64,
     /// Floor of both relaxation lengths, m (keeps the ODE finite as Fz -> 0). Default 0.02 m
