@@ -58,3 +58,26 @@ fn box_clip_matches_polygon_formula() {
     assert!((clip.moments.centroid().unwrap().z - 0.25).abs() < 1e-14);
     assert!((clip.surface_length - 2.0).abs() < 1e-14);
 }
+
+/// The trigonometry-free support function agrees with a dense sampling of the boundary.
+#[test]
+fn support_matches_dense_sampling() {
+    let e = Section::from_segments(
+        vec![
+            Segment::Arc { center: Vec2::new(0.0, 0.8), semi_y: 1.2, semi_z: 0.8, start_angle: -PI / 2.0, end_angle: 0.3 },
+            Segment::Arc { center: Vec2::new(0.0, 0.8), semi_y: 1.2, semi_z: 0.8, start_angle: 0.3, end_angle: PI },
+            Segment::Arc { center: Vec2::new(0.0, 0.8), semi_y: 1.2, semi_z: 0.8, start_angle: PI, end_angle: 1.5 * PI },
+        ],
+        true,
+    )
+    .unwrap();
+    let pts = e.sample_boundary(20000);
+    for k in 0..72 {
+        let th = k as f64 * 5.0f64.to_radians() + 0.01;
+        let n = Vec2::new(th.cos(), th.sin());
+        let (lo, hi) = e.support(n);
+        let (slo, shi) = pts.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(n.dot(*p)), b.max(n.dot(*p))));
+        assert!(lo <= slo + 1e-12 && hi >= shi - 1e-12, "angle {th}: ({lo}, {hi}) vs sampled ({slo}, {shi})");
+        assert!((lo - slo).abs() < 1e-6 && (hi - shi).abs() < 1e-6, "angle {th}");
+    }
+}

@@ -39,7 +39,6 @@ pub struct Section {
     /// Start and end point of each segment (cached).
     segment_ends: Vec<(Vec2, Vec2)>,
     /// Start and end station of each segment (cached trigonometry).
-    #[serde(skip)]
     segment_stations: Vec<(Station, Station)>,
     full: AreaMoments,
     perimeter: f64,
@@ -183,10 +182,14 @@ impl Section {
 
     /// Minimum and maximum of `normal·p` over the section.
     pub fn support(&self, normal: Vec2) -> (f64, f64) {
-        self.segments.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
-            let (a, b) = s.support(normal);
-            (lo.min(a), hi.max(b))
-        })
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        for ((s, st), ends) in self.segments.iter().zip(&self.segment_stations).zip(&self.segment_ends) {
+            let (a, b) = s.support_cached(normal, *st, *ends);
+            lo = lo.min(a);
+            hi = hi.max(b);
+        }
+        (lo, hi)
     }
 
     /// Exact area moments of the part of the section in the half-plane `normal·p ≤ offset`.

@@ -24,7 +24,7 @@ pub enum Segment {
 
 /// A parameter value on a segment with its sine and cosine (arcs; unused for lines), so that
 /// crossing points found algebraically need no further trigonometry.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Station {
     pub t: f64,
     pub sin: f64,
@@ -210,6 +210,42 @@ impl Segment {
                     let v = normal.dot(self.point(t));
                     lo = lo.min(v);
                     hi = hi.max(v);
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// [`Segment::support`] without trigonometry, from the cached end stations and points.
+    /// An arc's extremes of `n·p` lie where its parameter direction (cos t, sin t) is
+    /// ±(a n_y, b n_z)/ρ, with values n·c ± ρ; they count when that direction lies in the arc.
+    pub fn support_cached(&self, normal: Vec2, stations: (Station, Station), ends: (Vec2, Vec2)) -> (f64, f64) {
+        let a = normal.dot(ends.0);
+        let b = normal.dot(ends.1);
+        let (mut lo, mut hi) = (a.min(b), a.max(b));
+        if let Segment::Arc { center, semi_y, semi_z, .. } = *self {
+            let (ay, bz) = (normal.y * semi_y, normal.z * semi_z);
+            let rho = (ay * ay + bz * bz).sqrt();
+            if rho > 0.0 {
+                let nc = normal.dot(center);
+                let (c, s) = (ay / rho, bz / rho);
+                let sweep = stations.1.t - stations.0.t;
+                let in_arc = |dc: f64, ds: f64| -> bool {
+                    let from_start = stations.0.cos * ds - stations.0.sin * dc; // sin(u - t0)
+                    let to_end = dc * stations.1.sin - ds * stations.1.cos; // sin(t1 - u)
+                    if sweep >= 2.0 * PI - 1e-12 {
+                        true
+                    } else if sweep <= PI {
+                        from_start >= 0.0 && to_end >= 0.0
+                    } else {
+                        !(from_start < 0.0 && to_end < 0.0)
+                    }
+                };
+                if in_arc(c, s) {
+                    hi = hi.max(nc + rho);
+                }
+                if in_arc(-c, -s) {
+                    lo = lo.min(nc - rho);
                 }
             }
         }
