@@ -234,10 +234,22 @@ impl Section {
                 continue;
             }
             // Crossed segment: classify the first piece once, the pieces then alternate.
+            // The longest piece is classified by its midpoint (robust against a crossing
+            // within rounding of an end); the others follow by alternation.
             let (st_start, st_end) = self.segment_stations[idx];
-            let first_end = roots[0];
-            let mid = seg.point(0.5 * (st_start.t + first_end.t));
-            let mut inside = normal.dot(mid) <= offset;
+            let bounds = |k: usize| -> (f64, f64) {
+                let a = if k == 0 { st_start.t } else { roots[k - 1].t };
+                let b = if k < nr { roots[k].t } else { st_end.t };
+                (a, b)
+            };
+            let longest = (0..=nr).max_by(|&i, &j| {
+                let (a, b) = bounds(i);
+                let (c, d) = bounds(j);
+                (b - a).total_cmp(&(d - c))
+            }).unwrap_or(0);
+            let (la, lb) = bounds(longest);
+            let longest_inside = normal.dot(seg.point(0.5 * (la + lb))) <= offset;
+            let mut inside = if longest % 2 == 0 { longest_inside } else { !longest_inside };
             let mut sa = st_start;
             for k in 0..=nr {
                 let sb = if k < nr { roots[k] } else { st_end };
