@@ -272,6 +272,9 @@ struct Direction {
     hi: f64,
     /// Offsets n·v of the segment junctions.
     vertex_offsets: Vec<f64>,
+    /// Offsets where the line is tangent to the full circle/ellipse of an arc, and the
+    /// support extremes: the branch points of the clipped moments' analytic continuations.
+    branch_offsets: Vec<f64>,
 }
 
 impl Tank {
@@ -304,7 +307,13 @@ impl Tank {
                 r
             })
             .collect();
-        let vertices = section.segments().iter().map(|s| s.start()).collect();
+        // Junctions where the boundary changes analytic form (a junction inside one conic, like
+        // the start of a full-circle arc, is not one).
+        let segs = section.segments();
+        let vertices = (0..segs.len())
+            .filter(|&i| !same_conic(&segs[(i + segs.len() - 1) % segs.len()], &segs[i]))
+            .map(|i| segs[i].start())
+            .collect();
         let curved = section.segments().iter().any(|s| matches!(s, Segment::Arc { .. }));
         Ok(Tank { section, compartments, ranges, length, vertices, curved, gauss: GaussLegendre::new(DEFAULT_QUADRATURE_ORDER) })
     }
@@ -400,7 +409,14 @@ impl Tank {
         let n = if rho > 0.0 { Vec2::new(u[1] / rho, u[2] / rho) } else { Vec2::new(0.0, 1.0) };
         let (lo, hi) = self.section.support(n);
         let vertex_offsets = self.vertices.iter().map(|v| n.dot(*v)).collect();
-        Direction { ux: u[0], rho, n, lo, hi, vertex_offsets }
+        let mut branch_offsets = vec![lo, hi];
+        for seg in self.section.segments() {
+            if let Segment::Arc { center, semi_y, semi_z, .. } = *seg {
+                let reach = (n.y * semi_y).hypot(n.z * semi_z);
+                branch_offsets.extend([n.dot(center) - reach, n.dot(center) + reach]);
+            }
+        }
+        Direction { ux: u[0], rho, n, lo, hi, vertex_offsets, branch_offsets }
     }
 
     fn clip_at(&self, dir: &Direction, d: f64) -> crate::geometry::Clip {
@@ -562,23 +578,23 @@ impl Tank {
             let clip = self.clip_at(dir, d_of(x0));
             return (VolumeMoments::uniform_slab(&clip.moments, x0, x1), clip.surface_length * (x1 - x0) / rho);
         }
-        // Breakpoints: (x, is_support_extreme).
-        let mut cuts: Vec<(f64, bool)> = Vec::with_capacity(dir.vertex_offsets.len() + 4);
-        cuts.push((x0, false));
-        cuts.push((x1, false));
+        // Breakpoints: (x, kind).
+        let mut cuts: Vec<(f64, Cut)> = Vec::with_capacity(dir.vertex_offsets.len() + 4);
+        cuts.push((x0, Cut::Head));
+        cuts.push((x1, Cut::Head));
         let x_of = |d: f64| (c - rho * d) / ux;
-        for (d, support) in dir.vertex_offsets.iter().map(|&d| (d, false)).chain([(dir.lo, true), (dir.hi, true)]) {
+        for (d, kind) in dir.vertex_offsets.iter().map(|&d| (d, Cut::Junction)).chain([(dir.lo, Cut::Support), (dir.hi, Cut::Support)]) {
             let x = x_of(d);
             if x > x0 && x < x1 {
-                cuts.push((x, support));
+                cuts.push((x, kind));
             }
         }
         cuts.sort_by(|a, b| a.0.total_cmp(&b.0));
-        // Merge coincident cuts (keep the support flag).
-        let mut merged: Vec<(f64, bool)> = Vec::with_capacity(cuts.len());
+        // Merge coincident cuts (support > head > junction).
+        let mut merged: Vec<(f64, Cut)> = Vec::with_capacity(cuts.len());
         for cut in cuts {
             match merged.last_mut() {
-                Some(last) if cut.0 - last.0 <= 1e-14 * (x1 - x0) => last.1 |= cut.1,
+                Some(last) if cut.0 - last.0 <= 1e-14 * (x1 - x0) => last.1 = last.1.max(cut.1),
                 _ => merged.push(cut),
             }
         }
@@ -596,7 +612,8 @@ impl Tank {
             if dmid <= dir.lo {
                 continue;
             }
-            self.partial_piece(dir, c, xa, xb, sa && self.curved, sb && self.curved, all, &mut out, &mut surface);
+            let ends = [sa, sb].map(|k| (k == Cut::Support && self.curved, true));
+            self.partial_piece(dir, c, xa, xb, ends, all, &mut out, &mut surface);
         }
         (out, surface)
     }
@@ -604,21 +621,35 @@ impl Tank {
     /// Integrate a piece where the surface crosses the section at every station. `sing_a`,
     /// `sing_b`: the end lies where the surface touches the bottom or top of a curved
     /// section (area ~ (d - d_support)^{3/2}): cosine change of variable there. Ends close
-    /// to such a point get a geometrically graded split.
+    /// to a branch point of the piece's analytic continuation (a tangency of the full conic
+    /// of an arc, or a support extreme) get a geometrically graded split.
+    /// `ends[i] = (on a support extreme, is a breakpoint end rather than a midpoint)`.
     #[allow(clippy::too_many_arguments)]
-    fn partial_piece(&self, dir: &Direction, c: f64, xa: f64, xb: f64, sing_a: bool, sing_b: bool, all: bool, out: &mut VolumeMoments, surface: &mut f64) {
+    fn partial_piece(&self, dir: &Direction, c: f64, xa: f64, xb: f64, ends: [(bool, bool); 2], all: bool, out: &mut VolumeMoments, surface: &mut f64) {
+        let [(sing_a, head_a), (sing_b, head_b)] = ends;
         let d_of = |x: f64| (c - dir.ux * x) / dir.rho;
         if self.curved && !(sing_a && sing_b) {
             // Relative distance (in d, per piece length) from each end to the nearest support extreme.
             let (da, db) = (d_of(xa), d_of(xb));
             let span = (db - da).abs();
-            // The support extreme beyond an end: the top beyond the end with the larger d.
-            let beyond = |d: f64, other: f64| if d > other { dir.hi - d } else { d - dir.lo };
-            let (ra, rb) = (if sing_a { 0.0 } else { beyond(da, db) / span }, if sing_b { 0.0 } else { beyond(db, da) / span });
+            // Distance to the nearest branch point beyond an end (on the side away from the piece).
+            let beyond = |d: f64, other: f64| {
+                dir.branch_offsets.iter().fold(f64::INFINITY, |m, &s| if d > other && s >= d { m.min(s - d) } else if d < other && s <= d { m.min(d - s) } else { m })
+            };
+            let rel = |sing: bool, head: bool, d: f64, other: f64| {
+                if sing {
+                    0.0
+                } else if head {
+                    beyond(d, other) / span
+                } else {
+                    f64::INFINITY
+                }
+            };
+            let (ra, rb) = (rel(sing_a, head_a, da, db), rel(sing_b, head_b, db, da));
             if ra < 1.0 && rb < 1.0 && !sing_a && !sing_b {
                 let xm = 0.5 * (xa + xb);
-                self.partial_piece(dir, c, xa, xm, false, false, all, out, surface);
-                self.partial_piece(dir, c, xm, xb, false, false, all, out, surface);
+                self.partial_piece(dir, c, xa, xm, [(false, head_a), (false, false)], all, out, surface);
+                self.partial_piece(dir, c, xm, xb, [(false, false), (false, head_b)], all, out, surface);
                 return;
             }
             let graded = |r: f64| r > NEAR_SINGULAR_FLOOR && r < 1.0;
@@ -671,6 +702,28 @@ impl Tank {
             }
         }
     }
+}
+
+/// Two boundary pieces lying on the same circle/ellipse (their junction is no breakpoint).
+fn same_conic(a: &Segment, b: &Segment) -> bool {
+    match (*a, *b) {
+        (Segment::Arc { center: c1, semi_y: a1, semi_z: b1, .. }, Segment::Arc { center: c2, semi_y: a2, semi_z: b2, .. }) => {
+            let tol = 1e-12 * (a1 + b1);
+            (c1 - c2).norm() <= tol && (a1 - a2).abs() <= tol && (b1 - b2).abs() <= tol
+        }
+        _ => false,
+    }
+}
+
+/// Kind of a breakpoint along x (ordered by precedence when two coincide).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Cut {
+    /// A segment junction of the section meets the surface.
+    Junction,
+    /// A head or bulkhead.
+    Head,
+    /// The surface touches the section's bottom or top (support extreme).
+    Support,
 }
 
 struct ClosedForm {
