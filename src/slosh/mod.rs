@@ -32,4 +32,5 @@ pub enum SloshError {
 }
 
 pub mod loads;
+pub mod roll_plane;
 pub mod tank3d;
