@@ -20,7 +20,7 @@ const BRUTE_POINTS: usize = 4000;
 const BRUTE_SLICES: usize = 3000;
 
 fn sections() -> Vec<(&'static str, Section)> {
-    vec![("circle", support::circle(1.015)), ("eight_arc_like", support::eight_arc_like())]
+    vec![("circle", support::circle(1.015)), ("modified_oval", tankdyn::geometry::catalog::section("modified_oval").unwrap())]
 }
 
 fn cargo(section: &Section) -> Cargo {

@@ -236,6 +236,8 @@ fn check_sum_of_separate(tank: &Tank, s: &LoadShift, f: [f64; 3]) {
     for (comp, &(x0, x1)) in tank.compartments().iter().zip(tank.compartment_ranges()) {
         let single = Tank::cleanbore(tank.section().clone(), comp.length, comp.fill).unwrap();
         let r = single.load_shift(f).unwrap();
+        let v = comp.fill * comp.length * tank.section().area();
+        close(r.volume, v, 1e-12 * v, &format!("single-compartment volume {comp:?} f {f:?} section {:?}", tank.section().segments()));
         // Shift by dx = mid-point of the compartment: ∫(x+dx) = Qx + dx V, ∫(x+dx)² = Sxx + 2dx Qx + dx² V, ...
         let dx = 0.5 * (x0 + x1);
         let m = r.moments;
@@ -396,4 +398,36 @@ fn quadrature_converged_on_curved_sections() {
     }
 }
 
+
+
+/// The thesis catalogue's 8-arc sections: a_x = 0 and pitch = 0 reproduce
+/// `roll_plane_shift` (c.g. and wetted area x length), and the brute force agrees in 3-D.
+#[test]
+fn catalogue_sections_roll_plane_and_brute_force() {
+    use tankdyn::slosh::roll_plane::roll_plane_shift;
+    let l = 12.19;
+    for name in ["modified_oval", "circular", "modified_square"] {
+        let section = tankdyn::geometry::catalog::section(name).unwrap();
+        for &(fill, ay, roll) in &[(0.5, 0.3, 0.04), (0.8, -0.2, 0.0), (0.3, 0.1, -0.05)] {
+            let tank = Tank::cleanbore(section.clone(), l, fill).unwrap();
+            let (sr, cr) = f64::sin_cos(roll);
+            let f = [0.0, -G * sr - ay * G * cr, -G * cr + ay * G * sr];
+            let s = tank.load_shift(f).unwrap();
+            let rp = roll_plane_shift(&section, fill, ay, roll).unwrap();
+            close(s.volume, rp.area * l, 1e-11 * s.volume, &format!("{name} volume"));
+            close(s.cg[1], rp.cg.y, 1e-10, &format!("{name} Y"));
+            close(s.cg[2], rp.cg.z, 1e-10, &format!("{name} Z"));
+            let (yy, zz, _) = rp.central_second;
+            close(s.inertia_cg[0][0], (yy + zz) * l, 1e-9 * s.inertia_cg[0][0], &format!("{name} roll inertia"));
+        }
+    }
+    let section = tankdyn::geometry::catalog::section("modified_oval").unwrap();
+    let tank = Tank::cleanbore(section.clone(), 12.19, 0.6).unwrap();
+    let g = tankdyn::slosh::loads::gravity_in_tank_frame(0.05, 0.02);
+    let s = tank.load_shift([g[0] + 0.3 * G, g[1] - 0.3 * G, g[2]]).unwrap();
+    let b = brute_force(&section, -l / 2.0, l / 2.0, 0.6, s.apparent_up, 500, 3000);
+    for i in 0..3 {
+        close(s.cg[i], b.cg[i], 1e-6, &format!("modified_oval brute force cg[{i}]"));
+    }
+}
 

@@ -12,8 +12,10 @@
 //! Tank frame (ISO 8855): `x` forward, `y` left, `z` up; origin at the lowest point of the
 //! cross-section, on its centre line, at mid-length of the tank. The tank occupies
 //! `x ∈ [-L/2, L/2]`, `(y, z) ∈ S` (the [`Section`]). Compartments are listed front to rear and
-//! are contiguous: compartment 0 spans `[L/2 - l_0, L/2]`, the next one the length in front
-//! of... behind it, and so on; heads and bulkheads are flat planes `x = const`.
+//! are contiguous: compartment 0 spans `[L/2 - l_0, L/2]`, compartment 1 the next `l_1` behind
+//! it, and so on; heads and bulkheads are flat planes `x = const`. Each compartment is solved
+//! separately (its own fill and free-surface plane); totals are sums of the volume moments,
+//! so the inertia about the combined c.g. is the parallel-axis sum.
 //!
 //! The specific body force on the liquid is `f = g_tank - a_tank` (m/s², tank frame). The
 //! "apparent up" unit vector is `u = -f/|f|`; the free surface of a compartment is the plane
@@ -43,6 +45,10 @@
 //! station is wholly wet or dry are closed-form. On a polygon section the integrands are
 //! polynomials in `x` (exact); on curved sections the `(d - d_support)^{3/2}` end behaviour is
 //! removed by a cosine change of variable (exact for a circle), so convergence is spectral.
+//! The intercept `c` is found by a guarded Newton iteration on the monotone `V(c)` (slope =
+//! free-surface area), bracketed by the tank's support along `u`, bisecting whenever a step
+//! leaves the bracket or fails to halve the residual.
+//!
 //! `u_x = 0` (no pitch, no longitudinal acceleration) is the roll-plane problem exactly:
 //! every station has the same 2-D clip, [`Section::offset_for_area`] gives it, and the result
 //! is the 2-D clip times the length. `ρ -> 0` (surface perpendicular to the tank axis) is its
@@ -55,6 +61,9 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::ops::{Add, AddAssign};
 
+/// Offsets within this fraction of the section's extent from a support line are snapped
+/// to the empty/full section.
+const SUPPORT_SNAP: f64 = 1e-13;
 /// Gauss-Legendre points per smooth piece along `x` for the second moments.
 pub const DEFAULT_QUADRATURE_ORDER: usize = 12;
 /// `ρ = |(u_y, u_z)|` below which the free surface is treated as exactly perpendicular to the
@@ -419,7 +428,18 @@ impl Tank {
         Direction { ux: u[0], rho, n, lo, hi, vertex_offsets, branch_offsets }
     }
 
+    /// The 2-D clip at offset `d`; the empty and full cases are decided here from the
+    /// direction's support (cheaper, and exact on the support line itself).
     fn clip_at(&self, dir: &Direction, d: f64) -> crate::geometry::Clip {
+        // Within rounding of the support line the core clip can misclassify the touching
+        // point; the wetted part there is O(tol^{3/2}) (curved) or O(tol) (flat) of the area.
+        let tol = SUPPORT_SNAP * (dir.hi - dir.lo);
+        if d >= dir.hi - tol {
+            return crate::geometry::Clip { moments: self.section.full_moments(), surface: None, surface_length: 0.0 };
+        }
+        if d <= dir.lo + tol {
+            return crate::geometry::Clip::default();
+        }
         self.section.clip(HalfPlane { normal: dir.n, offset: d })
     }
 
