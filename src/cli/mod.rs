@@ -1,6 +1,7 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod rollover;
 mod section;
 mod slosh;
 
@@ -19,6 +20,8 @@ enum Command {
     Section(section::SectionArgs),
     /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
     Slosh(slosh::SloshArgs),
+    /// Static rollover thresholds vs fill (thesis ch. 3): CSV, PNG, gains table, histories
+    Rollover(rollover::RolloverArgs),
 }
 
 #[derive(clap::Args)]
@@ -34,5 +37,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
+        Command::Rollover(a) => rollover::run(a),
     }
 }
