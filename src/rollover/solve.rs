@@ -126,37 +126,39 @@ struct Solver<'a> {
     iterations: usize,
     cg: Vec<Vec2>,
     cg_da: Vec<Vec2>,
+    jacobian: Option<[[f64; N_UNKNOWNS]; N_UNKNOWNS]>,
 }
 
 impl<'a> Solver<'a> {
-    /// Newton on the equilibrium at `theta3` from `guess`.
+    /// Newton on the equilibrium at `theta3` from `guess`. The Jacobian (the linearisation
+    /// about the operating point, by finite differences) is kept between iterations and
+    /// increments while it still contracts the residual (chord steps) and rebuilt otherwise.
     fn equilibrium(&mut self, theta3: f64, guess: [f64; N_UNKNOWNS], states: &ElementStates) -> Result<([f64; N_UNKNOWNS], Evaluation), RolloverError> {
         let m = self.model;
         let mut x = guess;
         m.cargo_cgs(x[IDX_ACCEL], theta3, &mut self.cg)?;
         let mut ev = m.evaluate(theta3, &x, states, &self.cg, self.tilt);
         let mut r = norm(&ev.residual);
-        for _it in 0..60 {
+        let mut fresh = false;
+        for _ in 0..80 {
             if r <= self.tol {
                 return Ok((x, ev));
             }
             self.iterations += 1;
-            // finite-difference Jacobian: the linearisation about the operating point
-            let mut jac = [[0.0; N_UNKNOWNS]; N_UNKNOWNS];
-            let h = 1e-8;
-            m.cargo_cgs(x[IDX_ACCEL] + h, theta3, &mut self.cg_da)?;
-            for k in 0..N_UNKNOWNS {
-                let mut xk = x;
-                xk[k] += h;
-                let cg = if k == IDX_ACCEL { &self.cg_da } else { &self.cg };
-                let rk = m.evaluate(theta3, &xk, states, cg, self.tilt).residual;
-                for (row, (rk_i, r0_i)) in jac.iter_mut().zip(rk.iter().zip(ev.residual.iter())) {
-                    row[k] = (rk_i - r0_i) / h;
-                }
+            if self.jacobian.is_none() {
+                self.jacobian = Some(self.jacobian_at(theta3, &x, &ev, states)?);
+                fresh = true;
             }
             let neg: [f64; N_UNKNOWNS] = ev.residual.map(|v| -v);
-            let dx = solve_linear(jac, neg).ok_or(RolloverError::NoEquilibrium { trailer_roll: theta3, residual: r })?;
-            // backtracking line search on the residual norm
+            let Some(dx) = solve_linear(self.jacobian.unwrap(), neg) else {
+                if fresh {
+                    return Err(RolloverError::NoEquilibrium { trailer_roll: theta3, residual: r });
+                }
+                self.jacobian = None;
+                continue;
+            };
+            // full step first (kept if it contracts the residual well); a stale Jacobian is
+            // rebuilt, a fresh one gets a backtracking line search and is rebuilt afterwards
             let mut step = 1.0;
             loop {
                 let mut xt = x;
@@ -166,10 +168,24 @@ impl<'a> Solver<'a> {
                 m.cargo_cgs(xt[IDX_ACCEL], theta3, &mut self.cg)?;
                 let evt = m.evaluate(theta3, &xt, states, &self.cg, self.tilt);
                 let rt = norm(&evt.residual);
+                if step == 1.0 && (rt < 0.3 * r || rt <= self.tol) {
+                    x = xt;
+                    ev = evt;
+                    r = rt;
+                    fresh = false;
+                    break;
+                }
+                if !fresh {
+                    self.jacobian = None;
+                    m.cargo_cgs(x[IDX_ACCEL], theta3, &mut self.cg)?;
+                    break;
+                }
                 if rt < r || step < 1.0 / 256.0 {
                     x = xt;
                     ev = evt;
                     r = rt;
+                    fresh = false;
+                    self.jacobian = None;
                     break;
                 }
                 step *= 0.5;
@@ -178,7 +194,25 @@ impl<'a> Solver<'a> {
         if r <= self.tol * 1e3 {
             return Ok((x, ev));
         }
+        self.jacobian = None;
         Err(RolloverError::NoEquilibrium { trailer_roll: theta3, residual: r })
+    }
+
+    fn jacobian_at(&mut self, theta3: f64, x: &[f64; N_UNKNOWNS], ev: &Evaluation, states: &ElementStates) -> Result<[[f64; N_UNKNOWNS]; N_UNKNOWNS], RolloverError> {
+        let m = self.model;
+        let mut jac = [[0.0; N_UNKNOWNS]; N_UNKNOWNS];
+        let h = 1e-8;
+        m.cargo_cgs(x[IDX_ACCEL] + h, theta3, &mut self.cg_da)?;
+        for k in 0..N_UNKNOWNS {
+            let mut xk = *x;
+            xk[k] += h;
+            let cg = if k == IDX_ACCEL { &self.cg_da } else { &self.cg };
+            let rk = m.evaluate(theta3, &xk, states, cg, self.tilt).residual;
+            for (row, (rk_i, r0_i)) in jac.iter_mut().zip(rk.iter().zip(ev.residual.iter())) {
+                row[k] = (rk_i - r0_i) / h;
+            }
+        }
+        Ok(jac)
     }
 }
 
@@ -234,7 +268,7 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
             return Err(RolloverError::InvalidParameter { what, value: v, reason: "must be finite and > 0" });
         }
     }
-    let mut solver = Solver { model, tilt: opts.loading == Loading::TiltTable, tol: opts.newton_tolerance, iterations: 0, cg: Vec::new(), cg_da: Vec::new() };
+    let mut solver = Solver { model, tilt: opts.loading == Loading::TiltTable, tol: opts.newton_tolerance, iterations: 0, cg: Vec::new(), cg_da: Vec::new(), jacobian: None };
     // upright: the symmetric static solution (no Newton: every hysteretic element sits at its
     // reversal point there)
     let (mut x, mut states) = model.upright()?;
