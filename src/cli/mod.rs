@@ -1,6 +1,7 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod rollover;
 mod section;
 mod slosh;
 mod optimize;
@@ -22,6 +23,8 @@ enum Command {
     Slosh(slosh::SloshArgs),
     /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
     Optimize(optimize::OptimizeArgs),
+    /// Static rollover thresholds vs fill (thesis ch. 3): CSV, PNG, gains table, histories
+    Rollover(rollover::RolloverArgs),
 }
 
 #[derive(clap::Args)]
@@ -38,5 +41,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
         Command::Optimize(a) => optimize::run(a),
+        Command::Rollover(a) => rollover::run(a),
     }
 }
