@@ -116,7 +116,7 @@ fn print_report(r: &ProblemReport) {
     let s = &r.shape;
     println!("   H1 = {:.4} m, H2 = {:.4} m, Z_cg = {:.4} m, L_p = {:.4} m, A = {:.5} m2, all constraints satisfied: {}", s.width, s.height, s.cg_height, s.perimeter, s.area, o.feasible);
     if let Some(c) = &o.cobyla {
-        println!("   COBYLA cross-check from the best start: {:.6e} (feasible {}, {} evaluations, rel. diff {:+.2e})", c.objective, c.feasible, c.evaluations, (c.objective - o.objective) / o.objective.abs().max(1e-300));
+        println!("   COBYLA cross-check from the best start: {:.6e} (max violation {:.1e}, {} evaluations, rel. diff {:+.2e})", c.objective, c.max_violation, c.evaluations, (c.objective - o.objective) / o.objective.abs().max(1e-300));
     }
     if let Some(t) = &r.reference {
         println!(
@@ -261,7 +261,12 @@ pub fn summary_markdown(reports: &[ProblemReport]) -> String {
                 format!("{:.4}", o.objective / t.objective),
                 format!("{:.3}, {:.3}, {:.3}, {:.3}", t.shape.width, t.shape.height, t.shape.cg_height, t.shape.perimeter),
                 fmt_radii(&t.shape.radii),
-                if t.feasible { "yes".to_string() } else { format!("no ({})", tankdyn::optimize::constraints::worst(&t.constraints).1) },
+                if t.feasible {
+                    "yes".to_string()
+                } else {
+                    let (v, n) = tankdyn::optimize::constraints::worst(&t.constraints);
+                    format!("no: {n} off by {v:.1e}{}", if t.feasible_within_rounding { " (within rounding)" } else { "" })
+                },
             ),
             None => ("-".into(), "-".into(), "-".into(), "-".into(), "-".into(), "-".into()),
         };

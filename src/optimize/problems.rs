@@ -6,11 +6,13 @@
 //! | `opt1`..`opt5` | U_m (2.24) | 0.4, 0.5, 0.6, 0.7, 1.0 | none | Table 2.2 Opt.1-5 |
 //! | `table2.3_zcg0_Z` | U_y range (2.21) | 0.5-0.9, step 0.1, equal W_β | L_p ≤ 6.63, Z_cg ≤ Z | Table 2.3 (Z = 0.84: OPT2, 0.92: OPT1) |
 //! | `table2.4_zcg0_Z` | U_y range (2.21) | 0.5-0.9 | Z_cg ≤ Z | Table 2.4 (0.80: OPT2u, 0.88: OPT1u) |
-//! | `optimal_oval` | U_m range (2.26), symmetric family | 0.5-0.9 | none | Figure 2.17 |
+//! | `optimal_oval` | U_y range (2.21), symmetric family | 0.5-0.9 | Z_cg ≤ 0.78 | Figure 2.17 |
 //!
 //! The thesis does not print which function produced the optimal oval of Figure 2.17 ("a
-//! symmetric optimal cross-section ... obtained for 50% to 90% fill volume range"); the
-//! overturning-moment range form (2.26) is used here, the one function that needs no Z_cg0.
+//! symmetric optimal cross-section ... obtained for 50% to 90% fill volume range"). Its
+//! printed shape (R3 = 33.50 at the bound seen in Table 2.4, blend radii at 0.39, Z_cg =
+//! 0.78 m) points to the lateral-shift range form (2.21) with Z_cg0 = its c.g. height, 0.78 m,
+//! and no perimeter limit (its L_p = 6.76 m); that is the problem solved here.
 #![forbid(unsafe_code)]
 
 use super::constraints::{all_satisfied, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
@@ -79,8 +81,14 @@ pub struct ReferenceEvaluation {
     pub shape: ShapeSummary,
     pub objective: f64,
     pub constraints: Vec<ConstraintValue>,
+    /// Every constraint holds within 1e-6.
     pub feasible: bool,
+    /// Every constraint holds within the printed tables' rounding, 0.005 m (m² for the area).
+    pub feasible_within_rounding: bool,
 }
+
+/// Tolerance of "feasible within the tables' rounding" (two printed decimals), m or m².
+pub const ROUNDING_TOLERANCE: f64 = 0.005;
 
 /// Solved problem with the side-by-side comparison.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -153,14 +161,18 @@ pub fn table_problem(zcg0: f64, perimeter_limited: bool, load: LoadCase, cargo: 
     })
 }
 
-/// The symmetric optimal oval of Figure 2.17 (modified-oval family, 50-90 % fill, U_m range).
+/// Z_cg0 of the optimal-oval problem, m: the printed c.g. height of Figure 2.17's shape.
+pub const OPTIMAL_OVAL_ZCG0: f64 = 0.78;
+
+/// The symmetric optimal oval of Figure 2.17 (modified-oval family, U_y range form over
+/// 50-90 % fill with Z_cg <= 0.78 m, no perimeter limit).
 pub fn optimal_oval_problem(load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
-    let limits = DesignLimits::default();
+    let limits = DesignLimits { max_cg_height: Some(OPTIMAL_OVAL_ZCG0), ..DesignLimits::default() };
     Ok(ShapeProblem {
         name: "optimal_oval".into(),
-        description: "Optimal oval (Figure 2.17): modified-oval family symmetric about both axes, minimal overturning moment over 50-90 % fill (eq. 2.26)".into(),
+        description: "Optimal oval (Figure 2.17): modified-oval family symmetric about both axes, minimal lateral load shift over 50-90 % fill (eq. 2.21), Z_cg <= 0.78 m".into(),
         family: Family::Symmetric,
-        objective: Objective::new(ObjectiveKind::OverturningMoment, table_fills()?, load, cargo, limits.area)?,
+        objective: Objective::new(ObjectiveKind::LateralShift, table_fills()?, load, cargo, limits.area)?,
         limits,
         reference: Some("optimal_oval".into()),
     })
@@ -220,6 +232,7 @@ pub fn evaluate_reference(problem: &ShapeProblem) -> Result<Option<ReferenceEval
         shape: ShapeSummary::new(&entry.section, entry.params.as_ref()),
         objective: problem.objective.evaluate(&entry.section)?,
         feasible: all_satisfied(&constraints, FEASIBILITY_TOLERANCE),
+        feasible_within_rounding: all_satisfied(&constraints, ROUNDING_TOLERANCE),
         constraints,
     }))
 }

@@ -165,7 +165,7 @@ pub struct SolverOptions {
 
 impl Default for SolverOptions {
     fn default() -> Self {
-        Self { starts: 12, candidates_per_start: 16, max_evaluations: 2500, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
+        Self { starts: 12, candidates_per_start: 24, max_evaluations: 4000, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
     }
 }
 
@@ -366,7 +366,7 @@ impl<'a> Evaluator<'a> {
         let cons: Vec<&dyn cobyla::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
         let nr = self.family.constrained_radii().len().min(self.family.dimension() - 2);
         let nr = if self.family == Family::General { 4 } else { nr };
-        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, &v)| if k < nr { 0.05 * v.abs().max(0.39) } else { 0.03 }).collect();
+        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, &v)| if k < nr { 0.2 * v.abs().max(0.39) } else { 0.1 }).collect();
         let tols = cobyla::StopTols { ftol_rel: 1e-11, xtol_rel: 1e-10, ..Default::default() };
         let out = cobyla::minimize(
             |x: &[f64], _: &mut ()| self.raw_objective(x).map_or(INVALID_OBJECTIVE, |v| v / scale),
@@ -404,7 +404,11 @@ fn log_uniform(u: f64, lo: f64, hi: f64) -> f64 {
     (lo.ln() + u * (hi.ln() - lo.ln())).exp()
 }
 
-/// Deterministic candidate starting vectors: the circle, the modified oval, then Halton shapes.
+/// Number of fixed seeds at the head of [`candidates`].
+const SEEDS: usize = 3;
+
+/// Deterministic candidate starting vectors: the circle, the modified oval, a generic conical
+/// shape, then Halton shapes.
 fn candidates(family: Family, count: usize) -> Vec<Vec<f64>> {
     let mut out = Vec::with_capacity(count + 2);
     let circle = EightArcParams::new([1.0; 5], [PI / 5.0; 5]);
@@ -414,14 +418,24 @@ fn candidates(family: Family, count: usize) -> Vec<Vec<f64>> {
             out.push(family.encode(&p));
         }
     }
+    // A generic "nearly conical" shape as the thesis describes its optima (section 2.5.3:
+    // high R1 and R3, blend radii R2, R4 near the limit, narrow top); the same for every
+    // problem. Its top arc closes the section (R5 from closure in the general family).
+    let cone = EightArcParams::new([25.0, 0.45, 20.0, 0.6, 2.0], [1.3_f64.to_radians(), 98.0_f64.to_radians(), 6.0_f64.to_radians(), 70.0_f64.to_radians(), 4.7_f64.to_radians()]);
+    let cone = match family {
+        Family::General => cone,
+        Family::Symmetric => EightArcParams::new([5.0, 0.39, 30.0, 0.39, 5.0], [10.0_f64.to_radians(), 79.0_f64.to_radians(), 2.0_f64.to_radians(), 79.0_f64.to_radians(), 10.0_f64.to_radians()]),
+    };
+    out.push(family.encode(&cone));
     for i in 1..=count {
         let u = |k: usize| halton(i, PRIMES[k]);
         match family {
             Family::General => {
                 let r = [log_uniform(u(0), 0.5, 25.0), log_uniform(u(1), 0.39, 2.0), log_uniform(u(2), 0.5, 50.0), log_uniform(u(3), 0.39, 2.0)];
-                let w: Vec<f64> = (4..9).map(|k| 0.15 + u(k)).collect();
-                let sum: f64 = w.iter().sum();
-                let a: Vec<f64> = w.iter().map(|v| PI * v / sum).collect();
+                // Tangent angles after arcs 1-4: sorted uniform points of (0, π).
+                let mut theta: Vec<f64> = (4..8).map(|k| PI * (0.01 + 0.98 * u(k))).collect();
+                theta.sort_by(f64::total_cmp);
+                let a = [theta[0], theta[1] - theta[0], theta[2] - theta[1], theta[3] - theta[2]];
                 out.push(vec![r[0], r[1], r[2], r[3], a[0], a[1], a[2], a[3]]);
             }
             Family::Symmetric => {
@@ -445,10 +459,15 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
     }
     let t0 = Instant::now();
     let ev = Evaluator::new(family, objective, limits);
-    // Starting shapes: the two seeds, then the least-violating Halton candidates.
+    // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
+    // f / f_median + 10 × (largest constraint violation in m).
     let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1));
-    let (seeds, rest) = cands.split_at(2.min(cands.len()));
-    let mut ranked: Vec<(f64, usize)> = rest.iter().enumerate().filter_map(|(i, x)| ev.family.params(x, limits.area).map(|_| (ev.violation(x), i))).collect();
+    let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
+    let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
+    let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
+    fs.sort_by(f64::total_cmp);
+    let fmed = fs.get(fs.len() / 2).copied().filter(|v| *v > 0.0).unwrap_or(1.0);
+    let mut ranked: Vec<(f64, usize)> = scored.iter().map(|&(i, f, v)| (f / fmed + 10.0 * v, i)).collect();
     ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let mut starts: Vec<Vec<f64>> = seeds.to_vec();
     starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
@@ -523,4 +542,10 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         evaluations: ev.evaluations.get(),
         elapsed_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
+pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
+    let ev = Evaluator::new(family, objective, limits);
+    ev.slsqp(0, &family.encode(start), max_evaluations)
 }
