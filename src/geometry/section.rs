@@ -305,7 +305,9 @@ impl Section {
         }
         let (mut lo, mut hi) = self.support(normal);
         if target_area >= self.full.area {
-            return Ok((hi, self.clip(HalfPlane { normal, offset: hi })));
+            // Full: the whole section (clipping exactly at the support line can mis-handle
+            // the tangency point on an arc longer than pi).
+            return Ok((hi, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
         }
         if target_area <= 0.0 {
             return Ok((lo, Clip::default()));

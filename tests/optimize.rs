@@ -1,0 +1,183 @@
+//! Shape optimisation (thesis 2.5-2.6): objectives against closed forms and direct
+//! evaluation, the design families, bad input, and the reproduction of Opt.2, OPT1 and OPT2
+//! (our optimum feasible and not worse than the thesis' printed shape by our model).
+use tankdyn::geometry::catalog;
+use tankdyn::geometry::eight_arc::EightArcParams;
+use tankdyn::geometry::shapes;
+use tankdyn::optimize::constraints::{all_satisfied, DesignLimits, FEASIBILITY_TOLERANCE};
+use tankdyn::optimize::objectives::{fill_response, moment_arm_curve, CargoParams, FillSet, LoadCase, Objective, ObjectiveKind};
+use tankdyn::optimize::problems::{self, ROUNDING_TOLERANCE};
+use tankdyn::optimize::solver::{optimise, Family, SolverOptions};
+use tankdyn::optimize::OptimizeError;
+use tankdyn::slosh::roll_plane::roll_plane_shift;
+
+fn load() -> LoadCase {
+    LoadCase::default()
+}
+
+#[test]
+fn moment_arm_of_a_circle_matches_the_closed_form() {
+    // In a circle the liquid c.g. stays at distance d from the centre (same as static) and
+    // turns with the surface by φ = atan(a_y) + θ: Y_l = -d sin φ, Z_l = R - d cos φ.
+    let r = 1.015;
+    let circle = shapes::circle(r).unwrap();
+    let lc = LoadCase { lateral_accel_g: 0.3, roll: 7f64.to_radians() };
+    let phi = lc.lateral_accel_g.atan() + lc.roll;
+    for fill in [0.3, 0.5, 0.7, 0.9] {
+        let st = roll_plane_shift(&circle, fill, 0.0, 0.0).unwrap();
+        let d = r - st.static_cg.z;
+        let (yl, zl) = (-d * phi.sin(), r - d * phi.cos());
+        let (s, c) = lc.roll.sin_cos();
+        let expect = -yl * (c - lc.lateral_accel_g * s) + zl * (s + lc.lateral_accel_g * c);
+        let got = moment_arm_curve(&circle, &[fill], &lc).unwrap()[0].1;
+        assert!((got - expect).abs() < 1e-9, "fill {fill}: {got} vs {expect}");
+    }
+}
+
+#[test]
+fn objectives_are_the_weighted_sums_of_direct_evaluations() {
+    let oval = catalog::section("modified_oval").unwrap();
+    let area = oval.area();
+    let fills = FillSet::range(0.5, 0.9, 0.1).unwrap();
+    assert_eq!(fills.fills.len(), 5);
+    let cargo = CargoParams::default();
+    let uy = Objective::new(ObjectiveKind::LateralShift, fills.clone(), load(), cargo, area).unwrap();
+    let um = Objective::new(ObjectiveKind::OverturningMoment, fills.clone(), load(), cargo, area).unwrap();
+    let mut sum_dy = 0.0;
+    let mut sum_m = 0.0;
+    for &f in &fills.fills {
+        let s = roll_plane_shift(&oval, f, load().lateral_accel_g, load().roll).unwrap();
+        assert!(s.shift.y < 0.0, "left turn + right-down roll moves the liquid toward -y");
+        sum_dy += s.shift.y.abs() / 5.0;
+        let w = cargo.density * 9.80665 * f * area * cargo.tank_length;
+        let (sn, cs) = load().roll.sin_cos();
+        let a = load().lateral_accel_g;
+        sum_m += w * ((-s.cg.y) * (cs - a * sn) + s.cg.z * (sn + a * cs)) / 5.0;
+    }
+    assert!((uy.evaluate(&oval).unwrap() - sum_dy).abs() < 1e-12);
+    assert!((um.evaluate(&oval).unwrap() - sum_m).abs() < 1e-6 * sum_m);
+    // Eq. 2.22/2.23 normalise by the modified oval itself: with γ = (1, 1, 0) the oval scores 2.
+    let uyz = Objective::new(ObjectiveKind::Weighted { gammas: [1.0, 1.0, 0.0] }, fills, load(), cargo, area).unwrap();
+    assert!((uyz.evaluate(&oval).unwrap() - 2.0).abs() < 1e-12);
+    // Z_t of eq. 2.25 adds W_l Z_t (a_y cos θ + sin θ).
+    let zt = CargoParams { structure_cg_below_base: 1.1, ..cargo };
+    let r0 = fill_response(&oval, 0.6, &load(), &cargo).unwrap();
+    let r1 = fill_response(&oval, 0.6, &load(), &zt).unwrap();
+    let (sn, cs) = load().roll.sin_cos();
+    let extra = r0.cargo_weight * 1.1 * (load().lateral_accel_g * cs + sn);
+    assert!((r1.overturning_moment - r0.overturning_moment - extra).abs() < 1e-6 * extra);
+}
+
+#[test]
+fn design_families_close_with_the_design_area() {
+    let limits = DesignLimits::default();
+    // General family: arbitrary raw vectors give closed sections of exactly 3.2586 m2.
+    for x in [[2.0, 0.5, 8.0, 0.6, 0.3, 1.2, 0.2, 1.0], [20.0, 0.45, 15.0, 0.6, 0.03, 1.7, 0.1, 1.2]] {
+        let p = Family::General.params(&x, limits.area).unwrap();
+        let c = p.characteristics();
+        assert!((c.area - limits.area).abs() < 1e-9, "{c:?}");
+        assert!(c.closure_gap.abs() < 1e-12 && c.angle_sum_error.abs() < 1e-12);
+        p.section().unwrap();
+    }
+    // Symmetric family reproduces the catalogue's modified oval from its own parameters.
+    let e = catalog::entry("modified_oval").unwrap();
+    let q = e.params.unwrap();
+    let p = Family::Symmetric.params(&Family::Symmetric.encode(&q), limits.area).unwrap();
+    for i in 0..5 {
+        assert!((p.radii[i] - q.radii[i]).abs() < 1e-6 && (p.angles[i] - q.angles[i]).abs() < 1e-9);
+        assert!((p.radii[i] - p.radii[4 - i]).abs() < 1e-12);
+    }
+    // The thesis' design vector (R1, a1, R2, R3, R4, R5, a5) of a general-family shape
+    // rebuilds a closed section of the same area (eqs 2.7-2.9, H-geom's solver).
+    let g = Family::General.params(&[20.0, 0.45, 15.0, 0.6, 0.03, 1.7, 0.1, 1.2], limits.area).unwrap();
+    let (r, a) = (g.radii, g.angles);
+    let h = EightArcParams::from_design_vector(r[0], a[0], r[1], r[2], r[3], r[4], a[4]).unwrap();
+    assert!((h.characteristics().area - limits.area).abs() < 1e-9);
+}
+
+#[test]
+fn full_fill_cg_is_the_centroid_even_with_a_long_top_arc() {
+    // Regression: a top half-arc of 155 deg (a circle-like optimum of Opt.5) once lost half
+    // the section at 100 % fill (clip exactly at the support line).
+    let p = Family::General.params(&[1.75, 1.19, 0.93, 0.52, 0.0725, 0.1726, 0.011, 0.171], 3.2586).unwrap();
+    assert!(p.angles[4] > 150f64.to_radians());
+    let sec = p.section().unwrap();
+    let r = roll_plane_shift(&sec, 1.0, 0.35, 8f64.to_radians()).unwrap();
+    assert!((r.area - sec.area()).abs() < 1e-12);
+    assert!((r.cg - sec.centroid()).norm() < 1e-12, "{:?} vs {:?}", r.cg, sec.centroid());
+}
+
+#[test]
+fn bad_input_gets_typed_errors_naming_the_value() {
+    assert_eq!(FillSet::single(1.2), Err(OptimizeError::FillOutOfRange(1.2)));
+    assert_eq!(FillSet::single(0.0), Err(OptimizeError::FillOutOfRange(0.0)));
+    assert!(matches!(FillSet::single(f64::NAN), Err(OptimizeError::FillOutOfRange(v)) if v.is_nan()));
+    assert_eq!(FillSet::range(0.5, 1.5, 0.1), Err(OptimizeError::FillOutOfRange(1.5)));
+    assert!(matches!(FillSet::range(0.9, 0.5, 0.1), Err(OptimizeError::InvalidFillRange { low, high, .. }) if low == 0.9 && high == 0.5));
+    let area = 3.2586;
+    let bad = |l: DesignLimits| l.check().unwrap_err();
+    match bad(DesignLimits { max_perimeter: Some(6.0), ..DesignLimits::default() }) {
+        OptimizeError::InfeasibleConstraints { value, .. } => assert_eq!(value, 6.0),
+        e => panic!("{e}"),
+    }
+    match bad(DesignLimits { max_cg_height: Some(0.5), ..DesignLimits::default() }) {
+        OptimizeError::InfeasibleConstraints { value, .. } => assert_eq!(value, 0.5),
+        e => panic!("{e}"),
+    }
+    match bad(DesignLimits { area: 6.0, ..DesignLimits::default() }) {
+        OptimizeError::InfeasibleConstraints { value, .. } => assert_eq!(value, 6.0),
+        e => panic!("{e}"),
+    }
+    match bad(DesignLimits { min_radius: 1.2, ..DesignLimits::default() }) {
+        OptimizeError::InfeasibleConstraints { value, .. } => assert_eq!(value, 1.2),
+        e => panic!("{e}"),
+    }
+    // optimise() refuses an infeasible set before solving.
+    let obj = Objective::new(ObjectiveKind::LateralShift, FillSet::single(0.5).unwrap(), load(), CargoParams::default(), area).unwrap();
+    let limits = DesignLimits { max_perimeter: Some(6.3), ..DesignLimits::default() };
+    assert!(matches!(optimise("x", Family::General, &obj, &limits, &SolverOptions::default()), Err(OptimizeError::InfeasibleConstraints { value, .. }) if value == 6.3));
+    assert!(matches!(problems::named("opt9", load(), CargoParams::default()), Err(OptimizeError::UnknownProblem { .. })));
+    let nan_load = LoadCase { lateral_accel_g: f64::NAN, roll: 0.1 };
+    assert!(matches!(Objective::new(ObjectiveKind::LateralShift, FillSet::single(0.5).unwrap(), nan_load, CargoParams::default(), area), Err(OptimizeError::InvalidParameter { .. })));
+}
+
+/// Solve a thesis problem with a few starts and check: our optimum satisfies every
+/// constraint, the thesis' printed shape (reconstructed) satisfies them within the table's
+/// rounding, and our objective is not larger than the printed shape's under our model.
+fn reproduces(name: &str, starts: usize) {
+    let p = &problems::named(name, load(), CargoParams::default()).unwrap()[0];
+    let opts = SolverOptions { starts, cobyla_check: false, ..SolverOptions::default() };
+    let r = problems::solve(p, &opts).unwrap();
+    assert!(all_satisfied(&r.optimum.constraints, FEASIBILITY_TOLERANCE), "{name}: {:?}", r.optimum.constraints);
+    assert!((r.shape.area - 3.2586).abs() < 1e-9);
+    let t = r.reference.as_ref().unwrap();
+    assert!(all_satisfied(&t.constraints, ROUNDING_TOLERANCE), "{name}: thesis shape {:?}", t.constraints);
+    assert!(r.optimum.objective <= t.objective, "{name}: ours {} > thesis {}", r.optimum.objective, t.objective);
+    println!("{name}: ours {:.6e} thesis {:.6e} ratio {:.4}", r.optimum.objective, t.objective, r.optimum.objective / t.objective);
+}
+
+#[test]
+fn reproduces_opt2_of_table_2_2() {
+    reproduces("opt2", 4);
+}
+
+#[test]
+fn reproduces_opt1_of_table_2_3() {
+    reproduces("OPT1", 4);
+}
+
+#[test]
+fn reproduces_opt2_of_table_2_3() {
+    reproduces("OPT2", 4);
+}
+
+#[test]
+fn cobyla_cross_check_agrees_with_sqp_on_opt2() {
+    let p = &problems::named("opt2", load(), CargoParams::default()).unwrap()[0];
+    let opts = SolverOptions { starts: 3, ..SolverOptions::default() };
+    let r = problems::solve(p, &opts).unwrap();
+    let c = r.optimum.cobyla.as_ref().unwrap();
+    assert!(c.max_violation < 1e-4, "{c:?}");
+    // Same basin from the same start: within 1 % of the SQP optimum.
+    assert!((c.objective - r.optimum.objective).abs() < 0.01 * r.optimum.objective, "{} vs {}", c.objective, r.optimum.objective);
+}
