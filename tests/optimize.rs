@@ -79,12 +79,15 @@ fn design_families_close_with_the_design_area() {
         assert!(c.closure_gap.abs() < 1e-12 && c.angle_sum_error.abs() < 1e-12);
         p.section().unwrap();
     }
-    // Symmetric family reproduces the catalogue's modified oval from its own parameters.
+    // Symmetric family reproduces the catalogue's modified oval from its own parameters (up to
+    // the similarity that sets the area exactly).
     let e = catalog::entry("modified_oval").unwrap();
     let q = e.params.unwrap();
     let p = Family::Symmetric.params(&Family::Symmetric.encode(&q), limits.area).unwrap();
+    let scale = p.radii[0] / q.radii[0];
+    assert!((scale - 1.0).abs() < 1e-3, "scale {scale}");
     for i in 0..5 {
-        assert!((p.radii[i] - q.radii[i]).abs() < 1e-6 && (p.angles[i] - q.angles[i]).abs() < 1e-9);
+        assert!((p.radii[i] - scale * q.radii[i]).abs() < 1e-9 && (p.angles[i] - q.angles[i]).abs() < 1e-9);
         assert!((p.radii[i] - p.radii[4 - i]).abs() < 1e-12);
     }
     // The thesis' design vector (R1, a1, R2, R3, R4, R5, a5) of a general-family shape
