@@ -1,6 +1,8 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod section;
+mod slosh;
 mod optimize;
 
 #[derive(Parser)]
@@ -14,6 +16,10 @@ struct Cli {
 enum Command {
     /// Package the FMUs into fmu/*.fmu
     Package(PackageArgs),
+    /// Characteristics of a tank cross-section and a PNG with its free surface
+    Section(section::SectionArgs),
+    /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
+    Slosh(slosh::SloshArgs),
     /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
     Optimize(optimize::OptimizeArgs),
 }
@@ -29,6 +35,8 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
+        Command::Section(a) => section::run(a),
+        Command::Slosh(a) => slosh::run(a),
         Command::Optimize(a) => optimize::run(a),
     }
 }
