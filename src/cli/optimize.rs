@@ -21,7 +21,7 @@ pub struct OptimizeArgs {
     #[arg(long, default_value = "optimize_out")]
     out: PathBuf,
     /// Number of SQP starts
-    #[arg(long, default_value_t = 12)]
+    #[arg(long, default_value_t = 16)]
     starts: usize,
     /// Lateral acceleration a_y in g (thesis 0.3-0.4)
     #[arg(long, default_value_t = 0.35)]

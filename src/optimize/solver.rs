@@ -165,7 +165,7 @@ pub struct SolverOptions {
 
 impl Default for SolverOptions {
     fn default() -> Self {
-        Self { starts: 12, candidates_per_start: 24, max_evaluations: 3000, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
+        Self { starts: 16, candidates_per_start: 24, max_evaluations: 4000, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
     }
 }
 
