@@ -1,6 +1,9 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
 use clap::{Parser, Subcommand};
 
+mod package;
+use package::PackageArgs;
+
 #[derive(Parser)]
 #[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
 struct Cli {
@@ -14,16 +17,10 @@ enum Command {
     Package(PackageArgs),
 }
 
-#[derive(clap::Args)]
-struct PackageArgs {
-    /// Output directory
-    #[arg(long, default_value = "fmu")]
-    out: std::path::PathBuf,
-}
 
 pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
-        Command::Package(_a) => Err("packaging not implemented yet".into()),
+        Command::Package(a) => package::run(a),
     }
 }

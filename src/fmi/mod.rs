@@ -1,1 +1,40 @@
 //! FMI 2.0 co-simulation layer.
+//!
+//! * [`variables`]: the static variables table type (one source of truth).
+//! * [`model`]: the [`model::Model`] trait a model implements (no C types).
+//! * [`instance`]: the glue in safe Rust (state machine, dispatch, checks, logging).
+//! * [`ffi`]: the exported `fmi2*` C functions (the crate's only `unsafe` code).
+//! * [`model_description`]: `modelDescription.xml` generated from the table.
+//! * [`tank_slosh`]: the TankSlosh model (quasi-static cargo loads).
+//!
+//! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
+//! passed, from [`models`].
+#![deny(unsafe_code)]
+
+pub mod variables;
+pub mod model;
+pub mod instance;
+#[allow(unsafe_code)]
+pub mod ffi;
+pub mod model_description;
+// TEMP until tankdyn::slosh::loads lands in main: pub mod tank_slosh;
+#[cfg(test)]
+mod test_model;
+
+use model::ModelInfo;
+
+#[cfg(not(test))]
+static MODELS: &[&ModelInfo] = &[];
+/// Unit tests of the glue also see a small internal model (never packaged).
+#[cfg(test)]
+static MODELS: &[&ModelInfo] = &[&test_model::INFO];
+
+/// Every model this binary serves (one FMU each).
+pub fn models() -> &'static [&'static ModelInfo] {
+    MODELS
+}
+
+/// The product models, by model identifier (what `package` writes as FMUs).
+pub fn product_models() -> Vec<&'static ModelInfo> {
+    vec![]
+}

@@ -1,0 +1,666 @@
+//! The FMI glue in safe Rust: the co-simulation state machine, value-reference dispatch
+//! through the variables table, legality rules for setting variables, time keeping and
+//! logging. It works on Rust slices and strings; [`super::ffi`] turns C pointers into these.
+//! It never touches physics: that is the [`Model`]'s job.
+//!
+//! Error policy: an illegal call sequence logs the reason and moves the instance to the
+//! error state (only Get*, Terminate, Reset and FreeInstance are then accepted, as in the
+//! Modelica Association's Reference FMUs). A rejected value (unknown value reference, wrong
+//! type, NaN/inf, out of min/max, a parameter that may not be set now) and a call to an
+//! unsupported function log the reason and return fmi2Error without applying anything.
+#![forbid(unsafe_code)]
+
+use super::model::{Model, ModelError, ModelInfo, StepOutcome};
+use super::variables::{Causality, Kind, Value, VarType, Variability, Variable};
+use std::path::PathBuf;
+use thiserror::Error;
+
+/// `fmi2Status`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// `fmi2StatusKind`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StatusKind {
+    DoStepStatus,
+    PendingStatus,
+    LastSuccessfulTime,
+    Terminated,
+    /// A value outside the enumeration, kept to name it in the error message.
+    Other(i32),
+}
+
+impl StatusKind {
+    pub fn from_raw(raw: i32) -> StatusKind {
+        match raw {
+            0 => StatusKind::DoStepStatus,
+            1 => StatusKind::PendingStatus,
+            2 => StatusKind::LastSuccessfulTime,
+            3 => StatusKind::Terminated,
+            other => StatusKind::Other(other),
+        }
+    }
+}
+
+/// States of the FMI 2.0 co-simulation state machine (specification 4.2.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    /// DoStep returned fmi2Discard; the model cannot go on.
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// Where the log text goes: `(status, category, message)`. The FFI layer builds it from the
+/// environment's copied `fmi2CallbackFunctions`; tests can pass a closure.
+pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
+
+/// Everything the glue can refuse, each naming the value in question.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum GlueError {
+    #[error("{function}: illegal call sequence, not allowed in state {state:?}")]
+    IllegalCallSequence { function: &'static str, state: State },
+    #[error("{function}: unknown value reference {value_reference}")]
+    UnknownValueReference { function: &'static str, value_reference: u32 },
+    #[error("{function}: variable {name} (value reference {value_reference}) is of type {actual}, not {requested}")]
+    WrongType { function: &'static str, name: &'static str, value_reference: u32, actual: &'static str, requested: &'static str },
+    #[error("{function}: variable {name} ({causality:?}, {variability:?}) cannot be set in state {state:?}")]
+    NotSettable { function: &'static str, name: &'static str, causality: Causality, variability: Variability, state: State },
+    #[error("{function}: {name} = {value} rejected: not a finite number")]
+    NonFinite { function: &'static str, name: &'static str, value: f64 },
+    #[error("{function}: {name} = {value} rejected: outside [{min}, {max}]")]
+    OutOfRange { function: &'static str, name: &'static str, value: f64, min: f64, max: f64 },
+    #[error("{function}: {argument} is NULL")]
+    NullArgument { function: &'static str, argument: &'static str },
+    #[error("{function}: {argument} = {value} rejected ({reason})")]
+    InvalidArgument { function: &'static str, argument: &'static str, value: String, reason: &'static str },
+    #[error("fmi2DoStep: currentCommunicationPoint {requested} is not the FMU's time {time} (tolerance {tolerance:e})")]
+    WrongCommunicationPoint { requested: f64, time: f64, tolerance: f64 },
+    #[error("fmi2DoStep: step to {end} passes the stop time {stop_time} given in fmi2SetupExperiment")]
+    PastStopTime { end: f64, stop_time: f64 },
+    #[error("{function} is not supported by this FMU: {reason}")]
+    Unsupported { function: &'static str, reason: &'static str },
+    #[error("fmi2SetDebugLogging: unknown log category \"{0}\"")]
+    UnknownLogCategory(String),
+    #[error("{function}: {source}")]
+    Model { function: &'static str, source: ModelError },
+}
+
+/// Why `fmi2Instantiate` refused to create an instance.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum InstantiateError {
+    #[error("fmi2Instantiate: instanceName is NULL or empty")]
+    NoInstanceName,
+    #[error("fmi2Instantiate: fmuType {0} is not fmi2CoSimulation (1); this FMU supports co-simulation only")]
+    NotCoSimulation(i32),
+    #[error("fmi2Instantiate: fmuGUID is NULL")]
+    NoGuid,
+    #[error("fmi2Instantiate: GUID {0} matches no model in this binary (known: {1})")]
+    UnknownGuid(String, String),
+}
+
+/// `fmi2Type`: only co-simulation (1) is implemented.
+pub const FMI2_COSIMULATION: i32 = 1;
+
+/// One FMU instance. Owns its model, its time and its logger: nothing is shared between
+/// instances, so instances may be stepped in parallel threads.
+pub struct Instance {
+    instance_name: String,
+    info: &'static ModelInfo,
+    model: Box<dyn Model>,
+    state: State,
+    logger: Option<LogSink>,
+    /// Debug logging on, per category (index into the model's log categories).
+    category_on: Vec<bool>,
+    resource_path: Option<PathBuf>,
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    last_successful_time: f64,
+    model_terminated: bool,
+}
+
+/// The model whose GUID is `guid`, from the registry of this binary.
+pub fn find_model(guid: &str) -> Option<&'static ModelInfo> {
+    super::models().iter().copied().find(|m| m.guid == guid)
+}
+
+impl Instance {
+    /// `fmi2Instantiate` without pointers. On refusal the reason is also logged through
+    /// `logger` (so the environment sees it even though no instance exists).
+    pub fn new(
+        instance_name: Option<&str>,
+        fmu_type: i32,
+        guid: Option<&str>,
+        resource_location: Option<&str>,
+        logger: Option<LogSink>,
+        logging_on: bool,
+    ) -> Result<Instance, InstantiateError> {
+        let log_refusal = |e: &InstantiateError| {
+            if let Some(l) = &logger {
+                l(Status::Error, "logStatusError", &e.to_string());
+            }
+        };
+        let name = match instance_name {
+            Some(n) if !n.is_empty() => n.to_string(),
+            _ => {
+                let e = InstantiateError::NoInstanceName;
+                log_refusal(&e);
+                return Err(e);
+            }
+        };
+        if fmu_type != FMI2_COSIMULATION {
+            let e = InstantiateError::NotCoSimulation(fmu_type);
+            log_refusal(&e);
+            return Err(e);
+        }
+        let Some(guid) = guid else {
+            let e = InstantiateError::NoGuid;
+            log_refusal(&e);
+            return Err(e);
+        };
+        let Some(info) = find_model(guid) else {
+            let known: Vec<String> =
+                super::models().iter().map(|m| format!("{} {}", m.model_identifier, m.guid)).collect();
+            let e = InstantiateError::UnknownGuid(guid.to_string(), known.join(", "));
+            log_refusal(&e);
+            return Err(e);
+        };
+        let instance = Instance {
+            instance_name: name,
+            info,
+            model: (info.create)(),
+            state: State::Instantiated,
+            logger,
+            category_on: vec![logging_on; info.log_categories.len()],
+            resource_path: resource_location.and_then(resource_path),
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_successful_time: 0.0,
+            model_terminated: false,
+        };
+        instance.trace(&format!(
+            "fmi2Instantiate: {} ({}) as \"{}\", resources {:?}",
+            info.model_identifier, info.guid, instance.instance_name, instance.resource_path
+        ));
+        Ok(instance)
+    }
+
+    pub fn instance_name(&self) -> &str {
+        &self.instance_name
+    }
+    pub fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
+    pub fn state(&self) -> State {
+        self.state
+    }
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    pub fn resource_path(&self) -> Option<&std::path::Path> {
+        self.resource_path.as_deref()
+    }
+
+    /// Log through the environment's logger (errors are always logged).
+    pub fn log(&self, status: Status, category: &str, message: &str) {
+        if let Some(l) = &self.logger {
+            l(status, category, message);
+        }
+    }
+
+    fn category_enabled(&self, name: &str) -> bool {
+        self.info.log_categories.iter().position(|c| c.name == name).map(|i| self.category_on[i]).unwrap_or(false)
+    }
+
+    /// A call trace, logged only when the environment enabled `logCalls`.
+    fn trace(&self, message: &str) {
+        if self.category_enabled("logCalls") {
+            self.log(Status::Ok, "logCalls", message);
+        }
+    }
+
+    /// Log a refusal and return its status; sequence errors also move to the error state.
+    fn fail(&mut self, error: GlueError) -> Status {
+        if matches!(error, GlueError::IllegalCallSequence { .. }) && self.state != State::Fatal {
+            self.state = State::Error;
+        }
+        self.log(Status::Error, "logStatusError", &error.to_string());
+        Status::Error
+    }
+
+    /// Log a panic caught at the FFI boundary and end the instance.
+    pub fn fatal(&mut self, function: &str, message: &str) -> Status {
+        self.state = State::Fatal;
+        self.log(Status::Fatal, "logStatusError", &format!("{function}: internal error (panic): {message}"));
+        Status::Fatal
+    }
+
+    /// Reject (without changing the state) a call to a function this FMU does not support.
+    pub fn unsupported(&mut self, function: &'static str, reason: &'static str) -> Status {
+        if self.state == State::Fatal {
+            return Status::Fatal;
+        }
+        self.log(Status::Error, "logStatusError", &GlueError::Unsupported { function, reason }.to_string());
+        Status::Error
+    }
+
+    /// Reject a NULL argument.
+    pub fn null_argument(&mut self, function: &'static str, argument: &'static str) -> Status {
+        self.fail(GlueError::NullArgument { function, argument })
+    }
+
+    fn expect_state(&mut self, function: &'static str, allowed: &[State]) -> Result<(), Status> {
+        if self.state == State::Fatal {
+            return Err(Status::Fatal);
+        }
+        if allowed.contains(&self.state) {
+            self.trace(function);
+            Ok(())
+        } else {
+            let state = self.state;
+            Err(self.fail(GlueError::IllegalCallSequence { function, state }))
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
+        if self.state == State::Fatal {
+            return Status::Fatal;
+        }
+        if categories.is_empty() {
+            self.category_on.iter_mut().for_each(|c| *c = logging_on);
+            return Status::Ok;
+        }
+        for name in categories {
+            if !self.info.log_categories.iter().any(|c| c.name == *name) {
+                return self.fail(GlueError::UnknownLogCategory(name.to_string()));
+            }
+        }
+        for name in categories {
+            if let Some(i) = self.info.log_categories.iter().position(|c| c.name == *name) {
+                self.category_on[i] = logging_on;
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
+        if let Err(s) = self.expect_state("fmi2SetupExperiment", &[State::Instantiated]) {
+            return s;
+        }
+        let f = "fmi2SetupExperiment";
+        if !start_time.is_finite() {
+            return self.fail(GlueError::InvalidArgument { function: f, argument: "startTime", value: start_time.to_string(), reason: "not finite" });
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return self.fail(GlueError::InvalidArgument { function: f, argument: "stopTime", value: stop.to_string(), reason: "not finite or before startTime" });
+            }
+        }
+        self.tolerance = tolerance;
+        self.start_time = start_time;
+        self.stop_time = stop_time;
+        self.time = start_time;
+        self.last_successful_time = start_time;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.expect_state("fmi2EnterInitializationMode", &[State::Instantiated]) {
+            return s;
+        }
+        match self.model.enter_initialization(self.start_time) {
+            Ok(()) => {
+                self.state = State::InitializationMode;
+                self.time = self.start_time;
+                Status::Ok
+            }
+            Err(source) => self.fail(GlueError::Model { function: "fmi2EnterInitializationMode", source }),
+        }
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if let Err(s) = self.expect_state("fmi2ExitInitializationMode", &[State::InitializationMode]) {
+            return s;
+        }
+        match self.model.exit_initialization() {
+            Ok(()) => {
+                self.state = State::StepComplete;
+                Status::Ok
+            }
+            Err(source) => self.fail(GlueError::Model { function: "fmi2ExitInitializationMode", source }),
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if let Err(s) = self.expect_state("fmi2Terminate", &[State::StepComplete, State::StepFailed, State::Error]) {
+            return s;
+        }
+        self.state = State::Terminated;
+        Status::Ok
+    }
+
+    /// `fmi2Reset`: a fresh model at its start values, back in the instantiated state.
+    pub fn reset(&mut self) -> Status {
+        if self.state == State::Fatal {
+            return Status::Fatal;
+        }
+        self.trace("fmi2Reset");
+        self.model = (self.info.create)();
+        self.state = State::Instantiated;
+        self.tolerance = None;
+        self.start_time = 0.0;
+        self.stop_time = None;
+        self.time = 0.0;
+        self.last_successful_time = 0.0;
+        self.model_terminated = false;
+        Status::Ok
+    }
+
+    const GET_STATES: &'static [State] =
+        &[State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error];
+
+    fn lookup(&self, function: &'static str, value_reference: u32, requested: VarType) -> Result<&'static Variable, GlueError> {
+        let var = self
+            .info
+            .variable(value_reference)
+            .ok_or(GlueError::UnknownValueReference { function, value_reference })?;
+        if var.var_type() != requested {
+            return Err(GlueError::WrongType {
+                function,
+                name: var.name,
+                value_reference,
+                actual: var.var_type().name(),
+                requested: requested.name(),
+            });
+        }
+        Ok(var)
+    }
+
+    /// Shared body of the four fmi2Get* functions: `store` writes the i-th value.
+    fn get_values(
+        &mut self,
+        function: &'static str,
+        value_references: &[u32],
+        requested: VarType,
+        mut store: impl FnMut(usize, Value),
+    ) -> Status {
+        if let Err(s) = self.expect_state(function, Self::GET_STATES) {
+            return s;
+        }
+        for (i, &vr) in value_references.iter().enumerate() {
+            if let Err(e) = self.lookup(function, vr, requested) {
+                return self.fail(e);
+            }
+            match self.model.get(vr) {
+                Ok(v) if v.var_type() == requested => store(i, v),
+                Ok(v) => {
+                    let name = self.info.variable(vr).map(|v| v.name).unwrap_or("?");
+                    return self.fail(GlueError::WrongType { function, name, value_reference: vr, actual: v.var_type().name(), requested: requested.name() });
+                }
+                Err(source) => return self.fail(GlueError::Model { function, source }),
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> Status {
+        self.get_values("fmi2GetReal", value_references, VarType::Real, |i, v| {
+            if let Value::Real(x) = v {
+                values[i] = x
+            }
+        })
+    }
+
+    pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> Status {
+        self.get_values("fmi2GetInteger", value_references, VarType::Integer, |i, v| {
+            if let Value::Integer(x) = v {
+                values[i] = x
+            }
+        })
+    }
+
+    /// Booleans as fmi2Boolean (0 or 1).
+    pub fn get_boolean(&mut self, value_references: &[u32], values: &mut [i32]) -> Status {
+        self.get_values("fmi2GetBoolean", value_references, VarType::Boolean, |i, v| {
+            if let Value::Boolean(x) = v {
+                values[i] = x as i32
+            }
+        })
+    }
+
+    pub fn get_string(&mut self, value_references: &[u32], values: &mut Vec<String>) -> Status {
+        values.clear();
+        values.resize(value_references.len(), String::new());
+        self.get_values("fmi2GetString", value_references, VarType::String, |i, v| {
+            if let Value::String(x) = v {
+                values[i] = x
+            }
+        })
+    }
+
+    /// Whether `var` may be set in the current state (FMI 2.0 table of section 4.2.4 and the
+    /// causality/variability rules of 2.2.7).
+    fn settable_now(&self, var: &Variable) -> bool {
+        use State::*;
+        match (var.causality, var.variability) {
+            (Causality::Input, _) => matches!(self.state, Instantiated | InitializationMode | StepComplete),
+            (Causality::Parameter, Variability::Fixed) => matches!(self.state, Instantiated | InitializationMode),
+            (Causality::Parameter, Variability::Tunable) => matches!(self.state, Instantiated | InitializationMode | StepComplete),
+            _ => false,
+        }
+    }
+
+    fn check_value(&self, function: &'static str, var: &'static Variable, value: &Value) -> Result<(), GlueError> {
+        if !self.settable_now(var) {
+            return Err(GlueError::NotSettable { function, name: var.name, causality: var.causality, variability: var.variability, state: self.state });
+        }
+        match (var.kind, value) {
+            (Kind::Real { min, max, .. }, Value::Real(x)) => {
+                if !x.is_finite() {
+                    return Err(GlueError::NonFinite { function, name: var.name, value: *x });
+                }
+                let lo = min.unwrap_or(f64::NEG_INFINITY);
+                let hi = max.unwrap_or(f64::INFINITY);
+                if *x < lo || *x > hi {
+                    return Err(GlueError::OutOfRange { function, name: var.name, value: *x, min: lo, max: hi });
+                }
+            }
+            (Kind::Integer { min, max, .. }, Value::Integer(x)) => {
+                let lo = min.unwrap_or(i32::MIN);
+                let hi = max.unwrap_or(i32::MAX);
+                if *x < lo || *x > hi {
+                    return Err(GlueError::OutOfRange { function, name: var.name, value: *x as f64, min: lo as f64, max: hi as f64 });
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Shared body of the four fmi2Set* functions. All values are checked before any is
+    /// applied.
+    fn set_values(&mut self, function: &'static str, value_references: &[u32], values: Vec<Value>) -> Status {
+        if let Err(s) = self.expect_state(function, &[State::Instantiated, State::InitializationMode, State::StepComplete]) {
+            return s;
+        }
+        let requested = match values.first() {
+            Some(v) => v.var_type(),
+            None => return Status::Ok,
+        };
+        for (&vr, value) in value_references.iter().zip(&values) {
+            let checked = self.lookup(function, vr, requested).and_then(|var| self.check_value(function, var, value));
+            if let Err(e) = checked {
+                return self.fail(e);
+            }
+        }
+        for (&vr, value) in value_references.iter().zip(values) {
+            if let Err(source) = self.model.set(vr, value) {
+                return self.fail(GlueError::Model { function, source });
+            }
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Status {
+        self.set_values("fmi2SetReal", value_references, values.iter().map(|&x| Value::Real(x)).collect())
+    }
+
+    pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> Status {
+        self.set_values("fmi2SetInteger", value_references, values.iter().map(|&x| Value::Integer(x)).collect())
+    }
+
+    /// fmi2Boolean values: 0 is false, anything else true.
+    pub fn set_boolean(&mut self, value_references: &[u32], values: &[i32]) -> Status {
+        self.set_values("fmi2SetBoolean", value_references, values.iter().map(|&x| Value::Boolean(x != 0)).collect())
+    }
+
+    pub fn set_string(&mut self, value_references: &[u32], values: &[String]) -> Status {
+        self.set_values("fmi2SetString", value_references, values.iter().map(|x| Value::String(x.clone())).collect())
+    }
+
+    /// Tolerance of the communication-point check: masters accumulate `t += h` and drift by
+    /// a few ulps (FMPy sends 0.8999999999999999 for 0.9).
+    pub fn time_tolerance(&self) -> f64 {
+        1e-9 * (1.0 + self.time.abs())
+    }
+
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
+        if let Err(s) = self.expect_state("fmi2DoStep", &[State::StepComplete]) {
+            return s;
+        }
+        let f = "fmi2DoStep";
+        if !(step_size.is_finite() && step_size > 0.0) {
+            return self.fail(GlueError::InvalidArgument { function: f, argument: "communicationStepSize", value: step_size.to_string(), reason: "must be finite and > 0" });
+        }
+        let tolerance = self.time_tolerance();
+        if !current_communication_point.is_finite() || (current_communication_point - self.time).abs() > tolerance {
+            return self.fail(GlueError::WrongCommunicationPoint { requested: current_communication_point, time: self.time, tolerance });
+        }
+        let end = current_communication_point + step_size;
+        if let Some(stop_time) = self.stop_time {
+            if end > stop_time + tolerance {
+                return self.fail(GlueError::PastStopTime { end, stop_time });
+            }
+        }
+        match self.model.do_step(current_communication_point, step_size) {
+            Ok(StepOutcome::Completed) => {
+                self.time = end;
+                self.last_successful_time = end;
+                Status::Ok
+            }
+            Ok(StepOutcome::Discard { last_successful_time, reason }) => {
+                self.time = last_successful_time;
+                self.last_successful_time = last_successful_time;
+                self.model_terminated = true;
+                self.state = State::StepFailed;
+                self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep: step from {current_communication_point} by {step_size} discarded at t = {last_successful_time}: {reason}"));
+                Status::Discard
+            }
+            Err(source) => {
+                self.state = State::Error;
+                self.log(Status::Error, "logStatusError", &GlueError::Model { function: f, source }.to_string());
+                Status::Error
+            }
+        }
+    }
+
+    const STATUS_STATES: &'static [State] = &[State::StepComplete, State::StepFailed, State::Terminated, State::Error];
+
+    /// `fmi2GetStatus`: asynchronous stepping is not supported, so neither kind applies.
+    pub fn get_status(&mut self, kind: StatusKind) -> Status {
+        if self.state == State::Fatal {
+            return Status::Fatal;
+        }
+        let _ = kind;
+        self.unsupported("fmi2GetStatus", "fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=false)")
+    }
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Status> {
+        self.expect_state("fmi2GetRealStatus", Self::STATUS_STATES)?;
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
+            other => Err(self.fail(GlueError::InvalidArgument { function: "fmi2GetRealStatus", argument: "s", value: format!("{other:?}"), reason: "only fmi2LastSuccessfulTime is defined for Real" })),
+        }
+    }
+
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: true once the model could not go on.
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Status> {
+        self.expect_state("fmi2GetBooleanStatus", Self::STATUS_STATES)?;
+        match kind {
+            StatusKind::Terminated => Ok(self.model_terminated),
+            other => Err(self.fail(GlueError::InvalidArgument { function: "fmi2GetBooleanStatus", argument: "s", value: format!("{other:?}"), reason: "only fmi2Terminated is defined for Boolean" })),
+        }
+    }
+}
+
+/// Decode a `fmuResourceLocation` into a directory path. Accepts `file:///p`, `file:/p`,
+/// `file://localhost/p`, percent-encoding (`%20`) and a plain path; `None` for any other
+/// scheme (the caller then has no resource directory; this FMU needs none).
+pub fn resource_path(location: &str) -> Option<PathBuf> {
+    let rest = if let Some(r) = location.strip_prefix("file://localhost/") {
+        format!("/{r}")
+    } else if let Some(r) = location.strip_prefix("file:///") {
+        format!("/{r}")
+    } else if let Some(r) = location.strip_prefix("file://") {
+        // file://host/path with another host: not a local file
+        if r.starts_with('/') { r.to_string() } else { return None }
+    } else if let Some(r) = location.strip_prefix("file:") {
+        r.to_string()
+    } else if location.contains("://") {
+        return None;
+    } else {
+        location.to_string()
+    };
+    percent_decode(&rest).map(PathBuf::from)
+}
+
+/// Decode `%XX` escapes (UTF-8); `None` on a malformed escape or invalid UTF-8.
+fn percent_decode(s: &str) -> Option<String> {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = s.get(i + 1..i + 3)?;
+            out.push(u8::from_str_radix(hex, 16).ok()?);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_location_forms() {
+        let want = Some(PathBuf::from("/tmp/my dir/resources"));
+        assert_eq!(resource_path("file:///tmp/my%20dir/resources"), want);
+        assert_eq!(resource_path("file:/tmp/my%20dir/resources"), want);
+        assert_eq!(resource_path("file://localhost/tmp/my%20dir/resources"), want);
+        assert_eq!(resource_path("/tmp/my dir/resources"), want);
+        assert_eq!(resource_path("http://example.org/x"), None);
+        assert_eq!(resource_path("file:///tmp/bad%2"), None);
+    }
+}

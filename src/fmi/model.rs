@@ -1,0 +1,109 @@
+//! The model side of the FMI layer: what a model provides, free of any C type or pointer.
+#![forbid(unsafe_code)]
+
+use super::variables::{Value, Variable};
+use thiserror::Error;
+
+/// What the glue needs to know about a model, all static: the same data writes
+/// `modelDescription.xml` and drives `fmi2Instantiate` (by GUID) and get/set dispatch.
+pub struct ModelInfo {
+    /// `modelName` in the XML.
+    pub model_name: &'static str,
+    /// `modelIdentifier`: the FMU's file name and its shared-library name.
+    pub model_identifier: &'static str,
+    /// Fixed GUID of this model; `fmi2Instantiate` selects the model by it.
+    pub guid: &'static str,
+    pub description: &'static str,
+    /// The variables table (value references unique; checked by a test).
+    pub variables: &'static [Variable],
+    /// `DefaultExperiment` (start, stop, step size), s.
+    pub default_experiment: DefaultExperiment,
+    /// Log categories the model and the glue really use.
+    pub log_categories: &'static [LogCategory],
+    /// A new instance with every variable at its start value.
+    pub create: fn() -> Box<dyn Model>,
+}
+
+impl std::fmt::Debug for ModelInfo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ModelInfo").field("model_identifier", &self.model_identifier).field("guid", &self.guid).finish()
+    }
+}
+
+impl ModelInfo {
+    /// The table row with this value reference.
+    pub fn variable(&self, value_reference: u32) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.value_reference == value_reference)
+    }
+
+    /// The table row with this name.
+    pub fn variable_by_name(&self, name: &str) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+}
+
+/// `DefaultExperiment` element values (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// A `LogCategories/Category` entry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LogCategory {
+    pub name: &'static str,
+    pub description: &'static str,
+}
+
+/// Categories used by the glue for every model: errors are always logged; call traces only
+/// when the environment switches debug logging on.
+pub const LOG_CATEGORIES: &[LogCategory] = &[
+    LogCategory { name: "logStatusError", description: "Calls that return fmi2Error or fmi2Fatal, with the reason" },
+    LogCategory { name: "logStatusDiscard", description: "Steps the model cannot complete (fmi2Discard), with the reason" },
+    LogCategory { name: "logCalls", description: "Trace of the fmi2 function calls (debug logging only)" },
+];
+
+/// Why a model refused a value or a step. Every variant names the value in question.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ModelError {
+    /// The model has no variable with this value reference (the glue checks first; this is
+    /// the model's own guard).
+    #[error("no variable with value reference {0}")]
+    UnknownValueReference(u32),
+    /// A value the model cannot accept, e.g. an unknown tank shape name.
+    #[error("{name} = {value} rejected: {reason}")]
+    InvalidValue { name: &'static str, value: String, reason: String },
+    /// The physics failed for the current parameters and inputs.
+    #[error("{context}: {reason}")]
+    Physics { context: &'static str, reason: String },
+}
+
+/// Result of one communication step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// The model reached `t + h`.
+    Completed,
+    /// The model cannot go on (fmi2Discard); it reached `last_successful_time`.
+    Discard { last_successful_time: f64, reason: String },
+}
+
+/// A co-simulation model. It never sees a C pointer or an FMI status: the glue
+/// ([`super::instance`]) checks the call order, the value references, the types, the
+/// causality/variability rules, min/max and finiteness before calling it.
+pub trait Model: Send {
+    fn info(&self) -> &'static ModelInfo;
+    /// The current value of a variable (outputs are evaluated on demand for the current
+    /// parameters and inputs, so they are valid in initialization mode too).
+    fn get(&mut self, value_reference: u32) -> Result<Value, ModelError>;
+    /// Set a parameter or input (type and legality already checked by the glue).
+    fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError>;
+    /// Called on `fmi2EnterInitializationMode`.
+    fn enter_initialization(&mut self, start_time: f64) -> Result<(), ModelError>;
+    /// Called on `fmi2ExitInitializationMode`: parameters are final from now on.
+    fn exit_initialization(&mut self) -> Result<(), ModelError>;
+    /// Advance from `time` to `time + step` with inputs held, using internal sub-steps that
+    /// are independent of `step` where the model has dynamics.
+    fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError>;
+}

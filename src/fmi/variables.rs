@@ -1,0 +1,268 @@
+//! The variables table: one static description per FMU variable. It is the single source of
+//! truth for `modelDescription.xml` (see [`super::model_description`]), for the glue's
+//! get/set dispatch (type, causality and variability checks, min/max and finiteness checks)
+//! and for the generated documentation.
+#![forbid(unsafe_code)]
+
+/// FMI 2.0 causality (specification section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// A display unit: `display = factor * value + offset` (FMI 2.0 section 2.2.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// SI base-unit exponents of a unit (`BaseUnit` element): kg, m, s, A, K, mol, cd, rad.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BaseUnit {
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub a: i32,
+    pub k: i32,
+    pub mol: i32,
+    pub cd: i32,
+    pub rad: i32,
+}
+
+/// A unit of the `UnitDefinitions` element (always the SI unit; factor 1 to the base units).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    pub base: BaseUnit,
+    pub display_units: &'static [DisplayUnit],
+}
+
+const NO_BASE: BaseUnit = BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0 };
+
+/// Metre.
+pub const METRE: Unit = Unit { name: "m", base: BaseUnit { m: 1, ..NO_BASE }, display_units: &[] };
+/// Seconds.
+pub const SECOND: Unit = Unit { name: "s", base: BaseUnit { s: 1, ..NO_BASE }, display_units: &[] };
+/// Kilogram.
+pub const KILOGRAM: Unit = Unit { name: "kg", base: BaseUnit { kg: 1, ..NO_BASE }, display_units: &[] };
+/// Radian, displayed in degrees (factor 180/pi).
+pub const RADIAN: Unit = Unit {
+    name: "rad",
+    base: BaseUnit { rad: 1, ..NO_BASE },
+    display_units: &[DisplayUnit { name: "deg", factor: 180.0 / std::f64::consts::PI, offset: 0.0 }],
+};
+/// Metre per second, displayed in km/h (factor 3.6).
+pub const METRE_PER_SECOND: Unit = Unit {
+    name: "m/s",
+    base: BaseUnit { m: 1, s: -1, ..NO_BASE },
+    display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }],
+};
+/// Metre per second squared, displayed in g (factor 1/9.80665, standard gravity).
+pub const METRE_PER_SECOND_SQUARED: Unit = Unit {
+    name: "m/s2",
+    base: BaseUnit { m: 1, s: -2, ..NO_BASE },
+    display_units: &[DisplayUnit { name: "g", factor: 1.0 / crate::STANDARD_GRAVITY, offset: 0.0 }],
+};
+/// Kilogram per cubic metre.
+pub const KILOGRAM_PER_CUBIC_METRE: Unit =
+    Unit { name: "kg/m3", base: BaseUnit { kg: 1, m: -3, ..NO_BASE }, display_units: &[] };
+/// Kilogram square metre (moment of inertia).
+pub const KILOGRAM_SQUARE_METRE: Unit =
+    Unit { name: "kg.m2", base: BaseUnit { kg: 1, m: 2, ..NO_BASE }, display_units: &[] };
+/// Newton.
+pub const NEWTON: Unit = Unit { name: "N", base: BaseUnit { kg: 1, m: 1, s: -2, ..NO_BASE }, display_units: &[] };
+/// Newton metre.
+pub const NEWTON_METRE: Unit =
+    Unit { name: "N.m", base: BaseUnit { kg: 1, m: 2, s: -2, ..NO_BASE }, display_units: &[] };
+/// Dimensionless ratio (no unit element is written for it).
+pub const RATIO: Unit = Unit { name: "1", base: NO_BASE, display_units: &[] };
+
+/// The type-specific part of a variable, with its start value and limits.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Kind {
+    Real {
+        start: Option<f64>,
+        unit: Option<&'static Unit>,
+        display_unit: Option<&'static str>,
+        min: Option<f64>,
+        max: Option<f64>,
+    },
+    Integer {
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+    },
+    Boolean {
+        start: Option<bool>,
+    },
+    String {
+        start: Option<&'static str>,
+    },
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
+/// One scalar variable of an FMU.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variable {
+    pub name: &'static str,
+    pub value_reference: u32,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` writes no `initial` attribute (required for inputs, allowed where the default
+    /// of the FMI table applies).
+    pub initial: Option<Initial>,
+    pub kind: Kind,
+}
+
+impl Variable {
+    pub fn var_type(&self) -> VarType {
+        match self.kind {
+            Kind::Real { .. } => VarType::Real,
+            Kind::Integer { .. } => VarType::Integer,
+            Kind::Boolean { .. } => VarType::Boolean,
+            Kind::String { .. } => VarType::String,
+        }
+    }
+
+    /// The unit of a Real variable (`None` for other types or unit-less Reals).
+    pub fn unit(&self) -> Option<&'static Unit> {
+        match self.kind {
+            Kind::Real { unit, .. } => unit,
+            _ => None,
+        }
+    }
+
+    /// Whether the variable is a parameter the environment may set (exact/approx start).
+    pub fn is_settable_parameter(&self) -> bool {
+        self.causality == Causality::Parameter
+            && matches!(self.variability, Variability::Fixed | Variability::Tunable)
+    }
+}
+
+/// Constructors that keep the tables short and make each row read like the XML.
+impl Variable {
+    /// A fixed Real parameter with an exact start value.
+    pub const fn real_parameter(
+        name: &'static str,
+        value_reference: u32,
+        unit: &'static Unit,
+        start: f64,
+        min: Option<f64>,
+        max: Option<f64>,
+        description: &'static str,
+    ) -> Variable {
+        Variable {
+            name,
+            value_reference,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Real { start: Some(start), unit: Some(unit), display_unit: None, min, max },
+        }
+    }
+
+    /// A continuous Real input with its start value and an optional display unit.
+    pub const fn real_input(
+        name: &'static str,
+        value_reference: u32,
+        unit: &'static Unit,
+        display_unit: Option<&'static str>,
+        start: f64,
+        description: &'static str,
+    ) -> Variable {
+        Variable {
+            name,
+            value_reference,
+            description,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: Kind::Real { start: Some(start), unit: Some(unit), display_unit, min: None, max: None },
+        }
+    }
+
+    /// A continuous calculated Real output.
+    pub const fn real_output(
+        name: &'static str,
+        value_reference: u32,
+        unit: &'static Unit,
+        display_unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Variable {
+        Variable {
+            name,
+            value_reference,
+            description,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Real { start: None, unit: Some(unit), display_unit, min: None, max: None },
+        }
+    }
+}
+
+/// An owned value passed between the glue and a model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn var_type(&self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+            Value::String(_) => VarType::String,
+        }
+    }
+}
