@@ -2,6 +2,8 @@
 use clap::{Parser, Subcommand};
 
 mod package;
+mod section;
+mod slosh;
 use package::PackageArgs;
 
 #[derive(Parser)]
@@ -15,6 +17,10 @@ struct Cli {
 enum Command {
     /// Package the FMUs into fmu/*.fmu
     Package(PackageArgs),
+    /// Characteristics of a tank cross-section and a PNG with its free surface
+    Section(section::SectionArgs),
+    /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
+    Slosh(slosh::SloshArgs),
 }
 
 
@@ -22,5 +28,7 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
         Command::Package(a) => package::run(a),
+        Command::Section(a) => section::run(a),
+        Command::Slosh(a) => slosh::run(a),
     }
 }
