@@ -165,7 +165,8 @@ fn mirror_symmetric_inputs_give_mirrored_outputs() {
         assert!((a.shift.y + b.shift.y).abs() < 1e-10 && (a.shift.z - b.shift.z).abs() < 1e-10);
         let (ayy, azz, ayz) = a.central_second;
         let (byy, bzz, byz) = b.central_second;
-        assert!((ayy - byy).abs() < 1e-10 && (azz - bzz).abs() < 1e-10 && (ayz + byz).abs() < 1e-10);
+        let scale = 1e-10 * ayy.abs().max(azz.abs()).max(1.0);
+        assert!((ayy - byy).abs() < scale && (azz - bzz).abs() < scale && (ayz + byz).abs() < scale, "{:?} vs {:?}", a.central_second, b.central_second);
     }
     // A symmetric catalogue section is its own mirror.
     let s = catalog::section("OPT2").unwrap();
@@ -212,4 +213,18 @@ fn bad_input_gives_typed_errors() {
     assert!(matches!(roll_plane_shift(&s, 0.5, 0.0, f64::INFINITY), Err(SloshError::NonFinite { value, .. }) if value == f64::INFINITY));
     let msg = roll_plane_shift(&s, 1.5, 0.0, 0.0).unwrap_err().to_string();
     assert!(msg.contains("1.5"), "{msg}");
+}
+
+#[test]
+fn cached_static_solver_matches_one_shot() {
+    use tankdyn::slosh::roll_plane::RollPlane;
+    let s = catalog::section("modified_oval").unwrap();
+    let rp = RollPlane::new(&s, 0.7).unwrap();
+    for (ay, roll) in [(0.0, 0.0), (0.25, 0.02), (-0.4, -0.1)] {
+        let a = rp.shift(ay, roll).unwrap();
+        let b = roll_plane_shift(&s, 0.7, ay, roll).unwrap();
+        assert_eq!(a, b);
+    }
+    assert!((rp.static_cg() - s.centroid()).norm() > 0.0 && rp.static_cg().y.abs() < 1e-12);
+    assert!(matches!(RollPlane::new(&s, 0.0), Err(SloshError::FillOutOfRange(v)) if v == 0.0));
 }

@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 mod package;
 mod section;
 mod slosh;
+mod optimize;
 use package::PackageArgs;
 
 #[derive(Parser)]
@@ -21,6 +22,8 @@ enum Command {
     Section(section::SectionArgs),
     /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
     Slosh(slosh::SloshArgs),
+    /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
+    Optimize(optimize::OptimizeArgs),
 }
 
 
@@ -30,5 +33,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Package(a) => package::run(a),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
+        Command::Optimize(a) => optimize::run(a),
     }
 }

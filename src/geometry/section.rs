@@ -305,12 +305,17 @@ impl Section {
         }
         let (mut lo, mut hi) = self.support(normal);
         if target_area >= self.full.area {
-            return Ok((hi, self.clip(HalfPlane { normal, offset: hi })));
+            // Full: the whole section (clipping exactly at the support line can report a
+            // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
+            return Ok((hi, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
         }
         if target_area <= 0.0 {
             return Ok((lo, Clip::default()));
         }
-        let tol = 1e-15 * self.full.area.max(1e-300);
+        // The Green's-theorem sums carry rounding of a few 1e-15 x the section area (measured
+        // 2e-15..7e-15 relative on the catalogue sections); a tolerance below that floor never
+        // triggers and the loop runs on until the bracket collapses (10+ clips instead of 4).
+        let tol = 1e-14 * self.full.area.max(1e-300);
         // Initial guess: linear in the fill fraction.
         let mut d = lo + (hi - lo) * (target_area / self.full.area);
         let mut best = (d, Clip::default(), f64::INFINITY);
