@@ -97,11 +97,24 @@ pub fn documentation_html(info: &ModelInfo) -> String {
 }
 
 /// Draw `model.png` for a model.
-pub fn draw_model_png(info: &ModelInfo, _path: &Path) -> Result<(), PackagingError> {
+pub fn draw_model_png(info: &ModelInfo, path: &Path) -> Result<(), PackagingError> {
     match info.model_identifier {
-        // TEMP until the catalogue lands: "TankSlosh" => draw_tank_slosh(path),
+        "TankSlosh" => draw_tank_slosh(path),
         _ => Err(PackagingError::Drawing { model: info.model_identifier, reason: "no drawing defined".into() }),
     }
+}
+
+/// The default cross-section with its free surface at the default fill, level and at rest.
+fn draw_tank_slosh(path: &Path) -> Result<(), PackagingError> {
+    use crate::fmi::tank_slosh::{DEFAULT_FILL, DEFAULT_SHAPE};
+    use crate::geometry::{catalog, HalfPlane, Vec2};
+    let err = |reason: String| PackagingError::Drawing { model: "TankSlosh", reason };
+    let section = catalog::section(DEFAULT_SHAPE).map_err(|e| err(e.to_string()))?;
+    let up = Vec2 { y: 0.0, z: 1.0 };
+    let (offset, _) = section.offset_for_area(up, DEFAULT_FILL * section.area()).map_err(|e| err(e.to_string()))?;
+    let title = format!("TankSlosh: {DEFAULT_SHAPE}, fill {DEFAULT_FILL}, at rest");
+    let marks = vec![("origin (lowest point)".to_string(), Vec2 { y: 0.0, z: 0.0 })];
+    crate::plot::section_with_liquid(path, &title, &section, HalfPlane { normal: up, offset }, &marks).map_err(|e| err(e.to_string()))
 }
 
 /// The cdylib next to the running executable (`target/release/libtankdyn.so` for

@@ -25,9 +25,30 @@ pub fn run(args: PackageArgs) -> Result<(), Box<dyn std::error::Error>> {
             println!("wrote {}", path.display());
             continue;
         }
-        let library = args.library.clone().unwrap_or_else(tankdyn::packaging::default_library_path);
+        let library = match &args.library {
+            Some(path) => path.clone(),
+            None => build_cdylib()?,
+        };
         let path = tankdyn::packaging::write_fmu(info, &library, &args.out)?;
         println!("wrote {} ({} {})", path.display(), info.model_identifier, info.guid);
     }
     Ok(())
+}
+
+/// `cargo run` builds only the rlib the executable needs; build the cdylib of the same
+/// profile (a no-op when it is up to date) and return its path.
+fn build_cdylib() -> Result<PathBuf, Box<dyn std::error::Error>> {
+    let library = tankdyn::packaging::default_library_path();
+    let release = library.parent().map(|d| d.ends_with("release")).unwrap_or(false);
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut command = std::process::Command::new(cargo);
+    command.args(["build", "--lib"]);
+    if release {
+        command.arg("--release");
+    }
+    let status = command.status().map_err(|e| format!("cannot run cargo to build the cdylib: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build --lib failed ({status})").into());
+    }
+    Ok(library)
 }

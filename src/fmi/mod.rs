@@ -17,17 +17,17 @@ pub mod instance;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod model_description;
-// TEMP until tankdyn::slosh::loads lands in main: pub mod tank_slosh;
+pub mod tank_slosh;
 #[cfg(test)]
 mod test_model;
 
 use model::ModelInfo;
 
 #[cfg(not(test))]
-static MODELS: &[&ModelInfo] = &[];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO];
 /// Unit tests of the glue also see a small internal model (never packaged).
 #[cfg(test)]
-static MODELS: &[&ModelInfo] = &[&test_model::INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &test_model::INFO];
 
 /// Every model this binary serves (one FMU each).
 pub fn models() -> &'static [&'static ModelInfo] {
@@ -36,5 +36,5 @@ pub fn models() -> &'static [&'static ModelInfo] {
 
 /// The product models, by model identifier (what `package` writes as FMUs).
 pub fn product_models() -> Vec<&'static ModelInfo> {
-    vec![]
+    vec![&tank_slosh::INFO]
 }

@@ -1,0 +1,25 @@
+"""Shared paths and fixtures of the FMU benches."""
+import json
+import pathlib
+import subprocess
+
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parent.parent
+FMU_DIR = REPO / "fmu"
+TANK_SLOSH = FMU_DIR / "TankSlosh.fmu"
+REFERENCE = REPO / "target" / "fmi-bench" / "TankSlosh_reference.json"
+
+
+@pytest.fixture(scope="session")
+def tank_slosh_fmu():
+    assert TANK_SLOSH.exists(), f"{TANK_SLOSH} missing: run `cargo run --release -- package` (scripts/test.sh does)"
+    return str(TANK_SLOSH)
+
+
+@pytest.fixture(scope="session")
+def library_reference():
+    """The cargo library's outputs for the bench inputs, written by tests/fmi_reference.rs."""
+    subprocess.run(["cargo", "test", "--test", "fmi_reference"], cwd=REPO, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return json.loads(REFERENCE.read_text())

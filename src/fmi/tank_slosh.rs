@@ -1,0 +1,329 @@
+//! TankSlosh: the quasi-static cargo loads of a partly-filled cleanbore tank as an FMU model.
+//!
+//! Wraps [`crate::slosh::loads::Cargo`]: given the tank's kinematic acceleration in its own
+//! frame and its roll and pitch, it returns the cargo mass, c.g., inertia about the c.g.
+//! and the force and moment the liquid applies to the tank. The model has no state: the
+//! outputs are a function of the parameters and the current inputs (direct feedthrough),
+//! evaluated on demand, so they are valid in initialization mode and after every step.
+//!
+//! Axes (ISO 8855, tank frame): x forward, y left, z up; origin at the lowest point of the
+//! cross-section, on its centre line, at mid-length of the tank. Roll positive right side
+//! down (about +x), pitch positive nose down (about +y).
+#![forbid(unsafe_code)]
+
+use super::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::variables::{
+    Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM, KILOGRAM_PER_CUBIC_METRE, KILOGRAM_SQUARE_METRE,
+    METRE, METRE_PER_SECOND_SQUARED, NEWTON, NEWTON_METRE, RADIAN,
+};
+use crate::geometry::{catalog, Section};
+use crate::slosh::loads::{Cargo, CargoInput, CargoLoad, CargoMode};
+use crate::slosh::tank3d::Tank;
+
+/// Fixed GUID of TankSlosh (changes only when the interface changes incompatibly).
+pub const GUID: &str = "{6f0d3b8e-2a41-4c7e-9d15-7b3a90c2e5f1}";
+
+/// Value references (the table below is the only place they are paired with names).
+pub mod vr {
+    pub const TANK_SHAPE: u32 = 0;
+    pub const TANK_LENGTH: u32 = 1;
+    pub const CARGO_FILL: u32 = 2;
+    pub const CARGO_DENSITY: u32 = 3;
+    pub const CARGO_MODE: u32 = 4;
+    pub const ACCEL_X: u32 = 10;
+    pub const ACCEL_Y: u32 = 11;
+    pub const ACCEL_Z: u32 = 12;
+    pub const TANK_ROLL: u32 = 13;
+    pub const TANK_PITCH: u32 = 14;
+    pub const CG_X: u32 = 20;
+    pub const CG_Y: u32 = 21;
+    pub const CG_Z: u32 = 22;
+    pub const MASS: u32 = 23;
+    pub const IXX: u32 = 24;
+    pub const IYY: u32 = 25;
+    pub const IZZ: u32 = 26;
+    pub const FORCE_X: u32 = 27;
+    pub const FORCE_Y: u32 = 28;
+    pub const FORCE_Z: u32 = 29;
+    pub const MOMENT_X: u32 = 30;
+    pub const MOMENT_Y: u32 = 31;
+    pub const MOMENT_Z: u32 = 32;
+}
+
+/// Default shape: the MC306 modified oval of thesis Table 2.2 (data/tank_catalog.csv).
+pub const DEFAULT_SHAPE: &str = "modified_oval";
+/// Tank length, m: thesis Table 3.1 (12.19 m, 40 ft).
+pub const DEFAULT_LENGTH: f64 = 12.19;
+/// Volume fill ratio: half full, the middle of the thesis' range of fill ratios.
+pub const DEFAULT_FILL: f64 = 0.5;
+/// Liquid density, kg/m3: water at about 4 degC (1000 kg/m3).
+pub const DEFAULT_DENSITY: f64 = 1000.0;
+
+/// The TankSlosh variables table (drives modelDescription.xml and get/set).
+pub static VARIABLES: [Variable; 23] = [
+    Variable {
+        name: "tank.shape",
+        value_reference: vr::TANK_SHAPE,
+        description: "cross-section: a name of data/tank_catalog.csv (e.g. circular, modified_oval, elliptic, modified_square, OPT1)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::String { start: Some(DEFAULT_SHAPE) },
+    },
+    Variable::real_parameter("tank.length", vr::TANK_LENGTH, &METRE, DEFAULT_LENGTH, Some(0.0), None, "length of the cleanbore tank (flat heads), m"),
+    Variable {
+        name: "cargo.fill",
+        value_reference: vr::CARGO_FILL,
+        description: "volume fill ratio (wetted cross-section area / total area), in (0, 1]",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Real { start: Some(DEFAULT_FILL), unit: None, display_unit: None, min: Some(0.0), max: Some(1.0) },
+    },
+    Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None, "liquid density"),
+    Variable {
+        name: "cargo.mode",
+        value_reference: vr::CARGO_MODE,
+        description: "0 = quasi_static (free surface follows the specific force), 1 = rigid (cargo frozen at its static position)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer { start: Some(0), min: Some(0), max: Some(1) },
+    },
+    Variable::real_input("accel.x", vr::ACCEL_X, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its x axis (forward; braking is negative)"),
+    Variable::real_input("accel.y", vr::ACCEL_Y, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its y axis (left; a left turn is positive)"),
+    Variable::real_input("accel.z", vr::ACCEL_Z, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its z axis (up), 0 on a level road"),
+    Variable::real_input("tank.roll", vr::TANK_ROLL, &RADIAN, Some("deg"), 0.0, "roll angle of the tank, positive right side down"),
+    Variable::real_input("tank.pitch", vr::TANK_PITCH, &RADIAN, Some("deg"), 0.0, "pitch angle of the tank, positive nose down"),
+    Variable::real_output("cargo.cg.x", vr::CG_X, &METRE, None, "cargo centre of gravity, x (tank frame)"),
+    Variable::real_output("cargo.cg.y", vr::CG_Y, &METRE, None, "cargo centre of gravity, y (tank frame)"),
+    Variable::real_output("cargo.cg.z", vr::CG_Z, &METRE, None, "cargo centre of gravity, z above the lowest point of the section"),
+    Variable::real_output("cargo.mass", vr::MASS, &KILOGRAM, None, "cargo mass"),
+    Variable::real_output("cargo.Ixx", vr::IXX, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the x axis through the cargo c.g. (tank axes)"),
+    Variable::real_output("cargo.Iyy", vr::IYY, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the y axis through the cargo c.g. (tank axes)"),
+    Variable::real_output("cargo.Izz", vr::IZZ, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the z axis through the cargo c.g. (tank axes)"),
+    Variable::real_output("cargo.force.x", vr::FORCE_X, &NEWTON, None, "force of the liquid on the tank, x: m (g_tank - a_tank)"),
+    Variable::real_output("cargo.force.y", vr::FORCE_Y, &NEWTON, None, "force of the liquid on the tank, y"),
+    Variable::real_output("cargo.force.z", vr::FORCE_Z, &NEWTON, None, "force of the liquid on the tank, z (negative: weight)"),
+    Variable::real_output("cargo.moment.x", vr::MOMENT_X, &NEWTON_METRE, None, "moment of the liquid on the tank about the tank origin, x (cg x force)"),
+    Variable::real_output("cargo.moment.y", vr::MOMENT_Y, &NEWTON_METRE, None, "moment about the tank origin, y"),
+    Variable::real_output("cargo.moment.z", vr::MOMENT_Z, &NEWTON_METRE, None, "moment about the tank origin, z"),
+];
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "TankSlosh",
+    model_identifier: "TankSlosh",
+    guid: GUID,
+    description: "Quasi-static liquid cargo loads of a partly-filled cleanbore tank (Kang 2001)",
+    variables: &VARIABLES,
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
+    log_categories: LOG_CATEGORIES,
+    create: || Box::new(TankSlosh::new()),
+};
+
+/// The parameters of the model (what builds the [`Cargo`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TankSloshParameters {
+    pub shape: String,
+    pub length: f64,
+    pub fill: f64,
+    pub density: f64,
+    pub mode: CargoMode,
+}
+
+impl Default for TankSloshParameters {
+    fn default() -> Self {
+        TankSloshParameters {
+            shape: DEFAULT_SHAPE.to_string(),
+            length: DEFAULT_LENGTH,
+            fill: DEFAULT_FILL,
+            density: DEFAULT_DENSITY,
+            mode: CargoMode::QuasiStatic,
+        }
+    }
+}
+
+/// Integer code of `cargo.mode`.
+pub fn mode_code(mode: CargoMode) -> i32 {
+    match mode {
+        CargoMode::QuasiStatic => 0,
+        CargoMode::Rigid => 1,
+    }
+}
+
+fn shape_section(name: &str) -> Result<Section, ModelError> {
+    catalog::section(name).map_err(|e| ModelError::InvalidValue { name: "tank.shape", value: name.to_string(), reason: e.to_string() })
+}
+
+/// The library call the FMU makes: the cargo of these parameters (also what tests use as
+/// the reference, so FMU and library are compared through the same path).
+pub fn build_cargo(p: &TankSloshParameters) -> Result<Cargo, ModelError> {
+    let section = shape_section(&p.shape)?;
+    let physics = |context: &'static str| move |e: crate::slosh::SloshError| ModelError::Physics { context, reason: e.to_string() };
+    let tank = Tank::cleanbore(section, p.length, p.fill).map_err(physics("tank"))?;
+    Cargo::new(tank, p.density, p.mode).map_err(physics("cargo"))
+}
+
+/// The FMU's input vector as the library's input: accel (m/s2), roll, pitch (rad).
+pub fn cargo_input(accel: [f64; 3], roll: f64, pitch: f64) -> CargoInput {
+    CargoInput { accel, roll, pitch }
+}
+
+/// The value of output `value_reference` in a load (None for a non-output).
+pub fn output_value(load: &CargoLoad, value_reference: u32) -> Option<f64> {
+    Some(match value_reference {
+        vr::CG_X => load.cg[0],
+        vr::CG_Y => load.cg[1],
+        vr::CG_Z => load.cg[2],
+        vr::MASS => load.mass,
+        vr::IXX => load.inertia_cg[0][0],
+        vr::IYY => load.inertia_cg[1][1],
+        vr::IZZ => load.inertia_cg[2][2],
+        vr::FORCE_X => load.force[0],
+        vr::FORCE_Y => load.force[1],
+        vr::FORCE_Z => load.force[2],
+        vr::MOMENT_X => load.moment[0],
+        vr::MOMENT_Y => load.moment[1],
+        vr::MOMENT_Z => load.moment[2],
+        _ => return None,
+    })
+}
+
+struct TankSlosh {
+    parameters: TankSloshParameters,
+    accel: [f64; 3],
+    roll: f64,
+    pitch: f64,
+    /// Built from the parameters; `None` after a parameter changed.
+    cargo: Option<Cargo>,
+    /// Evaluated at the current inputs; `None` after an input or parameter changed.
+    load: Option<CargoLoad>,
+}
+
+impl TankSlosh {
+    fn new() -> TankSlosh {
+        TankSlosh { parameters: TankSloshParameters::default(), accel: [0.0; 3], roll: 0.0, pitch: 0.0, cargo: None, load: None }
+    }
+
+    fn load(&mut self) -> Result<&CargoLoad, ModelError> {
+        if self.cargo.is_none() {
+            self.cargo = Some(build_cargo(&self.parameters)?);
+        }
+        if self.load.is_none() {
+            let input = cargo_input(self.accel, self.roll, self.pitch);
+            let cargo = self.cargo.as_ref().ok_or(ModelError::Physics { context: "cargo", reason: "not built".into() })?;
+            let load = cargo
+                .evaluate(&input)
+                .map_err(|e| ModelError::Physics { context: "cargo loads", reason: e.to_string() })?;
+            self.load = Some(load);
+        }
+        self.load.as_ref().ok_or(ModelError::Physics { context: "cargo loads", reason: "not evaluated".into() })
+    }
+
+    fn parameter_changed(&mut self) {
+        self.cargo = None;
+        self.load = None;
+    }
+}
+
+impl Model for TankSlosh {
+    fn info(&self) -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
+        let p = &self.parameters;
+        Ok(match value_reference {
+            vr::TANK_SHAPE => Value::String(p.shape.clone()),
+            vr::TANK_LENGTH => Value::Real(p.length),
+            vr::CARGO_FILL => Value::Real(p.fill),
+            vr::CARGO_DENSITY => Value::Real(p.density),
+            vr::CARGO_MODE => Value::Integer(mode_code(p.mode)),
+            vr::ACCEL_X => Value::Real(self.accel[0]),
+            vr::ACCEL_Y => Value::Real(self.accel[1]),
+            vr::ACCEL_Z => Value::Real(self.accel[2]),
+            vr::TANK_ROLL => Value::Real(self.roll),
+            vr::TANK_PITCH => Value::Real(self.pitch),
+            other => {
+                let load = self.load()?;
+                Value::Real(output_value(load, other).ok_or(ModelError::UnknownValueReference(other))?)
+            }
+        })
+    }
+
+    fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
+        match (value_reference, value) {
+            (vr::TANK_SHAPE, Value::String(name)) => {
+                shape_section(&name)?;
+                self.parameters.shape = name;
+                self.parameter_changed();
+            }
+            (vr::TANK_LENGTH, Value::Real(x)) => {
+                self.parameters.length = x;
+                self.parameter_changed();
+            }
+            (vr::CARGO_FILL, Value::Real(x)) => {
+                self.parameters.fill = x;
+                self.parameter_changed();
+            }
+            (vr::CARGO_DENSITY, Value::Real(x)) => {
+                self.parameters.density = x;
+                self.parameter_changed();
+            }
+            (vr::CARGO_MODE, Value::Integer(code)) => {
+                self.parameters.mode = match code {
+                    0 => CargoMode::QuasiStatic,
+                    1 => CargoMode::Rigid,
+                    other => {
+                        return Err(ModelError::InvalidValue { name: "cargo.mode", value: other.to_string(), reason: "0 = quasi_static, 1 = rigid".into() })
+                    }
+                };
+                self.parameter_changed();
+            }
+            (vr::ACCEL_X, Value::Real(x)) => {
+                self.accel[0] = x;
+                self.load = None;
+            }
+            (vr::ACCEL_Y, Value::Real(x)) => {
+                self.accel[1] = x;
+                self.load = None;
+            }
+            (vr::ACCEL_Z, Value::Real(x)) => {
+                self.accel[2] = x;
+                self.load = None;
+            }
+            (vr::TANK_ROLL, Value::Real(x)) => {
+                self.roll = x;
+                self.load = None;
+            }
+            (vr::TANK_PITCH, Value::Real(x)) => {
+                self.pitch = x;
+                self.load = None;
+            }
+            (other, _) => return Err(ModelError::UnknownValueReference(other)),
+        }
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self, _start_time: f64) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Parameters are final: build the cargo now so a bad combination fails here.
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        if self.cargo.is_none() {
+            self.cargo = Some(build_cargo(&self.parameters)?);
+        }
+        Ok(())
+    }
+
+    /// No internal state: the step only re-evaluates the loads at the held inputs. If they
+    /// cannot be evaluated (no apparent gravity: the free surface is undefined), the model
+    /// cannot go on: fmi2Discard at the start of the step.
+    fn do_step(&mut self, time: f64, _step: f64) -> Result<StepOutcome, ModelError> {
+        match self.load() {
+            Ok(_) => Ok(StepOutcome::Completed),
+            Err(e) => Ok(StepOutcome::Discard { last_successful_time: time, reason: e.to_string() }),
+        }
+    }
+}
