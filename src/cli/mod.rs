@@ -2,9 +2,11 @@
 use clap::{Parser, Subcommand};
 
 mod rollover;
+mod package;
 mod section;
 mod slosh;
 mod optimize;
+use package::PackageArgs;
 
 #[derive(Parser)]
 #[command(name = "tankdyn", version, about = "Partly-filled tank vehicle dynamics (Kang 2001) and FMI 2.0 FMUs")]
@@ -27,17 +29,11 @@ enum Command {
     Rollover(rollover::RolloverArgs),
 }
 
-#[derive(clap::Args)]
-struct PackageArgs {
-    /// Output directory
-    #[arg(long, default_value = "fmu")]
-    out: std::path::PathBuf,
-}
 
 pub fn run() -> Result<(), Box<dyn std::error::Error>> {
     let cli = Cli::parse();
     match cli.command {
-        Command::Package(_a) => Err("packaging not implemented yet".into()),
+        Command::Package(a) => package::run(a),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
         Command::Optimize(a) => optimize::run(a),
