@@ -1,1 +1,4 @@
-//! (not yet implemented; see the open issues)
+//! Simulation layer: integrators, maneuvers and the runner for the dynamic vehicle model.
+#![forbid(unsafe_code)]
+
+pub mod integrator;

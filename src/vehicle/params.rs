@@ -1,0 +1,376 @@
+//! Parameters of the dynamic 5-axle tractor-tank-semitrailer model, with sources at each value.
+//!
+//! Sources (full list in docs/vehicle-model.md):
+//! * **Kang T3.1**: Kang (2001) Table 3.1, as quoted in ../shared/reference/vehicle.md.
+//! * **VD** + section: ../shared/reference/vehicle_defaults.md (tags [R] read, [D] derived,
+//!   [unverified] placeholder). Every `[unverified]` value below is a placeholder.
+//! * **Ghandriz**: Ghandriz et al., IEEE Access 2020, parameters.m (vehicle.md).
+//!
+//! Geometry: tractor x from the steer axle, trailer x from the kingpin, both positive forward
+//! (so points behind are negative); y left; heights z above the ground with the springs at
+//! their free (unloaded, top-of-lash) length, so the static solution sags below them.
+#![forbid(unsafe_code)]
+
+use crate::vehicle::suspension::{SpringParams, SuspensionError, TandemSharing};
+use crate::vehicle::tire_force::StandInTire;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+const G: f64 = crate::STANDARD_GRAVITY;
+
+/// Which sprung body an axle belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Unit {
+    Tractor,
+    Trailer,
+}
+
+/// A sprung body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SprungParams {
+    /// kg
+    pub mass: f64,
+    /// Ixx, Iyy, Izz about the c.g., kg m2 (body axes).
+    pub inertia: [f64; 3],
+    /// Ixz product (= -int x z dm), kg m2.
+    pub inertia_xz: f64,
+    /// c.g. x, m (tractor: from steer axle; trailer: from kingpin; forward positive).
+    pub cg_x: f64,
+    /// c.g. height above ground, m.
+    pub cg_height: f64,
+}
+
+/// One axle (two wheel ends).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AxleParams {
+    pub name: String,
+    pub unit: Unit,
+    /// x, m (unit convention above).
+    pub x: f64,
+    /// Unsprung mass, kg.
+    pub unsprung_mass: f64,
+    /// Unsprung roll inertia about its c.g. (axle + wheels), kg m2.
+    pub roll_inertia: f64,
+    /// Wheel-end centre distance (dual centre for duals), m.
+    pub track: f64,
+    /// Lateral spring spread (distance between the left and right springs), m.
+    pub spring_spread: f64,
+    /// Roll centre height above ground, m: lateral forces pass from axle to body there.
+    pub roll_centre_height: f64,
+    /// Spring of ONE side.
+    pub spring: SpringParams,
+    /// Tires per wheel end (1 single, 2 duals lumped).
+    pub tires_per_wheel_end: u32,
+    pub steered: bool,
+    pub driven: bool,
+    /// Spin inertia of one wheel end, kg m2.
+    pub spin_inertia: f64,
+    /// Brake torque gain per wheel end, N m / Pa.
+    pub brake_gain: f64,
+    /// First-order lag time constant of the chamber pressure, s.
+    pub brake_time_constant: f64,
+    /// Transport delay of the pneumatic signal, s, approximated by a second first-order lag
+    /// of this time constant in series (an ODE stand-in for a pure delay).
+    pub brake_delay: f64,
+}
+
+/// Tire vertical and rolling properties shared by all wheels.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TireParams {
+    /// Free radius, m: UNLOADED_RADIUS 0.4990 of the .tir.
+    pub free_radius: f64,
+    /// Vertical stiffness per tire, N/m: 788 kN/m (Kang T3.1).
+    pub vertical_stiffness: f64,
+    /// Vertical damping per tire, N s/m [unverified placeholder].
+    pub vertical_damping: f64,
+    /// Rolling resistance coefficient: 0.0075 (VD 6, [D] for radials).
+    pub rolling_resistance: f64,
+    /// Below this speed (m/s) slips use it as the reference speed (low-speed formulation).
+    pub low_speed: f64,
+    /// Force model (stand-in until the tire branch is merged).
+    pub force_model: StandInTire,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FifthWheelParams {
+    /// Fifth-wheel x on the tractor (from steer axle), m: 0.285 m ahead of the tandem centre
+    /// (VD 2, OpenPBS [R]) with the tandem centre at -4.37 m (Kang T3.1 wheel base).
+    pub x: f64,
+    /// Kingpin / fifth-wheel height, m: 1.15 m (VD 2, LHV [R]).
+    pub height: f64,
+    /// Roll stiffness of fifth wheel + trailer structure, N m/rad: 3.5503e6 (VD 1b, GOPS [R]).
+    pub roll_stiffness: f64,
+    /// Roll damping, N m s/rad [unverified placeholder].
+    pub roll_damping: f64,
+    /// Baumgarte stabilisation natural frequency of the kingpin constraint, rad/s (numerical).
+    pub constraint_frequency: f64,
+}
+
+/// Where the tank sits on the trailer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TankMount {
+    /// Tank origin (lowest point of the section at mid-length) x from the kingpin, m:
+    /// -5.095 [D]: kingpin 1.0 m behind the front of the 12.19 m tank (VD 2 [D] range 0.9-1.0).
+    pub x: f64,
+    /// Height of the tank origin above ground, m [unverified placeholder].
+    pub bottom_height: f64,
+    /// Time constant of the first-order filter that closes the cargo algebraic loop, s
+    /// (numerical; see docs/vehicle-model.md "cargo loop").
+    pub loop_filter_time_constant: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct AeroParams {
+    /// Drag area Cd A, m2: 6.25 (VD 6 [D] 6-6.5).
+    pub drag_area: f64,
+    /// Air density, kg/m3 (ISA sea level).
+    pub air_density: f64,
+}
+
+/// Constant-speed drive controller (PI on forward speed, torque on the driven axles).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SpeedControllerParams {
+    /// Proportional gain, (m/s2) per (m/s).
+    pub kp: f64,
+    /// Integral gain, (m/s2) per m.
+    pub ki: f64,
+}
+
+/// All parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    pub tractor: SprungParams,
+    pub trailer: SprungParams,
+    pub axles: Vec<AxleParams>,
+    /// Tandems: (index of the front axle; the rear axle is the next one), load sharing.
+    pub tandems: Vec<(usize, TandemSharing)>,
+    pub tire: TireParams,
+    pub fifth_wheel: FifthWheelParams,
+    pub tank: TankMount,
+    pub aero: AeroParams,
+    pub speed_controller: SpeedControllerParams,
+    /// Brake push-out pressure, Pa: 35 kPa (VD 5a [unverified]).
+    pub brake_pushout_pressure: f64,
+    /// |roll| or |pitch| of a sprung body beyond this (rad) leaves the valid range.
+    pub max_body_angle: f64,
+}
+
+/// Typed parameter errors naming the value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ParamsError {
+    #[error("vehicle parameter {what} = {value} is invalid ({reason})")]
+    Invalid { what: String, value: f64, reason: &'static str },
+    #[error("axle {axle}: {source}")]
+    Suspension { axle: String, source: SuspensionError },
+    #[error("tandem refers to axles {front} and {} but there are {count} axles or they are on different units", front + 1)]
+    BadTandem { front: usize, count: usize },
+    #[error("cannot read vehicle file {path}: {reason}")]
+    Io { path: String, reason: String },
+    #[error("cannot parse vehicle file {path}: {reason}")]
+    Parse { path: String, reason: String },
+}
+
+fn axle(
+    name: &str,
+    unit: Unit,
+    x: f64,
+    weight_n: f64,
+    roll_inertia: f64,
+    track: f64,
+    spread: f64,
+    rc: f64,
+    spring: SpringParams,
+    duals: bool,
+    steered: bool,
+    driven: bool,
+    gain_nm_per_kpa: f64,
+    tau: f64,
+    delay: f64,
+) -> AxleParams {
+    AxleParams {
+        name: name.into(),
+        unit,
+        x,
+        unsprung_mass: weight_n / G,
+        roll_inertia,
+        track,
+        spring_spread: spread,
+        roll_centre_height: rc,
+        spring,
+        tires_per_wheel_end: if duals { 2 } else { 1 },
+        steered,
+        driven,
+        // 21.6 kg m2 per 12.00R20 tire + rim (VD 3c, Kraz [R]); duals x2 (VD 3c [D]).
+        spin_inertia: if duals { 43.2 } else { 21.6 },
+        brake_gain: gain_nm_per_kpa / 1000.0,
+        brake_time_constant: tau,
+        brake_delay: delay,
+    }
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        // Lash 13 mm (VD 1b [unverified] 13-25 mm); bump stop after 80 mm (Kraz +-0.08 m, VD 1a).
+        // Spring rates per side: Kraz (VD 1a [R]). Damping: GAVLAB 25 / 30 kN s/m (VD 1a [R]).
+        // Coulomb friction: steer 3 kN, tandem 10 kN per spring (VD 1b [unverified] ranges).
+        let steer_spring = SpringParams::linear_with_bump_stop(592_176.0, 0.013, 0.08, 3_000.0, 25_000.0);
+        let drive_spring = SpringParams::linear_with_bump_stop(1_026_439.0, 0.013, 0.08, 10_000.0, 25_000.0);
+        let trailer_spring = SpringParams::linear_with_bump_stop(710_612.0, 0.013, 0.08, 10_000.0, 30_000.0);
+        // Tractor tandem centre at -4.37 (Kang T3.1 wheel base), spacing 1.37 m (OpenPBS, VD 2 [R]).
+        let tandem_centre = -4.37;
+        let tandem_half = 0.685;
+        // Trailer group centre 9.5 m behind the kingpin (VD 2 [D] 9.2-9.8 m for the 12.19 m
+        // tank), spacing 1.31 m (Kraz, VD 2 [R]).
+        let tg = -9.5;
+        let ts = 1.31;
+        // Brake gains N m/kPa per wheel end: steer 10, drive 15, trailer 20 (VD 5a [D]).
+        // Lags: tractor delay 0.075 s + tau 0.125 s, trailer 0.25 + 0.25 s (VD 5b [unverified]).
+        let axles = vec![
+            // Steer: 9340 N unsprung (Kang T3.1); roll inertia 360 (VD 3c [D]); track 2.03 (GAVLAB,
+            // VD 2 [R]); spring spread 1.058 (Kraz, VD 1a [R]); roll centre 0.60 (VD 1b [unverified]).
+            axle("steer", Unit::Tractor, 0.0, 9_340.0, 360.0, 2.03, 1.058, 0.60, steer_spring, false, true, false, 10.0, 0.125, 0.075),
+            // Drive tandem: 22 240 N for the two axles (Kang T3.1); roll inertia 650 (VD 3c [D]);
+            // dual-centre track 1.863 (GAVLAB, VD 2 [R]); spread 0.858 (Kraz); roll centre 0.75
+            // (VD 1b [unverified] 0.7-0.8).
+            axle("drive1", Unit::Tractor, tandem_centre + tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring.clone(), true, false, true, 15.0, 0.125, 0.075),
+            axle("drive2", Unit::Tractor, tandem_centre - tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring, true, false, true, 15.0, 0.125, 0.075),
+            // Trailer axles: 665 kg each (GAVLAB, VD 2 [R]); roll inertia 178.5 tube (Kraz) + 4 wheels
+            // 100 kg at 0.93 m, about 530 kg m2 [D]; spread 1.458 (Kraz, VD 1a [R]); roll centre 0.75
+            // (VD 1b [unverified]).
+            axle("trailer1", Unit::Trailer, tg + ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
+            axle("trailer2", Unit::Trailer, tg, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
+            axle("trailer3", Unit::Trailer, tg - ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring, true, false, false, 20.0, 0.25, 0.25),
+        ];
+        Self {
+            tractor: SprungParams {
+                // 46 882 N (Kang T3.1).
+                mass: 46_882.0 / G,
+                // VD 3b [D] (GAVLAB radii of gyration applied to Kang's mass).
+                inertia: [5_060.0, 15_990.0, 14_470.0],
+                inertia_xz: 0.0,
+                // 1.3 m behind the steer axle [unverified placeholder].
+                cg_x: -1.3,
+                // 1.175 m (GOPS h1, VD 2 [R]).
+                cg_height: 1.175,
+            },
+            trailer: SprungParams {
+                // Empty tank semitrailer, 87 448 N (Kang T3.1).
+                mass: 87_448.0 / G,
+                // Thin cylindrical shell R 1.0 m, L 12.19 m (VD 3b [D]).
+                inertia: [8_900.0, 114_800.0, 114_800.0],
+                inertia_xz: 0.0,
+                // At the tank mid-length (VD 2 [D]).
+                cg_x: -5.095,
+                // 2.0 m (VD 2 [D] 1.9-2.1 m, about the tank-axis height).
+                cg_height: 2.0,
+            },
+            axles,
+            // Four-spring tandem, static 50/50 sharing (VD 1b [unverified]).
+            tandems: vec![(1, TandemSharing::Equalized { front_share: 0.5 })],
+            tire: TireParams {
+                free_radius: 0.499,
+                vertical_stiffness: 788e3,
+                vertical_damping: 500.0,
+                rolling_resistance: 0.0075,
+                low_speed: 1.0,
+                force_model: StandInTire::default(),
+            },
+            fifth_wheel: FifthWheelParams {
+                x: tandem_centre + 0.285,
+                height: 1.15,
+                roll_stiffness: 3.5503e6,
+                roll_damping: 2.0e4,
+                constraint_frequency: 30.0,
+            },
+            tank: TankMount { x: -5.095, bottom_height: 1.25, loop_filter_time_constant: 0.02 },
+            aero: AeroParams { drag_area: 6.25, air_density: 1.225 },
+            speed_controller: SpeedControllerParams { kp: 2.0, ki: 0.5 },
+            brake_pushout_pressure: 35e3,
+            max_body_angle: 0.6,
+        }
+    }
+}
+
+impl VehicleParams {
+    /// Loads a complete parameter set from TOML.
+    pub fn from_toml_file(path: &Path) -> Result<Self, ParamsError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ParamsError::Io { path: path.display().to_string(), reason: e.to_string() })?;
+        let p: Self = toml::from_str(&text)
+            .map_err(|e| ParamsError::Parse { path: path.display().to_string(), reason: e.to_string() })?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    pub fn validate(&self) -> Result<(), ParamsError> {
+        let pos = |what: &str, v: f64| -> Result<(), ParamsError> {
+            if v > 0.0 && v.is_finite() {
+                Ok(())
+            } else {
+                Err(ParamsError::Invalid { what: what.to_string(), value: v, reason: "must be finite and > 0" })
+            }
+        };
+        for (n, s) in [("tractor", &self.tractor), ("trailer", &self.trailer)] {
+            pos(&format!("{n}.mass"), s.mass)?;
+            for (i, v) in s.inertia.iter().enumerate() {
+                pos(&format!("{n}.inertia[{i}]"), *v)?;
+            }
+            pos(&format!("{n}.cg_height"), s.cg_height)?;
+        }
+        for a in &self.axles {
+            pos(&format!("{}.unsprung_mass", a.name), a.unsprung_mass)?;
+            pos(&format!("{}.roll_inertia", a.name), a.roll_inertia)?;
+            pos(&format!("{}.track", a.name), a.track)?;
+            pos(&format!("{}.spring_spread", a.name), a.spring_spread)?;
+            pos(&format!("{}.spin_inertia", a.name), a.spin_inertia)?;
+            pos(&format!("{}.brake_time_constant", a.name), a.brake_time_constant)?;
+            pos(&format!("{}.brake_delay", a.name), a.brake_delay)?;
+            a.spring.validate().map_err(|e| ParamsError::Suspension { axle: a.name.clone(), source: e })?;
+        }
+        for (front, sharing) in &self.tandems {
+            let ok = front + 1 < self.axles.len() && self.axles[*front].unit == self.axles[front + 1].unit;
+            if !ok {
+                return Err(ParamsError::BadTandem { front: *front, count: self.axles.len() });
+            }
+            if let TandemSharing::Equalized { front_share } = sharing {
+                if !(*front_share > 0.0 && *front_share < 1.0) {
+                    return Err(ParamsError::Invalid { what: "tandem.front_share".into(), value: *front_share, reason: "must be in (0, 1)" });
+                }
+            }
+        }
+        pos("tire.free_radius", self.tire.free_radius)?;
+        pos("tire.vertical_stiffness", self.tire.vertical_stiffness)?;
+        pos("tire.low_speed", self.tire.low_speed)?;
+        pos("fifth_wheel.roll_stiffness", self.fifth_wheel.roll_stiffness)?;
+        pos("fifth_wheel.constraint_frequency", self.fifth_wheel.constraint_frequency)?;
+        pos("tank.loop_filter_time_constant", self.tank.loop_filter_time_constant)?;
+        pos("max_body_angle", self.max_body_angle)?;
+        Ok(())
+    }
+
+    /// Total mass without cargo, kg.
+    pub fn empty_mass(&self) -> f64 {
+        self.tractor.mass + self.trailer.mass + self.axles.iter().map(|a| a.unsprung_mass).sum::<f64>()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn defaults_validate_and_roundtrip_toml() {
+        let p = VehicleParams::default();
+        p.validate().unwrap();
+        let s = toml::to_string(&p).unwrap();
+        let q: VehicleParams = toml::from_str(&s).unwrap();
+        assert_eq!(p, q);
+    }
+    #[test]
+    fn bad_values_are_named() {
+        let mut p = VehicleParams::default();
+        p.axles[2].track = f64::NAN;
+        let e = p.validate().unwrap_err();
+        assert!(e.to_string().contains("drive2.track"), "{e}");
+    }
+}
