@@ -5,7 +5,10 @@ use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
 use tankdyn::vehicle::params::{Unit, VehicleParams};
 use tankdyn::vehicle::bodies::solve_in_place;
-use tankdyn::vehicle::tire_force::StandInTire;
+use tankdyn::vehicle::tire::magic_formula::MagicFormula;
+use tankdyn::vehicle::tire_force::TireForceModel;
+
+type Tire = MagicFormula;
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
 
@@ -17,10 +20,9 @@ fn rigid_cargo(mass: f64) -> FixedCargo {
     FixedCargo(CargoState { mass, cg: [0.0, 0.0, 1.0], inertia_cg: [[ixx, 0.0, 0.0], [0.0, iyy, 0.0], [0.0, 0.0, iyy]] })
 }
 
-fn model(mode: SpeedMode, cargo_mass: f64, mu: f64) -> VehicleModel<StandInTire> {
+fn model(mode: SpeedMode, cargo_mass: f64, mu: f64) -> VehicleModel<Tire> {
     let p = VehicleParams::default();
-    let tire = p.tire.force_model.clone();
-    VehicleModel::new(p, tire, Box::new(rigid_cargo(cargo_mass)), mu, mode).unwrap()
+    VehicleModel::new(p, MagicFormula::default_tire(), Box::new(rigid_cargo(cargo_mass)), mu, mode).unwrap()
 }
 
 #[test]
@@ -41,7 +43,7 @@ fn static_equilibrium_wheel_loads_sum_to_weight() {
     }
 }
 
-fn run(m: &VehicleModel<StandInTire>, x: &mut Vec<f64>, t_end: f64, h: f64, inputs: &dyn Fn(f64) -> VehicleInputs) {
+fn run(m: &VehicleModel<Tire>, x: &mut Vec<f64>, t_end: f64, h: f64, inputs: &dyn Fn(f64) -> VehicleInputs) {
     let mut f = |t: f64, s: &[f64]| m.derivatives(t, s, &inputs(t));
     rk4_integrate(&mut f, 0.0, t_end, x, h).unwrap();
 }
@@ -64,7 +66,7 @@ fn straight_running_at_constant_speed_stays_straight() {
 }
 
 /// Body-frame yaw rate of the tractor and trailer (rad/s) and articulation (tractor yaw - trailer yaw).
-fn yaw_state(m: &VehicleModel<StandInTire>, x: &[f64]) -> (f64, f64, f64) {
+fn yaw_state(m: &VehicleModel<Tire>, x: &[f64]) -> (f64, f64, f64) {
     let lay = m.layout;
     let d = m.derivatives(0.0, x, &VehicleInputs::new(0.0, 0.0)).unwrap();
     (d[lay.body(0) + 5], d[lay.body(1) + 5], x[lay.body(0) + 5] - x[lay.body(1) + 5])
@@ -80,9 +82,9 @@ fn ramp(t: f64, t0: f64, dur: f64, value: f64) -> f64 {
 /// force is C_axle * slip angle, C_axle the tire's cornering stiffness at the static wheel
 /// loads of the nonlinear model, acting a pneumatic trail behind the axle.
 /// Returns (yaw rate rad/s, articulation rad, tractor lateral velocity m/s).
-fn linear_steady_state(m: &VehicleModel<StandInTire>, static_fz: &[f64], u: f64, delta: f64) -> (f64, f64, f64) {
+fn linear_steady_state(m: &VehicleModel<Tire>, static_fz: &[f64], u: f64, delta: f64) -> (f64, f64, f64) {
     let p = &m.params;
-    let tire = &p.tire.force_model;
+    let tire = &m.tire;
     let cargo = m.cargo.state([0.0; 3], 0.0, 0.0).unwrap();
     let mut m1 = p.tractor.mass;
     let mut s1 = p.tractor.mass * p.tractor.cg_x;
@@ -98,7 +100,6 @@ fn linear_steady_state(m: &VehicleModel<StandInTire>, static_fz: &[f64], u: f64,
         }
     }
     let (xc1, xc2) = (s1 / m1, s2 / m2);
-    let trail = tire.pneumatic_trail;
     let k1 = p.fifth_wheel.x - xc1;
     let k2 = -xc2;
     // unknowns z = [v1, r, gamma, fc, v2]; rows: eq1..eq5, A z = b
@@ -106,7 +107,14 @@ fn linear_steady_state(m: &VehicleModel<StandInTire>, static_fz: &[f64], u: f64,
     let mut b = [0.0; 5];
     for (i, ax) in p.axles.iter().enumerate() {
         let n = ax.tires_per_wheel_end as f64;
-        let c: f64 = (0..2).map(|s| n * tire.cornering_stiffness_at(static_fz[2 * i + s] / n)).sum();
+        // cornering stiffness and pneumatic trail of the tire at its static load (central
+        // differences at zero slip; the model mounts right tires mirrored, so the .tir's
+        // ply-steer offsets cancel per axle)
+        let a0 = 1e-4;
+        let f = |fz: f64, a: f64| TireForceModel::forces(tire, fz, 0.0, a, 1.0);
+        let c: f64 = (0..2).map(|s| { let fz = static_fz[2 * i + s] / n; n * (f(fz, a0).1 - f(fz, -a0).1) / (2.0 * a0) }).sum();
+        let fz = static_fz[2 * i] / n;
+        let trail = -(f(fz, a0).2 - f(fz, -a0).2) / (f(fz, a0).1 - f(fz, -a0).1);
         let d = if ax.steered { delta } else { 0.0 };
         if ax.unit == Unit::Tractor {
             let arm = ax.x - xc1 - trail;

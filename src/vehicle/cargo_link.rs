@@ -40,3 +40,14 @@ impl CargoSource for FixedCargo {
         self.0.mass
     }
 }
+
+/// The 3-D quasi-static (or equivalent rigid) cargo of the slosh layer.
+impl CargoSource for crate::slosh::loads::Cargo {
+    fn state(&self, accel: [f64; 3], roll: f64, pitch: f64) -> Result<CargoState, SloshError> {
+        let l = self.evaluate(&crate::slosh::loads::CargoInput { accel, roll, pitch })?;
+        Ok(CargoState { mass: l.mass, cg: l.cg, inertia_cg: l.inertia_cg })
+    }
+    fn mass(&self) -> f64 {
+        crate::slosh::loads::Cargo::mass(self)
+    }
+}

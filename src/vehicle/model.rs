@@ -414,7 +414,15 @@ impl<T: TireForceModel> VehicleModel<T> {
                 let vref = vx.abs().max(p.tire.low_speed);
                 let kappa = (omega * r_eff - vx) / vref;
                 let alpha = (-vy / vref).atan();
-                let (fx_t, fy_t, mz_t) = self.tire.forces(fz / nt, kappa, alpha, self.mu);
+                // Right-side tires are mounted mirrored (MF-Tyre TYRESIDE = RIGHT): the tire
+                // sees the mirrored slip angle and its Fy, Mz are mirrored back, so ply-steer
+                // and conicity shifts of the .tir cancel between the sides.
+                let (fx_t, fy_t, mz_t) = if s == 0 {
+                    self.tire.forces(fz / nt, kappa, alpha, self.mu)
+                } else {
+                    let (fx_m, fy_m, mz_m) = self.tire.forces(fz / nt, kappa, -alpha, self.mu);
+                    (fx_m, -fy_m, -mz_m)
+                };
                 let (fx, fy, mz) = (nt * fx_t, nt * fy_t, nt * mz_t);
                 wheel_slip[k] = kappa;
                 wheel_alpha[k] = alpha;

@@ -120,9 +120,34 @@ impl TireForceModel for StandInTire {
     }
 }
 
+/// The Magic Formula tire of `vehicle::tire` (MF 5.2 from the `.tir`). Its slip angle is
+/// defined with the opposite sign (`atan(v_y/|v_x|)`), hence the negation; camber is zero.
+impl TireForceModel for crate::vehicle::tire::magic_formula::MagicFormula {
+    fn forces(&self, fz: f64, kappa: f64, alpha: f64, mu_scale: f64) -> (f64, f64, f64) {
+        let f = self.forces_unchecked(&crate::vehicle::tire::magic_formula::SlipInput {
+            fz,
+            kappa,
+            alpha: -alpha,
+            gamma: 0.0,
+            mu_road: mu_scale,
+        });
+        (f.fx, f.fy, f.mz)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[test]
+    fn magic_formula_adapter_follows_this_module_sign_convention() {
+        use crate::vehicle::tire::magic_formula::MagicFormula;
+        let mf = MagicFormula::default_tire();
+        let (fx, fy, _) = mf.forces(20e3, 0.01, 0.01, 1.0);
+        assert!(fy > 0.0 && fx > 0.0, "fx {fx} fy {fy}");
+        let c = mf.forces(20e3, 0.0, 1e-4, 1.0).1 / 1e-4;
+        // vehicle.md: about 2530 N/deg at 20 kN
+        assert!((c / (2530.0 * 180.0 / std::f64::consts::PI) - 1.0).abs() < 0.05, "{c}");
+    }
     #[test]
     fn small_slip_slopes_match_the_stiffness_data() {
         let t = StandInTire::default();
