@@ -201,3 +201,145 @@ fn linear_range_steady_yaw_rate_and_articulation_match_linear_3dof() {
         assert!(eg.abs() < 0.05, "articulation rel {eg}");
     }
 }
+
+/// Runs with `h` until `t_end` or until `stop(x)`, sampling every `dt` with `sample(t, x)`.
+fn run_sampled(
+    m: &VehicleModel<Tire>,
+    x: &mut Vec<f64>,
+    t_end: f64,
+    h: f64,
+    dt: f64,
+    inputs: &dyn Fn(f64) -> VehicleInputs,
+    sample: &mut dyn FnMut(f64, &[f64]) -> bool,
+) {
+    let mut f = |t: f64, s: &[f64]| m.derivatives(t, s, &inputs(t));
+    let mut t = 0.0;
+    while t < t_end - 1e-12 {
+        rk4_integrate(&mut f, t, t + dt, x, h).unwrap();
+        t += dt;
+        if !sample(t, x) {
+            break;
+        }
+    }
+}
+
+fn forward_speed(m: &VehicleModel<Tire>, x: &[f64]) -> f64 {
+    let o = m.layout.body(0);
+    (x[o + 6].powi(2) + x[o + 7].powi(2)).sqrt()
+}
+
+/// Peak and sliding (kappa = -1) longitudinal friction coefficients of the tire at `fz`.
+fn friction_coefficients(tire: &Tire, fz: f64, mu: f64) -> (f64, f64) {
+    let peak = (1..=400).map(|i| -TireForceModel::forces(tire, fz, -(i as f64) * 0.0025, 0.0, mu).0).fold(0.0, f64::max);
+    let slide = -TireForceModel::forces(tire, fz, -1.0, 0.0, mu).0;
+    (peak / fz, slide / fz)
+}
+
+#[test]
+fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
+    let v0 = 20.0;
+    // Dry road, moderate treadle: no lock; the deceleration equals the brake torques over the
+    // rolling radius plus the resistances, and never exceeds the tires' peak friction.
+    let m = model(SpeedMode::Free, 20_000.0, 1.0);
+    let mut x = initial_state(&m, v0).unwrap();
+    let treadle = 400e3;
+    let mass = m.total_mass();
+    let mut decel = Vec::new();
+    let mut min_wheel_ratio = f64::INFINITY;
+    run_sampled(&m, &mut x, 3.0, 0.002, 0.01, &|_| VehicleInputs::new(0.0, treadle), &mut |t, s| {
+        let ev = m.evaluate(t, s, &VehicleInputs::new(0.0, treadle)).unwrap();
+        if t > 2.0 {
+            let torque: f64 = (0..m.params.axles.len())
+                .flat_map(|i| {
+                    let a = &m.params.axles[i];
+                    (0..2).map(move |k| a.brake_gain * (s[m.layout.brake(2 * i + k) + 1] - m.params.brake_pushout_pressure).max(0.0))
+                })
+                .sum();
+            let fz: f64 = ev.wheel_fz.iter().sum();
+            let v = forward_speed(&m, s);
+            let drag = 0.5 * m.params.aero.air_density * m.params.aero.drag_area * v * v;
+            let expected = (torque / (m.params.tire.free_radius - 0.015) + m.params.tire.rolling_resistance * fz + drag) / mass;
+            decel.push((-ev.body_accel[0][0], expected));
+        }
+        for k in 0..12 {
+            min_wheel_ratio = min_wheel_ratio.min(s[m.layout.wheel(k)] * m.params.tire.free_radius / forward_speed(&m, s));
+        }
+        true
+    });
+    let (a_sim, a_exp) = decel[decel.len() / 2];
+    let (mu_peak, _) = friction_coefficients(&m.tire, 28e3, 1.0);
+    println!("dry 400 kPa: decel {a_sim:.4} m/s2, torque-based {a_exp:.4}, min wheel speed ratio {min_wheel_ratio:.3}, peak mu {mu_peak:.3}");
+    assert!(((a_sim - a_exp) / a_exp).abs() < 0.03);
+    assert!(a_sim < mu_peak * G && min_wheel_ratio > 0.8);
+
+    // Wet road (mu scale 0.35), over-braking: wheels lock; the deceleration lies between the
+    // sliding and the peak friction; the stopping distance between the two friction bounds.
+    let mu = 0.35;
+    let m = model(SpeedMode::Free, 20_000.0, mu);
+    let mut x = initial_state(&m, v0).unwrap();
+    let treadle = 700e3;
+    let mut locked_at_speed = false;
+    let mut locked_decel = Vec::new();
+    let mut stop_time = f64::NAN;
+    run_sampled(&m, &mut x, 20.0, 0.002, 0.01, &|_| VehicleInputs::new(0.0, treadle), &mut |t, s| {
+        let v = forward_speed(&m, s);
+        let all_locked = (0..12).all(|k| s[m.layout.wheel(k)].abs() * m.params.tire.free_radius < 0.05 * v);
+        if all_locked && v > 5.0 {
+            locked_at_speed = true;
+            let ev = m.evaluate(t, s, &VehicleInputs::new(0.0, treadle)).unwrap();
+            locked_decel.push(-ev.body_accel[0][0]);
+        }
+        if v < 0.05 {
+            stop_time = t;
+            return false;
+        }
+        true
+    });
+    let o = m.layout.body(0);
+    let x0 = m.params.tractor.cg_x;
+    let distance = x[o] - x0;
+    let (mu_peak_wet, mu_slide_wet) = friction_coefficients(&m.tire, 28e3, mu);
+    let mean_locked = locked_decel.iter().sum::<f64>() / locked_decel.len().max(1) as f64;
+    println!(
+        "wet {mu}, 700 kPa: all wheels locked at speed {locked_at_speed}, locked decel {mean_locked:.4} m/s2 (sliding {:.4}, peak {:.4}), stop in {stop_time:.2} s over {distance:.2} m",
+        mu_slide_wet * G,
+        mu_peak_wet * G
+    );
+    assert!(locked_at_speed, "over-braking on the wet road must lock the wheels");
+    assert!(mean_locked > 0.9 * mu_slide_wet * G && mean_locked < 1.05 * mu_peak_wet * G);
+    let lower = v0 * v0 / (2.0 * mu_peak_wet * G);
+    let upper = v0 * 0.6 + v0 * v0 / (2.0 * 0.9 * mu_slide_wet * G);
+    assert!(distance > lower && distance < upper, "distance {distance} not in [{lower}, {upper}]");
+}
+
+#[test]
+fn halving_the_step_changes_key_outputs_less_than_half_a_percent() {
+    // ramp-step steer 1 deg at 90 km/h (issue 5 item 8)
+    let speed = 25.0;
+    let delta = 1.0f64.to_radians();
+    let outputs = |h: f64| {
+        let m = model(SpeedMode::Constant { target: speed }, 20_000.0, 1.0);
+        let mut x = initial_state(&m, speed).unwrap();
+        let mut peak = [0.0f64; 4];
+        run_sampled(&m, &mut x, 6.0, h, 0.02, &|t| VehicleInputs::new(ramp(t, 0.5, 0.5, delta), 0.0), &mut |t, s| {
+            let ev = m.evaluate(t, s, &VehicleInputs::new(ramp(t, 0.5, 0.5, delta), 0.0)).unwrap();
+            let lay = m.layout;
+            let vals = [ev.state_dot[lay.body(0) + 5], ev.body_accel[1][1], s[lay.body(1) + 3], s[lay.body(0) + 5] - s[lay.body(1) + 5]];
+            for k in 0..4 {
+                peak[k] = peak[k].max(vals[k].abs());
+            }
+            true
+        });
+        peak
+    };
+    // 1 ms is the runner's internal step (the smoothed suspension Coulomb friction is the
+    // stiffest element; at 2 ms the trailer roll is 1 % off)
+    let coarse = outputs(0.001);
+    let fine = outputs(0.0005);
+    let names = ["tractor yaw rate", "trailer ay", "trailer roll", "articulation"];
+    for k in 0..4 {
+        let rel = (coarse[k] - fine[k]) / fine[k];
+        println!("{}: h 1 ms {:.6}, 0.5 ms {:.6}, rel {rel:.2e}", names[k], coarse[k], fine[k]);
+        assert!(rel.abs() < 0.005);
+    }
+}
