@@ -1,0 +1,109 @@
+//! Dynamic vehicle with the 3-D quasi-static liquid cargo (issue 5 item 5): the algebraic loop,
+//! liquid vs the equivalent rigid cargo, fill 1 identity.
+use tankdyn::geometry::shapes::circle;
+use tankdyn::simulation::integrator::rk4_integrate;
+use tankdyn::slosh::loads::{Cargo, CargoMode};
+use tankdyn::slosh::tank3d::Tank;
+use tankdyn::vehicle::equilibrium::initial_state;
+use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
+use tankdyn::vehicle::params::VehicleParams;
+use tankdyn::vehicle::tire::magic_formula::MagicFormula;
+
+const G: f64 = tankdyn::STANDARD_GRAVITY;
+
+fn cargo(fill: f64, mode: CargoMode) -> Cargo {
+    // circular cleanbore tank, radius 1.0 m, length 12.19 m (Kang T3.1), water
+    let tank = Tank::cleanbore(circle(1.0).unwrap(), 12.19, fill).unwrap();
+    Cargo::new(tank, 1000.0, mode).unwrap()
+}
+
+fn model(c: Cargo, filter_tau: f64) -> VehicleModel<MagicFormula> {
+    let mut p = VehicleParams::default();
+    p.tank.loop_filter_time_constant = filter_tau;
+    VehicleModel::new(p, MagicFormula::default_tire(), Box::new(c), 1.0, SpeedMode::Constant { target: 20.0 }).unwrap()
+}
+
+fn steer(t: f64) -> VehicleInputs {
+    VehicleInputs::new(1.5f64.to_radians() * ((t - 0.5) / 0.5).clamp(0.0, 1.0), 0.0)
+}
+
+/// Runs the 20 m/s ramp-step steer for `t_end`; returns the final state and the peak trailer roll.
+fn turn(m: &VehicleModel<MagicFormula>, t_end: f64) -> (Vec<f64>, f64) {
+    let mut x = initial_state(m, 20.0).unwrap();
+    let mut f = |t: f64, s: &[f64]| m.derivatives(t, s, &steer(t));
+    let mut peak = 0.0f64;
+    let mut t = 0.0;
+    while t < t_end - 1e-9 {
+        rk4_integrate(&mut f, t, t + 0.02, &mut x, 0.001).unwrap();
+        t += 0.02;
+        peak = peak.max(x[m.layout.body(1) + 3].abs());
+    }
+    (x, peak)
+}
+
+#[test]
+fn quasi_static_liquid_equilibrium_loop_and_rigid_comparison() {
+    let liquid = model(cargo(0.5, CargoMode::QuasiStatic), 0.02);
+    let x0 = initial_state(&liquid, 20.0).unwrap();
+    let ev = liquid.evaluate(0.0, &x0, &steer(0.0)).unwrap();
+    let weight = liquid.total_mass() * G;
+    let sum: f64 = ev.wheel_fz.iter().sum();
+    println!("liquid 0.5: cargo {:.1} kg, sum Fz / weight - 1 = {:e}", liquid.cargo.mass(), sum / weight - 1.0);
+    assert!((sum / weight - 1.0).abs() < 1e-6);
+
+    let (x_liq, peak_liq) = turn(&liquid, 8.0);
+    // loop closure: in the steady turn the filtered acceleration equals the actual one, and the
+    // c.g. used equals a fresh cargo evaluation at the actual acceleration (a converged fixed point)
+    let ev = liquid.evaluate(8.0, &x_liq, &steer(8.0)).unwrap();
+    let lay = liquid.layout;
+    let cf = lay.cargo_filter();
+    let filt = [x_liq[cf], x_liq[cf + 1], x_liq[cf + 2]];
+    let o2 = lay.body(1);
+    let fresh = liquid.cargo.state(ev.tank_accel, x_liq[o2 + 3], x_liq[o2 + 4]).unwrap();
+    let da = (0..3).fold(0.0f64, |m, k| m.max((filt[k] - ev.tank_accel[k]).abs()));
+    let dcg = (0..3).fold(0.0f64, |m, k| m.max((fresh.cg[k] - ev.cargo.cg[k]).abs()));
+    println!("steady turn: tank accel {:?} m/s2, filter error {da:e} m/s2, c.g. fixed-point error {dcg:e} m, c.g. {:?}", ev.tank_accel, ev.cargo.cg);
+    // (8 s after the steer the turn still creeps; the filter lags by tau * d(accel)/dt)
+    assert!(da < 0.01 * ev.tank_accel[1].abs() && dcg < 0.01 * ev.cargo.cg[1].abs());
+    assert!(ev.cargo.cg[1] < -0.05, "liquid must move outward (to -y in a left turn): {:?}", ev.cargo.cg);
+
+    let rigid = model(cargo(0.5, CargoMode::Rigid), 0.02);
+    let (x_rig, peak_rig) = turn(&rigid, 8.0);
+    let (roll_liq, roll_rig) = (x_liq[o2 + 3], x_rig[o2 + 3]);
+    println!("trailer roll steady: liquid {roll_liq:.5} rad, rigid {roll_rig:.5} rad; peaks {peak_liq:.5} / {peak_rig:.5}");
+    assert!(roll_liq > roll_rig * 1.02, "the shifting liquid must roll the trailer more");
+
+    // halving the loop filter time constant changes the peak trailer roll < 0.5 %
+    let (_, peak_half) = turn(&model(cargo(0.5, CargoMode::QuasiStatic), 0.01), 8.0);
+    let rel = (peak_half - peak_liq) / peak_liq;
+    println!("filter tau 0.02 -> 0.01 s: peak roll {peak_liq:.6} -> {peak_half:.6} ({rel:.2e})");
+    assert!(rel.abs() < 0.005);
+}
+
+/// Compares liquid and rigid runs at `fill`: max relative state difference and where.
+fn liquid_vs_rigid(fill: f64) -> (usize, f64, f64, f64) {
+    let (x_l, _) = turn(&model(cargo(fill, CargoMode::QuasiStatic), 0.02), 3.0);
+    let (x_r, _) = turn(&model(cargo(fill, CargoMode::Rigid), 0.02), 3.0);
+    let (k, d) = x_l.iter().zip(&x_r).enumerate().fold((0, 0.0f64), |m, (k, (a, b))| {
+        let d = (a - b).abs() / (1.0 + b.abs());
+        if d > m.1 { (k, d) } else { m }
+    });
+    (k, d, x_l[k], x_r[k])
+}
+
+#[test]
+fn near_fill_one_liquid_and_rigid_agree() {
+    // The liquid cannot move in a (nearly) full tank: at fill 0.9999 the two cargo models give
+    // the same motion to within the residual ullage (0.01 % of the volume).
+    let (k, d, a, b) = liquid_vs_rigid(0.9999);
+    println!("fill 0.9999: max relative state difference {d:e} at state {k}: {a} vs {b}");
+    assert!(d < 1e-3);
+}
+
+#[test]
+#[ignore = "slosh3d bug (reported): Cargo at fill exactly 1.0 returns a static c.g. y of 0.424 m (Rigid) and c.g. x 9.4 m with negative inertia under acceleration (QuasiStatic)"]
+fn at_fill_one_liquid_and_rigid_are_identical() {
+    let (k, d, a, b) = liquid_vs_rigid(1.0);
+    println!("fill 1: max relative state difference {d:e} at state {k}: {a} vs {b}");
+    assert!(d < 1e-9);
+}
