@@ -2,6 +2,7 @@
 use clap::{Parser, Subcommand};
 
 mod section;
+mod simulate;
 mod slosh;
 
 #[derive(Parser)]
@@ -19,6 +20,8 @@ enum Command {
     Section(section::SectionArgs),
     /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
     Slosh(slosh::SloshArgs),
+    /// Run a maneuver of the dynamic vehicle model natively (CSV + PNG + FMPy input CSV)
+    Simulate(simulate::SimulateArgs),
 }
 
 #[derive(clap::Args)]
@@ -34,5 +37,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Package(_a) => Err("packaging not implemented yet".into()),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
+        Command::Simulate(a) => simulate::run(a),
     }
 }

@@ -2,3 +2,6 @@
 #![forbid(unsafe_code)]
 
 pub mod integrator;
+pub mod maneuver;
+pub mod runner;
+pub mod setup;

@@ -9,6 +9,7 @@ pub mod brake;
 pub mod cargo_link;
 pub mod equilibrium;
 pub mod model;
+pub mod outputs;
 pub mod params;
 pub mod suspension;
 pub mod tire;

@@ -1,0 +1,109 @@
+//! `tankdyn simulate`: runs a built-in maneuver of issue 5 item 8 natively (static
+//! equilibrium, RK4 at 1 ms) and writes CSV, PNG and the FMPy input CSV.
+#![forbid(unsafe_code)]
+
+use std::path::PathBuf;
+use tankdyn::plot::{panels, Panel, Series};
+use tankdyn::simulation::maneuver::{by_name, names};
+use tankdyn::simulation::runner::{run as run_maneuver, Trace, INTERNAL_STEP};
+use tankdyn::simulation::setup::{build_model, cargo_mode};
+
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// Maneuver name (ramp_step_1deg_90kmh, ramp_step_3deg_60kmh, path_change_100kmh,
+    /// evasive_100kmh, braking_in_turn_{0.5,0.8}deg_{dry,wet})
+    #[arg(long)]
+    pub maneuver: String,
+    /// Fill ratio in (0, 1]
+    #[arg(long, default_value_t = 0.5)]
+    pub fill: f64,
+    /// Comma-separated tank shapes (catalogue names or section files); each is run
+    #[arg(long, value_delimiter = ',', default_value = "circular")]
+    pub shape: Vec<String>,
+    /// Comma-separated cargo models: quasi_static, rigid
+    #[arg(long, value_delimiter = ',', default_value = "quasi_static")]
+    pub cargo: Vec<String>,
+    /// Cargo density, kg/m3
+    #[arg(long, default_value_t = 1000.0)]
+    pub density: f64,
+    /// Optional vehicle parameter TOML (complete set, e.g. data/vehicle_dynamic.toml)
+    #[arg(long)]
+    pub vehicle: Option<PathBuf>,
+    /// Output sampling step, s
+    #[arg(long, default_value_t = 0.01)]
+    pub output_step: f64,
+    /// Output directory
+    #[arg(long, default_value = "out/simulate")]
+    pub out: PathBuf,
+}
+
+pub fn run(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let man = by_name(&a.maneuver)?;
+    std::fs::create_dir_all(&a.out)?;
+    std::fs::write(a.out.join(format!("{}_inputs.csv", man.name)), man.input_csv(0.01))?;
+    let mut runs: Vec<(String, Trace)> = Vec::new();
+    for shape in &a.shape {
+        for c in &a.cargo {
+            let mode = cargo_mode(c)?;
+            let model = build_model(a.vehicle.as_deref(), shape, a.fill, a.density, mode, man.mu, man.speed_mode)?;
+            let trace = run_maneuver(&model, &man, INTERNAL_STEP, a.output_step)?;
+            let label = format!("{shape}, {c}, fill {}", a.fill);
+            let file = a.out.join(format!("{}_{}_{}_fill{}.csv", man.name, sanitize(shape), c, a.fill));
+            std::fs::write(&file, trace.to_csv())?;
+            println!("{label}: {} samples -> {}", trace.rows.len(), file.display());
+            if let Some(msg) = &trace.stopped {
+                println!("  stopped early (model valid range): {msg}");
+            }
+            runs.push((label, trace));
+        }
+    }
+    let plots: [(&str, &str, f64); 9] = [
+        ("tractor.ay", "m/s2", 1.0),
+        ("trailer.ay", "m/s2", 1.0),
+        ("tractor.yaw_rate", "deg/s", 180.0 / std::f64::consts::PI),
+        ("articulation", "deg", 180.0 / std::f64::consts::PI),
+        ("tractor.roll", "deg", 180.0 / std::f64::consts::PI),
+        ("trailer.roll", "deg", 180.0 / std::f64::consts::PI),
+        ("trailer.ltr", "-", 1.0),
+        ("tractor.speed", "m/s", 1.0),
+        ("cargo.cg.y", "m", 1.0),
+    ];
+    let mut ps: Vec<Panel> = plots
+        .iter()
+        .map(|(name, unit, k)| Panel {
+            title: name.to_string(),
+            x_label: "time (s)".into(),
+            y_label: unit.to_string(),
+            series: runs
+                .iter()
+                .map(|(l, t)| {
+                    let time = t.column("time").unwrap_or_default();
+                    let v = t.column(name).unwrap_or_default();
+                    Series::new(l.clone(), time.iter().zip(&v).map(|(a, b)| (*a, b * k)).collect())
+                })
+                .collect(),
+        })
+        .collect();
+    ps.push(Panel {
+        title: "path (tractor c.g.)".into(),
+        x_label: "x (m)".into(),
+        y_label: "y (m)".into(),
+        series: runs
+            .iter()
+            .map(|(l, t)| {
+                let x = t.column("tractor.x").unwrap_or_default();
+                let y = t.column("tractor.y").unwrap_or_default();
+                Series::new(l.clone(), x.into_iter().zip(y).collect())
+            })
+            .collect(),
+    });
+    let png = a.out.join(format!("{}_fill{}.png", man.name, a.fill));
+    panels(&png, &format!("{}: {}", man.name, man.description), &ps, 2)?;
+    println!("plot -> {}", png.display());
+    let _ = names;
+    Ok(())
+}
+
+fn sanitize(s: &str) -> String {
+    s.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' || c == '.' { c } else { '_' }).collect()
+}
