@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 mod rollover;
 mod package;
 mod section;
+mod simulate;
 mod slosh;
 mod optimize;
 use package::PackageArgs;
@@ -27,6 +28,8 @@ enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Static rollover thresholds vs fill (thesis ch. 3): CSV, PNG, gains table, histories
     Rollover(rollover::RolloverArgs),
+    /// Run a maneuver of the dynamic vehicle model natively (CSV + PNG + FMPy input CSV)
+    Simulate(simulate::SimulateArgs),
 }
 
 
@@ -38,5 +41,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Slosh(a) => slosh::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Rollover(a) => rollover::run(a),
+        Command::Simulate(a) => simulate::run(a),
     }
 }

@@ -1,1 +1,7 @@
-//! (not yet implemented; see the open issues)
+//! Simulation layer: integrators, maneuvers and the runner for the dynamic vehicle model.
+#![forbid(unsafe_code)]
+
+pub mod integrator;
+pub mod maneuver;
+pub mod runner;
+pub mod setup;
