@@ -7,7 +7,6 @@ use tankdyn::simulation::maneuver::by_name;
 use tankdyn::simulation::runner::{run, INTERNAL_STEP};
 use tankdyn::simulation::setup::build_model;
 use tankdyn::slosh::loads::CargoMode;
-use tankdyn::vehicle::cargo_link::CargoSource;
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::VehicleInputs;
 use tankdyn::vehicle::tire_force::TireForceModel;
@@ -28,7 +27,7 @@ fn benches(c: &mut Criterion) {
                 b.iter(|| {
                     let mut s = 0.0;
                     for k in 0..12 {
-                        let (fx, fy, _) = m.tire.forces(black_box(14e3 + 100.0 * k as f64), -0.01, 0.01, 1.0);
+                        let (fx, fy, _) = TireForceModel::forces(&m.tire, black_box(14e3 + 100.0 * k as f64), -0.01, 0.01, 1.0);
                         s += fx + fy;
                     }
                     black_box(s)

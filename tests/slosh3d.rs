@@ -6,7 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use slosh3d_support::{brute_force, circle, eight_arc_like, ellipse, rectangle};
 use std::f64::consts::PI;
-use tankdyn::geometry::{HalfPlane, Section, Vec2};
+use tankdyn::geometry::{Section, Vec2};
 use tankdyn::slosh::tank3d::{Compartment, LoadShift, Tank, VolumeMoments};
 use tankdyn::STANDARD_GRAVITY as G;
 
