@@ -9,7 +9,7 @@ echo "== build and package"
 cargo build --release
 cargo run --release -- package
 echo "== cargo test"
-cargo test 2>&1
+cargo test --release 2>&1
 echo "== independent importer (fmi crate 0.8) loads fmu/TankSlosh.fmu"
 CARGO_TARGET_DIR=target/importer cargo test --manifest-path tests/importer/Cargo.toml 2>&1
 echo "== Python FMU benches (FMPy 0.3.32)"
