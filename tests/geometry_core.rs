@@ -81,3 +81,46 @@ fn support_matches_dense_sampling() {
         assert!((lo - slo).abs() < 1e-6 && (hi - shi).abs() < 1e-6, "angle {th}");
     }
 }
+
+/// Third moments: closed forms for a circle and a rectangle, and arcs (closed-form
+/// trigonometric moments) against a dense inscribed polygon (lines, Gauss-Legendre) for clips
+/// at random surface angles and offsets.
+#[test]
+fn third_moments_closed_forms_and_dense_polygon() {
+    let r = 1.015;
+    let q = circle(r).full_third_moments();
+    let a = PI * r * r;
+    // about the centre (0, r): odd moments in y vanish; ∫z³ = A (r³ + 3 r r²/4); ∫y²z = r ∫y².
+    assert!(q.yyy.abs() < 1e-12 && q.yzz.abs() < 1e-12, "{q:?}");
+    assert!((q.zzz - a * (r.powi(3) + 0.75 * r.powi(3))).abs() < 1e-12, "{q:?}");
+    assert!((q.yyz - r * PI * r.powi(4) / 4.0).abs() < 1e-12, "{q:?}");
+    // Rectangle [y0, y1] x [z0, z1].
+    let (y0, y1, z0, z1) = (-0.7, 1.3, 0.2, 1.1);
+    let rect = Section::polygon(&[Vec2::new(y0, z0), Vec2::new(y1, z0), Vec2::new(y1, z1), Vec2::new(y0, z1)]).unwrap();
+    let q = rect.full_third_moments();
+    let iy = |k: i32| (y1.powi(k + 1) - y0.powi(k + 1)) / (k + 1) as f64;
+    let iz = |k: i32| (z1.powi(k + 1) - z0.powi(k + 1)) / (k + 1) as f64;
+    for (got, want) in [(q.yyy, iy(3) * iz(0)), (q.yyz, iy(2) * iz(1)), (q.yzz, iy(1) * iz(2)), (q.zzz, iy(0) * iz(3))] {
+        assert!((got - want).abs() < 1e-13, "{got} vs {want}");
+    }
+    // Clips of an ellipse-and-circle section against its dense polygon.
+    let section = tankdyn::geometry::catalog::section("modified_oval").unwrap();
+    let pts = section.sample_boundary(4000);
+    let poly = Section::polygon(&pts).unwrap();
+    let scale = section.full_third_moments().zzz.abs();
+    for k in 0..24 {
+        let th = -1.3 + 2.6 * k as f64 / 23.0;
+        let n = Vec2::new(th.sin(), th.cos());
+        let (lo, hi) = section.support(n);
+        for f in [0.05, 0.3, 0.5, 0.77, 0.97] {
+            let hp = HalfPlane { normal: n, offset: lo + f * (hi - lo) };
+            let (c1, q1) = section.clip_with_third(hp);
+            let (c2, q2) = poly.clip_with_third(hp);
+            assert_eq!(c1.moments, section.clip(hp).moments, "clip_with_third changes the area moments");
+            assert!((c1.moments.area - c2.moments.area).abs() < 1e-6 * section.area());
+            for (g, w) in [(q1.yyy, q2.yyy), (q1.yyz, q2.yyz), (q1.yzz, q2.yzz), (q1.zzz, q2.zzz)] {
+                assert!((g - w).abs() < 1e-7 * scale, "angle {th} fill-offset {f}: {g} vs {w}");
+            }
+        }
+    }
+}

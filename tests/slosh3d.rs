@@ -431,3 +431,40 @@ fn catalogue_sections_roll_plane_and_brute_force() {
     }
 }
 
+
+/// Large longitudinal spans (braking, pitch): every moment in closed form (third area moments)
+/// agrees with the independent piecewise Gauss-Legendre quadrature along x at order 40.
+#[test]
+fn closed_form_moments_match_quadrature_at_large_spans() {
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let sections = [
+        ("modified_oval", tankdyn::geometry::catalog::section("modified_oval").unwrap()),
+        ("OPT1", tankdyn::geometry::catalog::section("OPT1").unwrap()),
+        ("modified_square", tankdyn::geometry::catalog::section("modified_square").unwrap()),
+        ("ellipse", ellipse(1.4, 0.8)),
+        ("eight_arc_like", eight_arc_like()),
+    ];
+    for (name, section) in &sections {
+        for _ in 0..12 {
+            let fill = rng.gen_range(0.05..0.98);
+            let tank = Tank::cleanbore(section.clone(), 12.19, fill).unwrap().with_quadrature_order(40);
+            // |a_x| from 0.05 g to 0.8 g, lateral up to 0.5 g, pitch and roll small.
+            let ax = rng.gen_range(0.05..0.8) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+            let ay = rng.gen_range(-0.5..0.5);
+            let g = tankdyn::slosh::loads::gravity_in_tank_frame(rng.gen_range(-0.1..0.1), rng.gen_range(-0.05..0.05));
+            let f = [g[0] - ax * G, g[1] - ay * G, g[2]];
+            let s = tank.load_shift(f).unwrap();
+            let c = &s.compartments[0];
+            let q = tank.wetted_moments_by_quadrature(0, s.apparent_up, c.surface.intercept).unwrap();
+            let what = format!("{name} fill {fill:.3} ax {ax:.3} ay {ay:.3}");
+            close(c.moments.volume, q.volume, 1e-10 * q.volume, &format!("{what} volume"));
+            for i in 0..3 {
+                close(c.moments.first[i], q.first[i], 1e-10 * q.volume * 12.19, &format!("{what} first[{i}]"));
+                for j in 0..3 {
+                    let scale = q.second[i][i].abs().max(q.second[j][j].abs());
+                    close(c.moments.second[i][j], q.second[i][j], 1e-9 * scale, &format!("{what} second[{i}][{j}]"));
+                }
+            }
+        }
+    }
+}

@@ -15,7 +15,7 @@ mod segment;
 mod vec2;
 
 pub use error::GeometryError;
-pub use moments::AreaMoments;
+pub use moments::{AreaMoments, ThirdMoments};
 pub use section::{Clip, HalfPlane, Section};
 pub use segment::Segment;
 pub use vec2::Vec2;

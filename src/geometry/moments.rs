@@ -75,3 +75,26 @@ impl Mul<f64> for AreaMoments {
         }
     }
 }
+
+/// Third area moments about the tank-frame origin: `yyy = ∫y³ dA`, `yyz = ∫y²z dA`,
+/// `yzz = ∫yz² dA`, `zzz = ∫z³ dA`. They give the exact antiderivatives (in the surface
+/// offset) of the second moments, which the 3-D load shift integrates along the tank.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ThirdMoments {
+    pub yyy: f64,
+    pub yyz: f64,
+    pub yzz: f64,
+    pub zzz: f64,
+}
+
+impl Add for ThirdMoments {
+    type Output = ThirdMoments;
+    fn add(self, o: ThirdMoments) -> ThirdMoments {
+        ThirdMoments { yyy: self.yyy + o.yyy, yyz: self.yyz + o.yyz, yzz: self.yzz + o.yzz, zzz: self.zzz + o.zzz }
+    }
+}
+impl AddAssign for ThirdMoments {
+    fn add_assign(&mut self, o: ThirdMoments) {
+        *self = *self + o;
+    }
+}

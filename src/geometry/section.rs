@@ -1,6 +1,6 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
-use super::segment::{line_green, Station};
-use super::{AreaMoments, GeometryError, Segment, Vec2};
+use super::segment::{line_green, line_green3, Station};
+use super::{AreaMoments, GeometryError, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -36,11 +36,14 @@ pub struct Section {
     segments: Vec<Segment>,
     /// Green's integral of each whole segment (cached: whole segments inside the liquid cost nothing).
     segment_green: Vec<AreaMoments>,
+    /// Third-moment Green's integral of each whole segment (cached).
+    segment_green3: Vec<ThirdMoments>,
     /// Start and end point of each segment (cached).
     segment_ends: Vec<(Vec2, Vec2)>,
     /// Start and end station of each segment (cached trigonometry).
     segment_stations: Vec<(Station, Station)>,
     full: AreaMoments,
+    full3: ThirdMoments,
     perimeter: f64,
     y_range: (f64, f64),
     z_range: (f64, f64),
@@ -99,7 +102,9 @@ impl Section {
         let perimeter = segments.iter().map(|s| s.length()).sum();
         let segment_ends = segments.iter().map(|s| (s.start(), s.end())).collect();
         let segment_stations = segments.iter().map(|s| s.end_stations()).collect();
-        let mut sec = Section { segments, segment_green, segment_ends, segment_stations, full, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
+        let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
+        let mut sec = Section { segments, segment_green, segment_green3, segment_ends, segment_stations, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
         let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
@@ -195,8 +200,24 @@ impl Section {
     /// Exact area moments of the part of the section in the half-plane `normal·p ≤ offset`.
     /// `normal` must be a unit vector.
     pub fn clip(&self, hp: HalfPlane) -> Clip {
+        self.clip_accumulating::<AreaMoments>(hp).0
+    }
+
+    /// [`Section::clip`] plus the third moments of the wetted region (exact, same pieces).
+    pub fn clip_with_third(&self, hp: HalfPlane) -> (Clip, ThirdMoments) {
+        let (clip, both) = self.clip_accumulating::<WithThird>(hp);
+        (clip, both.third)
+    }
+
+    /// Third moments of the whole section about the origin.
+    pub fn full_third_moments(&self) -> ThirdMoments {
+        self.full3
+    }
+
+    /// The clip, accumulating whatever `A` integrates over the wetted boundary pieces.
+    fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> (Clip, A) {
         let HalfPlane { normal, offset } = hp;
-        let mut moments = AreaMoments::default();
+        let mut acc = A::default();
         // Transitions along the boundary: (is_exit, point). Convex sections give one of each;
         // a crossing exactly at a vertex may add coincident pairs, which are harmless.
         let mut transitions: [(bool, Vec2); 16] = [(false, Vec2::default()); 16];
@@ -228,7 +249,7 @@ impl Section {
                     normal.dot(seg.point(0.5 * (t0 + t1))) <= offset
                 };
                 if inside {
-                    moments += *green;
+                    acc.add_whole(green, &self.segment_green3[idx]);
                 }
                 record(inside, start, &mut state, &mut n_trans);
                 continue;
@@ -254,7 +275,7 @@ impl Section {
             for k in 0..=nr {
                 let sb = if k < nr { roots[k] } else { st_end };
                 if inside {
-                    moments += seg.green_between(sa, sb);
+                    acc.add_between(seg, sa, sb);
                 }
                 record(inside, if k == 0 { start } else { seg.point_at(sa) }, &mut state, &mut n_trans);
                 sa = sb;
@@ -268,7 +289,11 @@ impl Section {
             }
         }
         if n_trans == 0 {
-            return if state == Some(true) { Clip { moments: self.full, surface: None, surface_length: 0.0 } } else { Clip::default() };
+            return if state == Some(true) {
+                (Clip { moments: self.full, surface: None, surface_length: 0.0 }, A::whole_section(self))
+            } else {
+                (Clip::default(), A::default())
+            };
         }
         // Close the wetted boundary with the free-surface chord(s): each exit to the next entry.
         let mut surface_length = 0.0;
@@ -285,7 +310,7 @@ impl Section {
                 guard += 1;
             }
             let q = transitions[j].1;
-            moments += line_green(p, q);
+            acc.add_chord(p, q);
             surface_length += (q - p).norm();
             // The chord runs exit → entry, i.e. along (normal.z, -normal.y) reversed; report
             // the end points ordered along (normal.z, -normal.y)... keep the extreme ones.
@@ -304,7 +329,7 @@ impl Section {
                 }
             });
         }
-        Clip { moments, surface, surface_length }
+        (Clip { moments: acc.area_moments(), surface, surface_length }, acc)
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
@@ -397,4 +422,62 @@ fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
     let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).cross(r - p);
     let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
     ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+}
+
+/// What [`Section::clip`] integrates along the wetted boundary: the area moments alone (the
+/// hot path), or with the third moments.
+trait GreenAccumulator: Default {
+    fn add_whole(&mut self, green: &AreaMoments, green3: &ThirdMoments);
+    fn add_between(&mut self, seg: &Segment, a: Station, b: Station);
+    fn add_chord(&mut self, p: Vec2, q: Vec2);
+    fn whole_section(section: &Section) -> Self;
+    fn area_moments(&self) -> AreaMoments;
+}
+
+impl GreenAccumulator for AreaMoments {
+    #[inline]
+    fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
+        *self += *green;
+    }
+    #[inline]
+    fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
+        *self += seg.green_between(a, b);
+    }
+    #[inline]
+    fn add_chord(&mut self, p: Vec2, q: Vec2) {
+        *self += line_green(p, q);
+    }
+    fn whole_section(section: &Section) -> Self {
+        section.full
+    }
+    fn area_moments(&self) -> AreaMoments {
+        *self
+    }
+}
+
+#[derive(Default)]
+struct WithThird {
+    moments: AreaMoments,
+    third: ThirdMoments,
+}
+
+impl GreenAccumulator for WithThird {
+    fn add_whole(&mut self, green: &AreaMoments, green3: &ThirdMoments) {
+        self.moments += *green;
+        self.third += *green3;
+    }
+    fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
+        self.moments += seg.green_between(a, b);
+        self.third += seg.green3_between(a, b);
+    }
+    fn add_chord(&mut self, p: Vec2, q: Vec2) {
+        self.moments += line_green(p, q);
+        self.third += line_green3(p, q);
+    }
+    fn whole_section(section: &Section) -> Self {
+        WithThird { moments: section.full, third: section.full3 }
+    }
+    fn area_moments(&self) -> AreaMoments {
+        self.moments
+    }
 }

@@ -6,7 +6,7 @@
 //! lines are integrated exactly by 2-point Gauss-Legendre (integrands are cubic in the
 //! parameter), elliptic arcs exactly in closed form (trigonometric moments `∫cosᵐ t sinⁿ t dt`,
 //! m + n ≤ 4).
-use super::{AreaMoments, Vec2};
+use super::{AreaMoments, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -194,6 +194,20 @@ impl Segment {
         }
     }
 
+    /// Third-moment Green's contribution between two stations (see [`ThirdMoments`]).
+    pub fn green3_between(&self, a: Station, b: Station) -> ThirdMoments {
+        match *self {
+            Segment::Line { .. } => line_green3(self.point(a.t), self.point(b.t)),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_green3(center, semi_y, semi_z, a, b),
+        }
+    }
+
+    /// Third-moment contribution of the whole segment.
+    pub fn green3_full(&self) -> ThirdMoments {
+        let (a, b) = self.end_stations();
+        self.green3_between(a, b)
+    }
+
     /// Minimum and maximum of `n·p` over the segment.
     pub fn support(&self, normal: Vec2) -> (f64, f64) {
         let (t0, t1) = self.range();
@@ -368,4 +382,87 @@ fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMo
             * b
             * (cy * cy * cz * j10 + cy * cy * b * j11 + 2.0 * cy * a * cz * j20 + 2.0 * cy * a * b * j21 + a * a * cz * j30 + a * a * b * j31),
     }
+}
+
+const GAUSS3: [(f64, f64); 3] = [
+    (0.112_701_665_379_258_31, 5.0 / 18.0),
+    (0.5, 8.0 / 18.0),
+    (0.887_298_334_620_741_7, 5.0 / 18.0),
+];
+
+/// Exact third-moment Green's integrals along the straight line p0 → p1:
+/// `∫y³ dA = ¼∮y⁴ dz`, `∫y²z dA = ⅓∮y³z dz`, `∫yz² dA = ½∮y²z² dz`, `∫z³ dA = -¼∮z⁴ dy`
+/// (quartic integrands: 3-point Gauss-Legendre is exact).
+pub(crate) fn line_green3(p0: Vec2, p1: Vec2) -> ThirdMoments {
+    let d = p1 - p0;
+    let mut m = ThirdMoments::default();
+    for (s, w) in GAUSS3 {
+        let p = p0 + d * s;
+        let (y, z) = (p.y, p.z);
+        let (y2, z2) = (y * y, z * z);
+        m.yyy += w * 0.25 * y2 * y2 * d.z;
+        m.yyz += w * y2 * y * z * d.z / 3.0;
+        m.yzz += w * 0.5 * y2 * z2 * d.z;
+        m.zzz -= w * 0.25 * z2 * z2 * d.y;
+    }
+    m
+}
+
+/// Exact third-moment Green's integrals along an elliptic arc `y = cy + a cos t`,
+/// `z = cz + b sin t`, from the trigonometric moments `J_mn = ∫cosᵐt sinⁿt dt` by the
+/// reduction formulas `J_m0 = [cosᵐ⁻¹t sin t]/m + (m-1)/m J_(m-2)0`,
+/// `J_0n = -[sinⁿ⁻¹t cos t]/n + (n-1)/n J_0(n-2)`, `J_m1 = -[cosᵐ⁺¹t]/(m+1)`,
+/// `J_m2 = J_m0 - J_(m+2)0`.
+fn arc_green3(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> ThirdMoments {
+    let (s0, c0, s1, c1) = (st0.sin, st0.cos, st1.sin, st1.cos);
+    let dt = st1.t - st0.t;
+    // jc[m] = J_m0, js[n] = J_0n, m, n <= 7.
+    let mut jc = [0.0; 8];
+    let mut js = [0.0; 8];
+    jc[0] = dt;
+    js[0] = dt;
+    jc[1] = s1 - s0;
+    js[1] = -(c1 - c0);
+    let (mut pc0, mut pc1) = (1.0, 1.0); // cos^(m-1) at the ends
+    let (mut ps0, mut ps1) = (1.0, 1.0); // sin^(n-1)
+    for m in 2..8 {
+        pc0 *= c0;
+        pc1 *= c1;
+        ps0 *= s0;
+        ps1 *= s1;
+        let mf = m as f64;
+        jc[m] = (pc1 * s1 - pc0 * s0) / mf + (mf - 1.0) / mf * jc[m - 2];
+        js[m] = -(ps1 * c1 - ps0 * c0) / mf + (mf - 1.0) / mf * js[m - 2];
+    }
+    let j1 = |m: usize| -(c1.powi(m as i32 + 1) - c0.powi(m as i32 + 1)) / (m as f64 + 1.0);
+    let j2 = |m: usize| jc[m] - jc[m + 2];
+    let j = |m: usize, n: usize| match n {
+        0 => jc[m],
+        1 => j1(m),
+        _ => j2(m),
+    };
+    const BINOM: [[f64; 5]; 5] = [
+        [1.0, 0.0, 0.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0, 0.0, 0.0],
+        [1.0, 2.0, 1.0, 0.0, 0.0],
+        [1.0, 3.0, 3.0, 1.0, 0.0],
+        [1.0, 4.0, 6.0, 4.0, 1.0],
+    ];
+    let (cy, cz) = (center.y, center.z);
+    // ∫ (cy + a C)^p (cz + b S)^q C dt = Σ_k Σ_l C(p,k) C(q,l) cy^(p-k) a^k cz^(q-l) b^l J_(k+1),l
+    let mixed = |p: usize, q: usize| -> f64 {
+        let mut sum = 0.0;
+        for k in 0..=p {
+            for l in 0..=q {
+                sum += BINOM[p][k] * BINOM[q][l] * cy.powi((p - k) as i32) * a.powi(k as i32) * cz.powi((q - l) as i32) * b.powi(l as i32) * j(k + 1, l);
+            }
+        }
+        sum
+    };
+    // zzz = -¼∮z⁴ dy = ¼ a ∫ (cz + b S)^4 S dt
+    let mut zzz = 0.0;
+    for l in 0..=4 {
+        zzz += BINOM[4][l] * cz.powi((4 - l) as i32) * b.powi(l as i32) * js[l + 1];
+    }
+    ThirdMoments { yyy: 0.25 * b * mixed(4, 0), yyz: b * mixed(3, 1) / 3.0, yzz: 0.5 * b * mixed(2, 2), zzz: 0.25 * a * zzz }
 }

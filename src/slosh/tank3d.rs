@@ -56,7 +56,7 @@
 #![forbid(unsafe_code)]
 
 use super::SloshError;
-use crate::geometry::{AreaMoments, HalfPlane, Section, Segment, Vec2};
+use crate::geometry::{AreaMoments, HalfPlane, Section, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::ops::{Add, AddAssign};
@@ -443,6 +443,19 @@ impl Tank {
         self.section.clip(HalfPlane { normal: dir.n, offset: d })
     }
 
+    /// [`Tank::clip_at`] with the third area moments (same snapping at the support lines).
+    fn clip3_at(&self, dir: &Direction, d: f64) -> (crate::geometry::Clip, ThirdMoments) {
+        let tol = SUPPORT_SNAP * (dir.hi - dir.lo);
+        if d >= dir.hi - tol {
+            let full = crate::geometry::Clip { moments: self.section.full_moments(), surface: None, surface_length: 0.0 };
+            return (full, self.section.full_third_moments());
+        }
+        if d <= dir.lo + tol {
+            return (crate::geometry::Clip::default(), ThirdMoments::default());
+        }
+        self.section.clip_with_third(HalfPlane { normal: dir.n, offset: d })
+    }
+
     /// Surface perpendicular to the axis: a full-section slab at the head `f` points to.
     /// Returns the moments, the intercept and the slab's x range.
     fn perpendicular_slab(&self, dir: &Direction, (x0, x1): (f64, f64), fill: f64) -> (VolumeMoments, f64, (f64, f64)) {
@@ -512,20 +525,21 @@ impl Tank {
             }
             best.0
         };
-        let (mut moments, surface_area) = self.quadrature(dir, x0, x1, intercept, true);
-        // Closed forms (exact antiderivatives) where well conditioned.
         let span = ux.abs() * len / rho;
         let extent = (dir.hi - dir.lo).max(f64::MIN_POSITIVE);
-        let mut surface_area = surface_area;
-        if span >= CLOSED_FORM_MIN_SPAN * extent {
+        let (mut moments, mut surface_area) = if span >= CLOSED_FORM_MIN_SPAN_X * extent {
+            // Every moment in closed form: two clips instead of a quadrature along x.
+            self.closed_form_moments(dir, x0, x1, intercept)
+        } else {
+            self.quadrature(dir, x0, x1, intercept, true)
+        };
+        // Closed forms (exact antiderivatives) where well conditioned.
+        if span >= CLOSED_FORM_MIN_SPAN * extent && span < CLOSED_FORM_MIN_SPAN_X * extent {
             let cf = self.closed_form(dir, x0, x1, intercept);
             moments.volume = cf.volume;
             moments.first[1] = cf.first_y;
             moments.first[2] = cf.first_z;
             surface_area = cf.rate;
-            if span >= CLOSED_FORM_MIN_SPAN_X * extent {
-                moments.first[0] = cf.first_x;
-            }
         }
         let (d_rear, d_front) = ((intercept - ux * x0) / rho, (intercept - ux * x1) / rho);
         let inside = |d: f64| d > dir.lo && d < dir.hi;
@@ -568,22 +582,90 @@ impl Tank {
             let m = clip.moments;
             let t = d - dm;
             let s1 = n.y * m.first_y + n.z * m.first_z - dm * m.area; // ∫ (n·p - dm) dA
-            let s2 = n.y * n.y * m.second_yy + 2.0 * n.y * n.z * m.second_yz + n.z * n.z * m.second_zz
-                - 2.0 * dm * (n.y * m.first_y + n.z * m.first_z)
-                + dm * dm * m.area; // ∫ (n·p - dm)² dA
             let g0 = t * m.area - s1;
-            let g1 = 0.5 * (t * t * m.area - s2);
             let hy = t * m.first_y - (n.y * m.second_yy + n.z * m.second_yz - dm * m.first_y);
             let hz = t * m.first_z - (n.y * m.second_yz + n.z * m.second_zz - dm * m.first_z);
-            (m.area, g0, g1, hy, hz)
+            (m.area, g0, hy, hz)
         };
-        let (a_r, g0_r, g1_r, hy_r, hz_r) = at((c - ux * x0) / rho);
-        let (a_f, g0_f, g1_f, hy_f, hz_f) = at((c - ux * x1) / rho);
+        let (a_r, g0_r, hy_r, hz_r) = at((c - ux * x0) / rho);
+        let (a_f, g0_f, hy_f, hz_f) = at((c - ux * x1) / rho);
         let k = rho / ux;
         let volume = k * (g0_r - g0_f);
-        // ∫ (x - xm) A dx = -(ρ/u_x)² ∫ (d - dm) A dd over [d_front, d_rear].
-        let first_x = xm * volume - k * k * (g1_r - g1_f);
-        ClosedForm { volume, rate: (a_r - a_f) / ux, first_x, first_y: k * (hy_r - hy_f), first_z: k * (hz_r - hz_f) }
+        ClosedForm { volume, rate: (a_r - a_f) / ux, first_y: k * (hy_r - hy_f), first_z: k * (hz_r - hz_f) }
+    }
+
+    /// Every 3-D moment of the wetted compartment in closed form. With the offset
+    /// `D(x) = (c - u_x x)/ρ`, `t = D - d_m` (d_m at mid-length x_m) and `w = n·p - d_m`,
+    /// `∫ (x - x_m)^j F_f(D(x)) dx = k (-k)^j [Φ_j(D_rear) - Φ_j(D_front)]`, `k = ρ/u_x`, where
+    /// `F_f(D) = ∫_{n·p<D} f dA` and `Φ_j(D) = (t^(j+1) F_f - ∫_{n·p<D} f w^(j+1) dA)/(j+1)`
+    /// (from `∫ H(D - w) (D - d_m)^j dD`). The second volume moments need `j + deg f <= 2`,
+    /// hence the third area moments of the clip. Cancellation grows like (extent/span)^3:
+    /// used for spans of at least [`CLOSED_FORM_MIN_SPAN_X`] of the extent.
+    /// Returns the moments and the free-surface area dV/dc.
+    fn closed_form_moments(&self, dir: &Direction, x0: f64, x1: f64, c: f64) -> (VolumeMoments, f64) {
+        let (ux, rho, n) = (dir.ux, dir.rho, dir.n);
+        let xm = 0.5 * (x0 + x1);
+        let dm = (c - ux * xm) / rho;
+        let (ny, nz) = (n.y, n.z);
+        let at = |d: f64| -> [f64; 11] {
+            let (clip, q) = self.clip3_at(dir, d);
+            let m = clip.moments;
+            let t = d - dm;
+            let a = m.area;
+            let np1 = ny * m.first_y + nz * m.first_z;
+            let np2 = ny * ny * m.second_yy + 2.0 * ny * nz * m.second_yz + nz * nz * m.second_zz;
+            let np3 = ny * ny * ny * q.yyy + 3.0 * ny * ny * nz * q.yyz + 3.0 * ny * nz * nz * q.yzz + nz * nz * nz * q.zzz;
+            let w1 = np1 - dm * a;
+            let w2 = np2 - 2.0 * dm * np1 + dm * dm * a;
+            let w3 = np3 - 3.0 * dm * np2 + 3.0 * dm * dm * np1 - dm * dm * dm * a;
+            let y_np = ny * m.second_yy + nz * m.second_yz;
+            let z_np = ny * m.second_yz + nz * m.second_zz;
+            let y_np2 = ny * ny * q.yyy + 2.0 * ny * nz * q.yyz + nz * nz * q.yzz;
+            let z_np2 = ny * ny * q.yyz + 2.0 * ny * nz * q.yzz + nz * nz * q.zzz;
+            let y_w = y_np - dm * m.first_y;
+            let z_w = z_np - dm * m.first_z;
+            let y_w2 = y_np2 - 2.0 * dm * y_np + dm * dm * m.first_y;
+            let z_w2 = z_np2 - 2.0 * dm * z_np + dm * dm * m.first_z;
+            let yy_w = ny * q.yyy + nz * q.yyz - dm * m.second_yy;
+            let yz_w = ny * q.yyz + nz * q.yzz - dm * m.second_yz;
+            let zz_w = ny * q.yzz + nz * q.zzz - dm * m.second_zz;
+            [
+                a,
+                t * a - w1,
+                0.5 * (t * t * a - w2),
+                (t * t * t * a - w3) / 3.0,
+                t * m.first_y - y_w,
+                t * m.first_z - z_w,
+                0.5 * (t * t * m.first_y - y_w2),
+                0.5 * (t * t * m.first_z - z_w2),
+                t * m.second_yy - yy_w,
+                t * m.second_yz - yz_w,
+                t * m.second_zz - zz_w,
+            ]
+        };
+        let rear = at((c - ux * x0) / rho);
+        let front = at((c - ux * x1) / rho);
+        let diff = |i: usize| rear[i] - front[i];
+        let k = rho / ux;
+        let volume = k * diff(1);
+        let sx = -k * k * diff(2); // ∫ (x - x_m) dV
+        let sxx = k * k * k * diff(3); // ∫ (x - x_m)² dV
+        let first_y = k * diff(4);
+        let first_z = k * diff(5);
+        let sxy = -k * k * diff(6);
+        let sxz = -k * k * diff(7);
+        let mut out = VolumeMoments { volume, first: [xm * volume + sx, first_y, first_z], second: [[0.0; 3]; 3] };
+        let s = &mut out.second;
+        s[0][0] = sxx + 2.0 * xm * sx + xm * xm * volume;
+        s[0][1] = sxy + xm * first_y;
+        s[0][2] = sxz + xm * first_z;
+        s[1][1] = k * diff(8);
+        s[1][2] = k * diff(9);
+        s[2][2] = k * diff(10);
+        s[1][0] = s[0][1];
+        s[2][0] = s[0][2];
+        s[2][1] = s[1][2];
+        (out, (rear[0] - front[0]) / ux)
     }
 
     /// Piecewise Gauss-Legendre along x of every 3-D moment (or only the volume and the
@@ -749,7 +831,6 @@ enum Cut {
 struct ClosedForm {
     volume: f64,
     rate: f64,
-    first_x: f64,
     first_y: f64,
     first_z: f64,
 }
