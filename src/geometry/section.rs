@@ -42,6 +42,10 @@ pub struct Section {
     segment_ends: Vec<(Vec2, Vec2)>,
     /// Start and end station of each segment (cached trigonometry).
     segment_stations: Vec<(Station, Station)>,
+    /// Bound on each segment's distance from its chord (0 for a line; infinite for an arc
+    /// sweeping more than pi): a segment whose two ends lie farther than this on the same
+    /// side of a line cannot cross it, and the clip skips its crossing computation.
+    segment_sagitta: Vec<f64>,
     full: AreaMoments,
     full3: ThirdMoments,
     perimeter: f64,
@@ -103,8 +107,9 @@ impl Section {
         let segment_ends = segments.iter().map(|s| (s.start(), s.end())).collect();
         let segment_stations = segments.iter().map(|s| s.end_stations()).collect();
         let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
+        let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
-        let mut sec = Section { segments, segment_green, segment_green3, segment_ends, segment_stations, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let mut sec = Section { segments, segment_green, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
         let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
@@ -235,11 +240,16 @@ impl Section {
             *state = Some(inside);
         };
         for (idx, ((seg, green), &(start, end))) in self.segments.iter().zip(&self.segment_green).zip(&self.segment_ends).enumerate() {
-            let (roots, nr) = seg.crossings(normal, offset);
+            let f0 = normal.dot(start) - offset;
+            let f1 = normal.dot(end) - offset;
+            let sagitta = self.segment_sagitta[idx];
+            let (roots, nr) = if (f0 > sagitta && f1 > sagitta) || (f0 < -sagitta && f1 < -sagitta) {
+                ([Station::default(); 2], 0) // wholly on one side: no crossing possible
+            } else {
+                seg.crossings_from(normal, offset, self.segment_stations[idx])
+            };
             if nr == 0 {
                 // No interior crossing: the whole segment lies on one side (it may touch the line).
-                let f0 = normal.dot(start) - offset;
-                let f1 = normal.dot(end) - offset;
                 let inside = if f0 != 0.0 && f1 != 0.0 {
                     f0 < 0.0
                 } else if f0 != 0.0 || f1 != 0.0 {
@@ -479,5 +489,23 @@ impl GreenAccumulator for WithThird {
     }
     fn area_moments(&self) -> AreaMoments {
         self.moments
+    }
+}
+
+/// Largest distance of a segment's points from its chord: 0 for a line; for an elliptic arc of
+/// parameter sweep s <= pi, at most max(a, b) (1 - cos(s/2)) (the affine image of the unit
+/// circle's sagitta); infinite (never skip) for longer arcs. Padded for rounding.
+fn chord_deviation_bound(seg: &Segment) -> f64 {
+    match *seg {
+        Segment::Line { .. } => 0.0,
+        Segment::Arc { semi_y, semi_z, start_angle, end_angle, .. } => {
+            let sweep = end_angle - start_angle;
+            if sweep > PI {
+                f64::INFINITY
+            } else {
+                let r = semi_y.max(semi_z);
+                r * (1.0 - (0.5 * sweep).cos()) * (1.0 + 1e-9) + 1e-12 * r
+            }
+        }
     }
 }
