@@ -214,3 +214,22 @@ fn full_tank_modified_oval_beats_circular_under_constant_load() {
     let o = run(&p, &sec("modified_oval"), 1.0, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn);
     assert!(o.threshold_g > c.threshold_g, "{} {}", o.threshold_g, c.threshold_g);
 }
+
+#[test]
+fn quasi_static_cg_is_roll_plane_shift() {
+    // the cargo's direct c.g. solve is the load-shift library's roll_plane_shift
+    use tankdyn::slosh::roll_plane::roll_plane_shift;
+    for name in ["circular", "modified_oval", "OPT1", "OPT2u"] {
+        let s = sec(name);
+        for fill in [0.3, 0.55, 0.9, 1.0] {
+            let q = QuasiStaticLiquid::new(s.clone(), fill).unwrap();
+            for (a, th) in [(0.0, 0.0), (0.35, 0.14), (-0.2, 0.05), (0.5, -0.1)] {
+                let got = q.cg(a, th).unwrap();
+                let want = roll_plane_shift(&s, fill, a, th).unwrap().cg;
+                assert!((got - want).norm() < 1e-12, "{name} {fill} {a} {th}: {got:?} vs {want:?}");
+            }
+        }
+    }
+    assert!(QuasiStaticLiquid::new(sec("circular"), 1.2).is_err());
+    assert!(QuasiStaticLiquid::new(sec("circular"), 0.5).unwrap().cg(f64::NAN, 0.0).is_err());
+}

@@ -6,6 +6,7 @@ use super::params::VehicleParams;
 use super::RolloverError;
 use crate::geometry::{Section, Vec2};
 use crate::slosh::roll_plane::{check_fill, roll_plane_shift};
+use crate::slosh::SloshError;
 use crate::STANDARD_GRAVITY;
 
 /// Roll-plane c.g. of the cargo of one compartment.
@@ -20,24 +21,44 @@ pub trait RollPlaneCargo: std::fmt::Debug + Send + Sync {
     }
 }
 
-/// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18), computed by
-/// [`roll_plane_shift`]: free surface normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ`.
+/// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18), the model of
+/// [`roll_plane_shift`]: free surface normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ`,
+/// wetted area β A. Only the c.g. is needed here, so [`RollPlaneCargo::cg`] solves the
+/// wetted region directly ([`Section::offset_for_area`], the same solve `roll_plane_shift`
+/// does) without re-solving the static liquid at every call; the test
+/// `quasi_static_cg_is_roll_plane_shift` checks the two agree.
 #[derive(Debug, Clone)]
 pub struct QuasiStaticLiquid {
-    pub section: Section,
+    section: Section,
     /// Fill volume ratio β = wetted area / section area, in (0, 1].
-    pub fill: f64,
+    fill: f64,
+    /// β × section area, m².
+    wetted_area: f64,
 }
 
 impl QuasiStaticLiquid {
     pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
-        Ok(Self { section, fill: check_fill(fill)? })
+        let fill = check_fill(fill)?;
+        let wetted_area = fill * section.area();
+        Ok(Self { section, fill, wetted_area })
+    }
+    pub fn section(&self) -> &Section {
+        &self.section
+    }
+    pub fn fill(&self) -> f64 {
+        self.fill
     }
 }
 
 impl RollPlaneCargo for QuasiStaticLiquid {
     fn cg(&self, lateral_accel_g: f64, roll: f64) -> Result<Vec2, RolloverError> {
-        Ok(roll_plane_shift(&self.section, self.fill, lateral_accel_g, roll)?.cg)
+        if !lateral_accel_g.is_finite() || !roll.is_finite() {
+            // same typed error as the load-shift library
+            return Ok(roll_plane_shift(&self.section, self.fill, lateral_accel_g, roll)?.cg);
+        }
+        let (s, c) = (lateral_accel_g.atan() + roll).sin_cos();
+        let (_, clip) = self.section.offset_for_area(Vec2::new(s, c), self.wetted_area).map_err(SloshError::from)?;
+        clip.moments.centroid().ok_or(RolloverError::Slosh(SloshError::FillOutOfRange(self.fill)))
     }
 }
 

@@ -13,6 +13,10 @@ use super::model::{ElementStates, Evaluation, RollPlaneModel, IDX_ACCEL, IDX_THE
 use super::RolloverError;
 use crate::geometry::Vec2;
 
+/// A located lift-off: the tire compression is zero within this, m (0.1 nm; the tire then
+/// carries at most KT x 1e-10 m = 8e-5 N).
+const LIFT_OFF_COMPRESSION_TOL: f64 = 1e-10;
+
 /// Steady turn (lateral acceleration with gravity) or SAE J2180 tilt table (gravity rotated
 /// by the table angle α; the threshold is tan α at lift-off).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -344,7 +348,7 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
                     let Ok((xc, evc)) = solver.equilibrium(tc, guess, &states) else { break };
                     let gc = comp(&evc, k_first);
                     found = (tc, xc, evc);
-                    if gc.abs() < 1e-13 || (tb - ta).abs() < 1e-14 {
+                    if gc.abs() < LIFT_OFF_COMPRESSION_TOL || (tb - ta).abs() < 1e-14 {
                         break;
                     }
                     if (gc > 0.0) == (ga > 0.0) {
