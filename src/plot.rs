@@ -271,3 +271,138 @@ fn order_around(mut pts: Vec<(f64, f64)>, ends: &[Vec2; 2]) -> Vec<(f64, f64)> {
     pts.sort_by(|p, q| (p.1 - mz).atan2(p.0 - my).total_cmp(&(q.1 - mz).atan2(q.0 - my)));
     pts
 }
+
+/// Line style of one curve of [`chart`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LineStyle {
+    #[default]
+    Solid,
+    /// Dashed (reference lines, second families).
+    Dashed,
+}
+
+/// A curve of [`chart`]: data, style and an explicit colour index into the palette (curves
+/// that belong together can share a colour and differ in style).
+#[derive(Debug, Clone, Default)]
+pub struct Curve {
+    pub series: Series,
+    pub style: LineStyle,
+    /// Palette index; `None` = the curve's position.
+    pub color: Option<usize>,
+}
+
+impl Curve {
+    pub fn solid(series: Series) -> Self {
+        Self { series, style: LineStyle::Solid, color: None }
+    }
+    pub fn dashed(series: Series) -> Self {
+        Self { series, style: LineStyle::Dashed, color: None }
+    }
+    pub fn with_color(mut self, color: usize) -> Self {
+        self.color = Some(color);
+        self
+    }
+}
+
+/// Layout of [`chart`].
+#[derive(Debug, Clone)]
+pub struct ChartSpec {
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    /// Image size, px.
+    pub size: (u32, u32),
+    /// Width of the legend column at the right of the plot, px (0 = no legend).
+    pub legend_width: u32,
+    /// Same metres per pixel on both axes (cross-section outlines).
+    pub equal_aspect: bool,
+    /// Force the y range to include these values (e.g. 0 or a limit line).
+    pub y_include: Vec<f64>,
+}
+
+impl ChartSpec {
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
+        Self { title: title.into(), x_label: x_label.into(), y_label: y_label.into(), size: (1100, 620), legend_width: 270, equal_aspect: false, y_include: Vec::new() }
+    }
+}
+
+/// A line chart with its legend in a column at the right (never over the data), solid or
+/// dashed curves, and optionally equal axis scales.
+pub fn chart(path: &Path, spec: &ChartSpec, curves: &[Curve]) -> Result<(), PlotError> {
+    register_font();
+    let err = backend_err(path);
+    let series: Vec<Series> = curves.iter().map(|c| c.series.clone()).collect();
+    let ((mut x0, mut x1), (mut y0, mut y1)) = bounds(path, &series)?;
+    for &v in &spec.y_include {
+        if v.is_finite() {
+            y0 = y0.min(v - 0.02 * (y1 - y0).abs());
+            y1 = y1.max(v + 0.02 * (y1 - y0).abs());
+        }
+    }
+    let (w, h) = spec.size;
+    let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
+    root.fill(&WHITE).map_err(&err)?;
+    let body = if spec.title.is_empty() { root.clone() } else { root.titled(&spec.title, ("sans-serif", 22)).map_err(&err)? };
+    let legend_w = spec.legend_width.min(w / 2);
+    let (plot_area, legend_area) = body.split_horizontally(w - legend_w);
+    let (x_area, y_area, margin) = (50u32, 75u32, 14u32);
+    if spec.equal_aspect {
+        let (pw, ph) = plot_area.dim_in_pixel();
+        let pw = pw.saturating_sub(y_area + 2 * margin).max(1) as f64;
+        let ph = ph.saturating_sub(x_area + 2 * margin).max(1) as f64;
+        let (sx, sy) = ((x1 - x0) / pw, (y1 - y0) / ph);
+        if sx > sy {
+            let c = 0.5 * (y0 + y1);
+            (y0, y1) = (c - 0.5 * sx * ph, c + 0.5 * sx * ph);
+        } else {
+            let c = 0.5 * (x0 + x1);
+            (x0, x1) = (c - 0.5 * sy * pw, c + 0.5 * sy * pw);
+        }
+    }
+    let mut ch = ChartBuilder::on(&plot_area)
+        .margin(margin)
+        .x_label_area_size(x_area)
+        .y_label_area_size(y_area)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(&err)?;
+    ch.configure_mesh()
+        .x_desc(spec.x_label.as_str())
+        .y_desc(spec.y_label.as_str())
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(&err)?;
+    for (i, c) in curves.iter().enumerate() {
+        let color = palette(c.color.unwrap_or(i));
+        let pts = c.series.points.iter().copied();
+        match c.style {
+            LineStyle::Solid => {
+                ch.draw_series(LineSeries::new(pts, color.stroke_width(2))).map_err(&err)?;
+            }
+            LineStyle::Dashed => {
+                ch.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2).into())).map_err(&err)?;
+            }
+        }
+    }
+    if legend_w > 0 {
+        let mut y = 60i32;
+        for (i, c) in curves.iter().enumerate() {
+            if c.series.label.is_empty() {
+                continue;
+            }
+            let color = palette(c.color.unwrap_or(i));
+            match c.style {
+                LineStyle::Solid => legend_area.draw(&PathElement::new(vec![(6, y), (40, y)], color.stroke_width(3))).map_err(&err)?,
+                LineStyle::Dashed => {
+                    for k in 0..3 {
+                        legend_area.draw(&PathElement::new(vec![(6 + 13 * k, y), (14 + 13 * k, y)], color.stroke_width(3))).map_err(&err)?;
+                    }
+                }
+            }
+            legend_area.draw(&Text::new(c.series.label.clone(), (48, y - 8), ("sans-serif", 15).into_font())).map_err(&err)?;
+            y += 24;
+        }
+    }
+    root.present().map_err(&err)?;
+    Ok(())
+}

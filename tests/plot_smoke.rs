@@ -34,3 +34,20 @@ fn line_chart_and_section_png() {
     assert!(e.to_string().contains("NaN"), "{e}");
     eprintln!("{}", dir.display());
 }
+
+#[test]
+fn chart_with_legend_column_dashed_and_equal_aspect() {
+    use tankdyn::plot::{chart, ChartSpec, Curve};
+    let dir = std::env::temp_dir().join(format!("tankdyn-plot-chart-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let circle = Series::new("unit circle", (0..=64).map(|i| { let t = i as f64 * PI / 32.0; (t.cos(), 1.0 + t.sin()) }).collect());
+    let line = Series::new("limit", vec![(-1.0, 0.5), (1.0, 0.5)]);
+    let mut spec = ChartSpec::new("outline", "y (m)", "z (m)");
+    spec.equal_aspect = true;
+    spec.y_include = vec![0.0];
+    let p = dir.join("chart_outline.png");
+    chart(&p, &spec, &[Curve::solid(circle), Curve::dashed(line).with_color(3)]).unwrap();
+    png_ok(&p);
+    // no data is an error naming the file
+    assert!(chart(&dir.join("empty.png"), &spec, &[]).is_err());
+}

@@ -9,13 +9,13 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 use tankdyn::geometry::{catalog, Section};
-use tankdyn::plot::{line_chart, panels, Panel, Series};
+use tankdyn::plot::{chart, panels, ChartSpec, Curve, Panel, Series};
 use tankdyn::rollover::{self, build_compartments, cleanbore, options, solve, tilt, CargoModel, Loading, LoadMode, RollPlaneModel, RolloverResult, VehicleParams};
 
 #[derive(clap::Args)]
 pub struct RolloverArgs {
     /// Comma-separated catalogue names (first column of data/tank_catalog.csv)
-    #[arg(long, default_value = "circular,modified_oval,OPT1,OPT2", value_delimiter = ',')]
+    #[arg(long, default_value = "circular,modified_oval,OPT1,OPT2,OPT1u,OPT2u,optimal_oval", value_delimiter = ',')]
     pub shapes: Vec<String>,
     /// Fill ratios start:end:step (fill volume ratio beta)
     #[arg(long, default_value = "0.3:1.0:0.05")]
@@ -120,11 +120,11 @@ fn history_plot(path: &std::path::Path, title: &str, r: &RolloverResult) -> Resu
         }
     }
     let p = vec![
-        Panel { title: "lateral acceleration vs trailer roll".into(), x_label: "trailer sprung roll (deg)".into(), y_label: "a_y (g)".into(), series: vec![ser("a_y", &|p| (p.trailer_roll.to_degrees(), p.lateral_accel_g))] },
+        Panel { title: "lateral acceleration vs trailer roll".into(), x_label: "trailer sprung roll θs3 (deg)".into(), y_label: "lateral acceleration a_y (g)".into(), series: vec![ser("a_y", &|p| (p.trailer_roll.to_degrees(), p.lateral_accel_g))] },
         Panel {
-            title: "roll angles".into(),
+            title: "roll angles (positive right side down)".into(),
             x_label: "a_y (g)".into(),
-            y_label: "roll (deg)".into(),
+            y_label: "roll angle (deg)".into(),
             series: vec![
                 ser("sprung 1", &|p| (p.lateral_accel_g, p.sprung_roll[0].to_degrees())),
                 ser("sprung 2", &|p| (p.lateral_accel_g, p.sprung_roll[1].to_degrees())),
@@ -134,35 +134,123 @@ fn history_plot(path: &std::path::Path, title: &str, r: &RolloverResult) -> Resu
                 ser("unsprung 3", &|p| (p.lateral_accel_g, p.unsprung_roll[2].to_degrees())),
             ],
         },
-        Panel { title: "tire loads".into(), x_label: "a_y (g)".into(), y_label: "load (kN)".into(), series: tires },
+        Panel { title: "tire loads (y > 0: inside of the turn)".into(), x_label: "a_y (g)".into(), y_label: "vertical tire load (kN)".into(), series: tires },
         Panel {
-            title: "load transfer ratio".into(),
+            title: "load transfer ratio (F_out - F_in) / (F_out + F_in)".into(),
             x_label: "a_y (g)".into(),
-            y_label: "LTR".into(),
+            y_label: "LTR (-)".into(),
             series: (0..3).map(|i| ser(&format!("axle {}", i + 1), &|p| (p.lateral_accel_g, p.load_transfer_ratio[i]))).collect(),
         },
         Panel {
-            title: "cargo c.g. (tank frame)".into(),
+            title: "cargo c.g. (tank frame: y left, z up from the lowest point)".into(),
             x_label: "a_y (g)".into(),
-            y_label: "m".into(),
+            y_label: "c.g. coordinate (m)".into(),
             series: vec![ser("y", &|p| (p.lateral_accel_g, p.cargo_cg[0].y)), ser("z", &|p| (p.lateral_accel_g, p.cargo_cg[0].z))],
         },
     ];
     panels(path, title, &p, 3)
 }
 
+/// The conventional tanks the gains are measured against (thesis Tables 3.4-3.5).
+const CONVENTIONAL: [&str; 2] = ["circular", "modified_oval"];
+/// Conventional shapes of the catalogue (never counted as "optimal").
 fn is_conventional(name: &str) -> bool {
     matches!(name.to_ascii_lowercase().as_str(), "circular" | "modified_oval" | "elliptic" | "modified_square")
+}
+/// Fill ranges of the gains table; 0.5-0.7 and 0.7-0.9 are the design ranges of OPT1(u) and
+/// OPT2(u) (thesis 2.6.2).
+const GAIN_RANGES: [(f64, f64); 4] = [(0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.0)];
+/// Canada's minimum static rollover threshold for tank trucks, g (reference/vehicle.md).
+const CANADA_MIN_G: f64 = 0.40;
+
+/// Design fill range of a thesis optimum (section 2.6.2), if it has one.
+fn design_range(name: &str) -> Option<(f64, f64)> {
+    match name {
+        "OPT1" | "OPT1u" => Some((0.5, 0.7)),
+        "OPT2" | "OPT2u" => Some((0.7, 0.9)),
+        "optimal_oval" => Some((0.5, 0.9)),
+        _ => None,
+    }
+}
+
+fn thr(rows: &[Row], shape: &str, mode: LoadMode, fill: f64) -> Option<f64> {
+    rows.iter().find(|r| r.shape == shape && r.mode == mode && (r.fill - fill).abs() < 1e-9).map(|r| r.liquid.threshold_g)
+}
+
+/// Relative gains (%) of `opt` over `conv` at the fills of [lo, hi] present in both.
+fn gains(rows: &[Row], opt: &str, conv: &str, mode: LoadMode, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    rows.iter()
+        .filter(|r| r.shape == opt && r.mode == mode && r.fill >= lo - 1e-9 && r.fill <= hi + 1e-9)
+        .filter_map(|r| thr(rows, conv, mode, r.fill).map(|c| (r.fill, 100.0 * (r.liquid.threshold_g - c) / c)))
+        .collect()
+}
+
+fn stats(g: &[(f64, f64)]) -> Option<(f64, f64, f64)> {
+    if g.is_empty() {
+        return None;
+    }
+    let mean = g.iter().map(|p| p.1).sum::<f64>() / g.len() as f64;
+    let (mn, mx) = g.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    Some((mean, mn, mx))
+}
+
+/// Fill at which the liquid thresholds of `a` and `b` cross inside [f0, f1] (bisection on
+/// the directly solved thresholds, to 1e-4 in fill).
+fn crossover(params: &VehicleParams, a: &Section, b: &Section, mode: LoadMode, mut f0: f64, mut f1: f64) -> Result<f64, rollover::RolloverError> {
+    let d = |f: f64| -> Result<f64, rollover::RolloverError> {
+        let o = options(params, Loading::SteadyTurn);
+        Ok(solve(&model(params, a, f, mode, CargoModel::Liquid)?, &o)?.threshold_g - solve(&model(params, b, f, mode, CargoModel::Liquid)?, &o)?.threshold_g)
+    };
+    let mut d0 = d(f0)?;
+    while f1 - f0 > 1e-4 {
+        let fm = 0.5 * (f0 + f1);
+        let dm = d(fm)?;
+        if (dm > 0.0) == (d0 > 0.0) {
+            f0 = fm;
+            d0 = dm;
+        } else {
+            f1 = fm;
+        }
+    }
+    Ok(0.5 * (f0 + f1))
+}
+
+/// One threshold-vs-fill figure: the liquid thresholds of `shapes` (those that were run) in
+/// `mode`, with the 0.40 g Canadian minimum as a dashed line.
+fn threshold_figure(out: &std::path::Path, file: &str, title: &str, rows: &[Row], shapes: &[&str], mode: LoadMode, written: &mut Vec<String>) -> Result<(), Box<dyn std::error::Error>> {
+    let mut curves = Vec::new();
+    for (i, name) in shapes.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.shape == *name && r.mode == mode).map(|r| (r.fill, r.liquid.threshold_g)).collect();
+        if !pts.is_empty() {
+            curves.push(Curve::solid(Series::new(*name, pts)).with_color(i));
+        }
+    }
+    if curves.is_empty() {
+        return Ok(());
+    }
+    let (lo, hi) = curves.iter().flat_map(|c| c.series.points.iter().map(|p| p.0)).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    curves.push(Curve::dashed(Series::new("Canada minimum 0.40 g", vec![(lo, CANADA_MIN_G), (hi, CANADA_MIN_G)])).with_color(7));
+    let spec = ChartSpec::new(title, "fill volume ratio β (-)", "static rollover threshold a_y (g)");
+    let path = out.join(file);
+    chart(&path, &spec, &curves)?;
+    written.push(path.display().to_string());
+    Ok(())
 }
 
 pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
     let fills = parse_fills(&a.fills)?;
+    for &f in &a.history_fills {
+        if !(f > 0.0 && f <= 1.0) {
+            return Err(format!("--history-fills: {f} is outside (0, 1]").into());
+        }
+    }
     let params = match &a.vehicle {
         Some(p) => VehicleParams::load(p)?,
         None => VehicleParams::default(),
     };
     std::fs::create_dir_all(&a.out)?;
     let sections: Vec<(String, Section)> = a.shapes.iter().map(|n| Ok((n.clone(), catalog::section(n)?))).collect::<Result<_, tankdyn::geometry::GeometryError>>()?;
+    let t0 = std::time::Instant::now();
     let mut rows = Vec::new();
     for (name, s) in &sections {
         for mode in [LoadMode::VariableLoad, LoadMode::ConstantLoad] {
@@ -182,6 +270,8 @@ pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
             }
         }
     }
+    let solve_time = t0.elapsed().as_secs_f64();
+    let mut written = Vec::new();
     // thresholds table
     let csv_path = a.out.join("thresholds.csv");
     let mut csv = std::io::BufWriter::new(std::fs::File::create(&csv_path)?);
@@ -191,80 +281,125 @@ pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
         writeln!(csv, "{},{},{},{:.6},{:.6},{:.6},{:.4},{:?},{}", r.shape, r.fill, mode_name(r.mode), r.liquid.threshold_g, r.rigid, r.tilt, r.liquid.threshold_trailer_roll.to_degrees(), r.liquid.termination, first)?;
     }
     csv.flush()?;
-    println!("wrote {}", csv_path.display());
-    // Figures 3.9 (variable load) and 3.10-3.11 (constant load) families
-    let curve = |shape: &str, mode: LoadMode, f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> {
-        rows.iter().filter(|r| r.shape == shape && r.mode == mode).map(|r| (r.fill, f(r))).collect()
-    };
-    for (mode, file, title) in [
-        (LoadMode::VariableLoad, "fig3_9_thresholds_variable_load.png", "Rollover threshold vs fill, variable cargo load (cf. thesis Fig. 3.9)"),
-        (LoadMode::ConstantLoad, "fig3_10_thresholds_constant_load.png", "Rollover threshold vs fill, constant cargo load (cf. thesis Fig. 3.10)"),
-    ] {
-        let series: Vec<Series> = sections.iter().map(|(n, _)| Series::new(n.clone(), curve(n, mode, &|r| r.liquid.threshold_g))).collect();
-        let path = a.out.join(file);
-        line_chart(&path, title, "fill volume ratio", "rollover threshold (g)", &series)?;
-        println!("wrote {}", path.display());
+    written.push(csv_path.display().to_string());
+    // Figures 3.9-3.14 (titles of the thesis' list of figures)
+    let all: Vec<&str> = sections.iter().map(|(n, _)| n.as_str()).collect();
+    let v = LoadMode::VariableLoad;
+    let c = LoadMode::ConstantLoad;
+    threshold_figure(&a.out, "fig3_9_thresholds_variable_load.png", "Rollover threshold vs fill, various tanks, variable cargo load (cf. thesis Fig. 3.9)", &rows, &all, v, &mut written)?;
+    threshold_figure(&a.out, "fig3_10_thresholds_constant_load_opt1_opt2.png", "Optimal (OPT1, OPT2) vs conventional tanks, constant cargo load (cf. Fig. 3.10)", &rows, &["circular", "modified_oval", "OPT1", "OPT2"], c, &mut written)?;
+    threshold_figure(&a.out, "fig3_12_thresholds_constant_load_with_without_perimeter_limit.png", "Optima with (OPT1, OPT2) and without (OPT1u, OPT2u) perimeter limit, constant cargo load (cf. Fig. 3.12)", &rows, &["circular", "modified_oval", "OPT1", "OPT2", "OPT1u", "OPT2u"], c, &mut written)?;
+    threshold_figure(&a.out, "fig3_13_thresholds_optimal_oval_variable_load.png", "Conventional and optimal-oval tanks, variable cargo load (cf. Fig. 3.13)", &rows, &["circular", "modified_oval", "optimal_oval"], v, &mut written)?;
+    threshold_figure(&a.out, "fig3_14_thresholds_optimal_oval_constant_load.png", "Conventional and optimal-oval tanks, constant cargo load (cf. Fig. 3.14)", &rows, &["circular", "modified_oval", "optimal_oval"], c, &mut written)?;
+    // Fig. 3.11 (partly-filled vehicle, constant cargo load): the gains of OPT1 and OPT2 over
+    // the conventional tanks against fill
+    let mut gain_curves = Vec::new();
+    for (i, opt) in ["OPT1", "OPT2"].iter().enumerate() {
+        for (conv, dashed) in [("circular", false), ("modified_oval", true)] {
+            let g = gains(&rows, opt, conv, c, 0.0, 1.0);
+            if !g.is_empty() {
+                let s = Series::new(format!("{opt} over {conv}"), g);
+                gain_curves.push(if dashed { Curve::dashed(s) } else { Curve::solid(s) }.with_color(i + 2));
+            }
+        }
     }
+    if !gain_curves.is_empty() {
+        let mut spec = ChartSpec::new("Gain in rollover threshold of OPT1 / OPT2 over conventional tanks, constant cargo load (cf. Fig. 3.11)", "fill volume ratio β (-)", "threshold gain (%)");
+        spec.y_include = vec![0.0];
+        let path = a.out.join("fig3_11_gains_constant_load_opt1_opt2.png");
+        chart(&path, &spec, &gain_curves)?;
+        written.push(path.display().to_string());
+    }
+    // liquid vs equivalent rigid cargo vs tilt table, per shape and load mode
+    let curve = |shape: &str, mode: LoadMode, f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> { rows.iter().filter(|r| r.shape == shape && r.mode == mode).map(|r| (r.fill, f(r))).collect() };
     let mut cmp = Vec::new();
     for (n, _) in &sections {
-        for mode in [LoadMode::VariableLoad, LoadMode::ConstantLoad] {
+        for mode in [v, c] {
             cmp.push(Panel {
                 title: format!("{n}, {} cargo load", mode_name(mode)),
-                x_label: "fill volume ratio".into(),
+                x_label: "fill volume ratio β (-)".into(),
                 y_label: "threshold (g)".into(),
                 series: vec![
-                    Series::new("liquid", curve(n, mode, &|r| r.liquid.threshold_g)),
-                    Series::new("equivalent rigid", curve(n, mode, &|r| r.rigid)),
-                    Series::new("tilt table (liquid)", curve(n, mode, &|r| r.tilt)),
+                    Series::new("liquid, steady turn", curve(n, mode, &|r| r.liquid.threshold_g)),
+                    Series::new("equivalent rigid, steady turn", curve(n, mode, &|r| r.rigid)),
+                    Series::new("liquid, SAE J2180 tilt table", curve(n, mode, &|r| r.tilt)),
                 ],
             });
         }
     }
-    let path = a.out.join("fig3_11_liquid_vs_rigid_and_tilt.png");
-    panels(&path, "Liquid vs equivalent rigid cargo and SAE J2180 tilt table", &cmp, 2)?;
-    println!("wrote {}", path.display());
-    // relative gains of the optimal tanks over the conventional ones per fill range
-    let ranges = [(0.3, 0.5), (0.5, 0.7), (0.7, 0.9), (0.9, 1.0)];
-    let mut md = String::from("| optimal | conventional | load mode | fill range | mean gain % | min % | max % |\n|---|---|---|---|---|---|---|\n");
+    let path = a.out.join("liquid_vs_rigid_and_tilt_table.png");
+    panels(&path, "Static rollover threshold: liquid vs equivalent rigid cargo, steady turn vs SAE J2180 tilt table", &cmp, 2)?;
+    written.push(path.display().to_string());
+
+    // relative gains table (in place of the lost Tables 3.4-3.5), long CSV and pivoted markdown
+    let optimal: Vec<&str> = all.iter().copied().filter(|n| !is_conventional(n)).collect();
+    let convs: Vec<&str> = CONVENTIONAL.iter().copied().filter(|n| all.contains(n)).collect();
     let gains_path = a.out.join("gains.csv");
     let mut gcsv = std::io::BufWriter::new(std::fs::File::create(&gains_path)?);
     writeln!(gcsv, "optimal,conventional,load_mode,fill_from,fill_to,mean_gain_percent,min_gain_percent,max_gain_percent,points")?;
-    for (opt, _) in sections.iter().filter(|(n, _)| !is_conventional(n)) {
-        for (conv, _) in sections.iter().filter(|(n, _)| is_conventional(n)) {
-            for mode in [LoadMode::VariableLoad, LoadMode::ConstantLoad] {
-                for &(lo, hi) in &ranges {
-                    let g: Vec<f64> = rows.iter().filter(|r| r.shape == *opt && r.mode == mode && r.fill >= lo - 1e-9 && r.fill <= hi + 1e-9).filter_map(|r| {
-                        rows.iter().find(|c| c.shape == *conv && c.mode == mode && (c.fill - r.fill).abs() < 1e-9).map(|c| 100.0 * (r.liquid.threshold_g - c.liquid.threshold_g) / c.liquid.threshold_g)
-                    }).collect();
-                    if g.is_empty() {
-                        continue;
+    let mut md = String::new();
+    let cols: Vec<(LoadMode, &str)> = [c, v].iter().flat_map(|&m| convs.iter().map(move |&cv| (m, cv))).collect();
+    writeln!(md, "| optimal tank | fill range | {} |", cols.iter().map(|(m, cv)| format!("vs {cv}, {} load", mode_name(*m))).collect::<Vec<_>>().join(" | ")).ok();
+    writeln!(md, "|---|---|{}", "---|".repeat(cols.len())).ok();
+    for opt in &optimal {
+        for &(lo, hi) in &GAIN_RANGES {
+            let mut cells = Vec::new();
+            for (m, cv) in &cols {
+                let g = gains(&rows, opt, cv, *m, lo, hi);
+                match stats(&g) {
+                    Some((mean, mn, mx)) => {
+                        writeln!(gcsv, "{opt},{cv},{},{lo},{hi},{mean:.3},{mn:.3},{mx:.3},{}", mode_name(*m), g.len())?;
+                        cells.push(format!("{mean:+.1} ({mn:+.1} .. {mx:+.1})"));
                     }
-                    let mean = g.iter().sum::<f64>() / g.len() as f64;
-                    let (mn, mx) = g.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-                    writeln!(gcsv, "{opt},{conv},{},{lo},{hi},{mean:.3},{mn:.3},{mx:.3},{}", mode_name(mode), g.len())?;
-                    writeln!(md, "| {opt} | {conv} | {} | {lo:.1}-{hi:.1} | {mean:+.2} | {mn:+.2} | {mx:+.2} |", mode_name(mode)).ok();
+                    None => cells.push("-".into()),
                 }
             }
+            let mark = if design_range(opt) == Some((lo, hi)) { " (design range)" } else { "" };
+            writeln!(md, "| {opt} | {lo:.1}-{hi:.1}{mark} | {} |", cells.join(" | ")).ok();
         }
     }
     gcsv.flush()?;
-    // crossover of circular vs modified-oval under constant cargo load
-    let mut summary = String::new();
-    if sections.iter().any(|(n, _)| n == "circular") && sections.iter().any(|(n, _)| n == "modified_oval") {
-        for mode in [LoadMode::ConstantLoad, LoadMode::VariableLoad] {
-            let c = curve("circular", mode, &|r| r.liquid.threshold_g);
-            let o = curve("modified_oval", mode, &|r| r.liquid.threshold_g);
-            let d: Vec<(f64, f64)> = c.iter().zip(&o).map(|(c, o)| (c.0, c.1 - o.1)).collect();
-            let cross: Vec<String> = d.windows(2).filter(|w| (w[0].1 > 0.0) != (w[1].1 > 0.0)).map(|w| {
-                let f = w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1);
-                format!("{f:.3} ({} above)", if w[0].1 > 0.0 { "modified_oval" } else { "circular" })
-            }).collect();
-            writeln!(summary, "{} cargo load: circular - modified_oval threshold changes sign at fill {}", mode_name(mode), if cross.is_empty() { "none in the range".to_string() } else { cross.join(", ") }).ok();
+    written.push(gains_path.display().to_string());
+
+    // findings: crossover fill, OPT1/OPT2 in their fill ranges, plausibility
+    let mut f = String::new();
+    if let (Some((_, circ)), Some((_, oval))) = (sections.iter().find(|(n, _)| n == "circular"), sections.iter().find(|(n, _)| n == "modified_oval")) {
+        for mode in [c, v] {
+            let d: Vec<(f64, f64)> = fills.iter().filter_map(|&x| Some((x, thr(&rows, "circular", mode, x)? - thr(&rows, "modified_oval", mode, x)?))).collect();
+            let mut found = Vec::new();
+            for w in d.windows(2) {
+                if (w[0].1 > 0.0) != (w[1].1 > 0.0) {
+                    let x = crossover(&params, circ, oval, mode, w[0].0, w[1].0)?;
+                    found.push(format!("{x:.4} ({} above at lower fills)", if w[0].1 > 0.0 { "circular" } else { "modified_oval" }));
+                }
+            }
+            writeln!(f, "- {} cargo load: circular and modified-oval thresholds cross at fill {}.", mode_name(mode), if found.is_empty() { "none in the range".to_string() } else { found.join(", ") }).ok();
+        }
+    }
+    for opt in &optimal {
+        let Some((lo, hi)) = design_range(opt) else { continue };
+        for mode in [c, v] {
+            let worst = convs.iter().filter_map(|cv| stats(&gains(&rows, opt, cv, mode, lo, hi)).map(|s| (s.1, *cv))).fold(None, |acc: Option<(f64, &str)>, x| match acc { Some(a) if a.0 <= x.0 => Some(a), _ => Some(x) });
+            if let Some((mn, cv)) = worst {
+                writeln!(f, "- {opt}, {} cargo load, fills {lo:.1}-{hi:.1}: smallest gain over the conventional tanks {mn:+.2} % (vs {cv}): {}.", mode_name(mode), if mn > 0.0 { "beats both" } else { "does NOT beat both" }).ok();
+            }
+        }
+    }
+    for (name, _) in &sections {
+        if let Some(t) = thr(&rows, name, v, 1.0) {
+            writeln!(f, "- {name}, full tank (fill 1.0, variable load, {:.0} kg/m3): {t:.4} g; published range 0.30-0.50 g: {}; Canada's 0.40 g minimum: {}.", params.cargo.variable_load_density_kg_m3, if (0.30..=0.50).contains(&t) { "inside" } else { "OUTSIDE" }, if t >= CANADA_MIN_G { "met" } else { "not met" }).ok();
         }
     }
     let md_path = a.out.join("gains.md");
-    std::fs::write(&md_path, format!("# Relative gains in rollover threshold of the optimal tanks over the conventional ones\n\nIn place of the thesis' Tables 3.4-3.5 (lost from our copy). Gain = (optimal - conventional) / conventional, liquid cargo, steady turn.\n\n{md}\n{summary}"))?;
-    println!("wrote {} and {}", gains_path.display(), md_path.display());
-    print!("{md}{summary}");
+    std::fs::write(
+        &md_path,
+        format!("# Relative gains in static rollover threshold of the optimal tanks over the conventional ones\n\nIn place of the thesis' Tables 3.4 (OPT1, OPT2) and 3.5 (OPT1u, OPT2u), lost from our copy. Gain = (optimal - conventional) / conventional in %, liquid cargo, steady turn; mean (min .. max) over the fills of the range (grid {}). Constant cargo load: {} kg at every fill; variable cargo load: {} kg/m3.\n\n{md}\n## Findings\n\n{f}", a.fills, params.cargo.constant_load_mass_kg, params.cargo.variable_load_density_kg_m3),
+    )?;
+    written.push(md_path.display().to_string());
+    for w in &written {
+        println!("wrote {w}");
+    }
+    println!("{} threshold points (liquid, rigid, tilt table) in {solve_time:.2} s", 3 * rows.len());
+    print!("{md}\n{f}");
     Ok(())
 }
