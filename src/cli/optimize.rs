@@ -9,7 +9,7 @@ use tankdyn::optimize::objectives::{CargoParams, FillSet, LoadCase, Objective, O
 use tankdyn::optimize::problems::{self, ProblemReport, ShapeProblem, TABLE_ZCG0};
 use tankdyn::optimize::solver::{Family, SolverOptions};
 use tankdyn::optimize::OptimizeError;
-use tankdyn::plot::{line_chart, Series};
+use tankdyn::plot::{chart, ChartSpec, Curve, Series};
 
 #[derive(clap::Args, Debug)]
 pub struct OptimizeArgs {
@@ -153,11 +153,38 @@ fn write_csv(path: &Path, header: &str, rows: &[Vec<f64>], labels: Option<&[Stri
 }
 
 fn outline(label: &str, section: &Section) -> Series {
-    let mut pts: Vec<(f64, f64)> = section.sample_boundary(48).iter().map(|p| (p.y, p.z)).collect();
+    let mut pts: Vec<(f64, f64)> = section.sample_boundary(200).iter().map(|p| (p.y, p.z)).collect();
     if let Some(&first) = pts.first() {
         pts.push(first);
     }
     Series::new(label, pts)
+}
+
+/// Cross-section outlines at equal axis scales (tank frame: y left, z up from the lowest point).
+fn sections_png(path: &Path, title: &str, curves: &[Curve]) -> Result<(), BoxError> {
+    let mut spec = ChartSpec::new(title, "y (m, tank frame, positive left)", "z (m, above the lowest point)");
+    spec.size = (1100, 700);
+    spec.legend_width = 300;
+    spec.equal_aspect = true;
+    chart(path, &spec, curves)?;
+    Ok(())
+}
+
+fn arm_spec(title: &str, load: &LoadCase) -> ChartSpec {
+    ChartSpec::new(
+        format!("{title}; a_y = {} g, roll {:.1} deg", load.lateral_accel_g, load.roll.to_degrees()),
+        "fill volume ratio β (-)",
+        "moment arm L_o = M_o / W_l about the tank origin (m)",
+    )
+}
+
+/// Figure 2.9: the five Opt.1-5 optima of Table 2.2 overlaid.
+fn write_table_2_2_group(out: &Path, reports: &[&ProblemReport]) -> Result<(), BoxError> {
+    let mut curves = Vec::new();
+    for r in reports {
+        curves.push(Curve::solid(outline(&format!("{} (fill {:.1})", r.problem.name, r.problem.objective.fills.fills[0]), &r.optimum.params.section()?)));
+    }
+    sections_png(&out.join("table2.2_sections.png"), "Opt.1-5: optima of minimal overturning moment at fills 0.4-1.0 (cf. Fig. 2.9)", &curves)
 }
 
 /// Outputs of one problem: JSON, section comparison PNG, moment-arm CSV + PNG.
@@ -171,15 +198,18 @@ fn write_problem(out: &Path, r: &ProblemReport, load: &LoadCase) -> Result<(), B
     }
     shapes.push(("circular".into(), catalog::section("circular")?));
     shapes.push(("modified oval".into(), catalog::section("modified_oval")?));
-    let series: Vec<Series> = shapes.iter().map(|(l, s)| outline(l, s)).collect();
-    line_chart(&out.join(format!("{name}_sections.png")), &format!("{name}: optimum vs thesis, circular, modified oval"), "y (m)", "z (m)", &series)?;
+    let mut curves: Vec<Curve> = shapes.iter().map(|(l, s)| Curve::solid(outline(l, s))).collect();
+    if r.reference.is_some() {
+        curves[1].style = tankdyn::plot::LineStyle::Dashed;
+    }
+    sections_png(&out.join(format!("{name}_sections.png")), &format!("{name}: our optimum vs the thesis' printed shape and the conventional tanks"), &curves)?;
     let fills = fills_grid();
     let curves = problems::moment_arm_curves(&shapes, &fills, load)?;
     let header = format!("fill,{}", curves.iter().map(|(l, _)| format!("L_o {l} (m)")).collect::<Vec<_>>().join(","));
     let rows: Vec<Vec<f64>> = fills.iter().enumerate().map(|(i, &f)| std::iter::once(f).chain(curves.iter().map(|(_, c)| c[i].1)).collect()).collect();
     write_csv(&out.join(format!("{name}_moment_arms.csv")), &header, &rows, None)?;
-    let series: Vec<Series> = curves.iter().map(|(l, c)| Series::new(l.clone(), c.clone())).collect();
-    line_chart(&out.join(format!("{name}_moment_arms.png")), &format!("{name}: moment arm L_o (eq. 2.27) vs fill"), "fill ratio", "L_o (m)", &series)?;
+    let series: Vec<Curve> = curves.iter().map(|(l, c)| Curve::solid(Series::new(l.clone(), c.clone()))).collect();
+    chart(&out.join(format!("{name}_moment_arms.png")), &arm_spec(&format!("{name}: overturning moment arm L_o (eq. 2.27) vs fill"), load), &series)?;
     Ok(())
 }
 
@@ -189,14 +219,20 @@ fn write_table_group(out: &Path, group: &str, reports: &[&ProblemReport], load: 
     let fills = fills_grid();
     let mut shapes = Vec::new();
     for r in reports {
-        shapes.push((format!("Z_cg0={:.2}", r.problem.limits.max_cg_height.unwrap_or(f64::NAN)), r.optimum.params.section()?));
+        shapes.push((format!("Z_cg0 = {:.2} m", r.problem.limits.max_cg_height.unwrap_or(f64::NAN)), r.optimum.params.section()?));
     }
     let curves = problems::moment_arm_curves(&shapes, &fills, load)?;
     let header = format!("fill,{}", curves.iter().map(|(l, _)| format!("L_o {l} (m)")).collect::<Vec<_>>().join(","));
     let rows: Vec<Vec<f64>> = fills.iter().enumerate().map(|(i, &f)| std::iter::once(f).chain(curves.iter().map(|(_, c)| c[i].1)).collect()).collect();
     write_csv(&out.join(format!("{group}_moment_arms.csv")), &header, &rows, None)?;
-    let series: Vec<Series> = curves.iter().map(|(l, c)| Series::new(l.clone(), c.clone())).collect();
-    line_chart(&out.join(format!("{group}_moment_arms.png")), &format!("{group}: moment arm L_o of the optima vs fill (Fig. 2.11/2.15)"), "fill ratio", "L_o (m)", &series)?;
+    let fig = if group == "table2.3" { "2.11" } else { "2.15" };
+    let mut series: Vec<Curve> = curves.iter().map(|(l, c)| Curve::solid(Series::new(l.clone(), c.clone()))).collect();
+    let mean: Vec<(f64, f64)> = fills.iter().enumerate().map(|(i, &f)| (f, curves.iter().map(|(_, c)| c[i].1).sum::<f64>() / curves.len() as f64)).collect();
+    series.push(Curve::dashed(Series::new("mean of the six", mean)).with_color(7));
+    chart(&out.join(format!("{group}_moment_arms.png")), &arm_spec(&format!("{group} optima: moment arm L_o vs fill (cf. Fig. {fig})"), load), &series)?;
+    let outlines: Vec<Curve> = shapes.iter().map(|(l, s)| Curve::solid(outline(l, s))).collect();
+    let fig = if group == "table2.3" { "2.10, perimeter <= 6.63 m" } else { "2.14, no perimeter limit" };
+    sections_png(&out.join(format!("{group}_sections.png")), &format!("{group}: optima for Z_cg0 = 0.76-0.96 m (cf. Fig. {fig})"), &outlines)?;
     // Means and sums at fills 0.5..0.9 step 0.1.
     let coarse = [0.5, 0.6, 0.7, 0.8, 0.9];
     let mut sums = Vec::new();
@@ -209,12 +245,21 @@ fn write_table_group(out: &Path, group: &str, reports: &[&ProblemReport], load: 
     }
     write_csv(&out.join(format!("{group}_moment_arm_sums.csv")), "Z_cg0 (m),Z_cg (m),mean L_o 50-90% (m),sum L_o 50-70% (m),sum L_o 70-90% (m)", &sums, None)?;
     let col = |k: usize| sums.iter().map(|r| (r[0], r[k])).collect::<Vec<_>>();
-    line_chart(
+    let (f_mean, f_sum) = if group == "table2.3" { ("2.11", "2.12") } else { ("2.15", "2.16") };
+    let spec = |t: String, y: &str| {
+        let mut s = ChartSpec::new(t, "c.g. height limit Z_cg0 (m)", y);
+        s.size = (1000, 560);
+        s
+    };
+    chart(
+        &out.join(format!("{group}_moment_arm_means.png")),
+        &spec(format!("{group} optima: mean moment arm over 50-90 % fill vs Z_cg0 (cf. Fig. {f_mean})"), "mean L_o, fills 0.5-0.9 (m)"),
+        &[Curve::solid(Series::new("mean 50-90 %", col(2)))],
+    )?;
+    chart(
         &out.join(format!("{group}_moment_arm_sums.png")),
-        &format!("{group}: moment arms vs Z_cg0 (Fig. 2.11/2.12, 2.15/2.16)"),
-        "Z_cg0 (m)",
-        "moment arm (m)",
-        &[Series::new("mean 50-90 %", col(2)), Series::new("sum 50-70 %", col(3)), Series::new("sum 70-90 %", col(4))],
+        &spec(format!("{group} optima: sums of moment arms per fill range vs Z_cg0 (cf. Fig. {f_sum})"), "sum of L_o at 3 fills (m)"),
+        &[Curve::solid(Series::new("sum 50, 60, 70 %", col(3))), Curve::solid(Series::new("sum 70, 80, 90 %", col(4)))],
     )?;
     Ok(())
 }
@@ -242,6 +287,10 @@ pub fn run(a: OptimizeArgs) -> Result<(), BoxError> {
         if g.len() == TABLE_ZCG0.len() {
             write_table_group(&a.out, group, &g, &load)?;
         }
+    }
+    let t22: Vec<&ProblemReport> = reports.iter().filter(|r| r.problem.name.len() == 4 && r.problem.name.starts_with("opt")).collect();
+    if t22.len() == 5 {
+        write_table_2_2_group(&a.out, &t22)?;
     }
     std::fs::write(a.out.join("summary.md"), summary_markdown(&reports))?;
     println!("wrote {}", a.out.display());
