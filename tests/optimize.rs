@@ -184,3 +184,21 @@ fn cobyla_cross_check_agrees_with_sqp_on_opt2() {
     // Same basin from the same start: within 1 % of the SQP optimum.
     assert!((c.objective - r.optimum.objective).abs() < 0.01 * r.optimum.objective, "{} vs {}", c.objective, r.optimum.objective);
 }
+
+/// Every thesis problem (Opt.1-5, Tables 2.3 and 2.4, the optimal oval) with the CLI's
+/// default solver settings: our optimum satisfies every constraint and is not worse than the
+/// thesis' printed shape under our model. About 20 s in release (the CLI run of
+/// `tankdyn optimize --problem all`; measured 15.8 s in the debug profile of Cargo.toml, which
+/// is as fast here as release). Not ignored: it is the CI check of issue 7's "Must show".
+#[test]
+fn every_thesis_problem_is_reproduced() {
+    let all = problems::named("all", load(), CargoParams::default()).unwrap();
+    assert_eq!(all.len(), 18);
+    for p in &all {
+        let r = problems::solve(p, &SolverOptions::default()).unwrap();
+        assert!(all_satisfied(&r.optimum.constraints, FEASIBILITY_TOLERANCE), "{}: {:?}", p.name, r.optimum.constraints);
+        let t = r.reference.as_ref().unwrap();
+        println!("{:<20} ours {:.6e} thesis {:<13} {:.6e} ratio {:.4} ({:.2} s)", p.name, r.optimum.objective, t.name, t.objective, r.optimum.objective / t.objective, r.optimum.elapsed_s);
+        assert!(r.optimum.objective <= t.objective, "{}: ours {} > thesis {}", p.name, r.optimum.objective, t.objective);
+    }
+}

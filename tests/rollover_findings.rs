@@ -1,7 +1,7 @@
 //! Thesis findings of chapter 3 reproduced with the static roll-plane model (issue 4, "Must
 //! show"): the crossover of circular and modified-oval tanks under constant cargo load, the
-//! gains of OPT1 / OPT2 in their design fill ranges, and (ignored, for the closing notes) the
-//! convergence sweep and the rigid-limit error against the stiffness factor. Each test prints
+//! gains of OPT1 / OPT2 in their design fill ranges, the convergence sweep over every tank,
+//! fill and load mode, and the rigid-limit error against the stiffness factor. Each test prints
 //! its numbers; the assertions are the qualitative findings, the numbers go to the notes.
 use tankdyn::geometry::{catalog, Section};
 use tankdyn::rollover::*;
@@ -56,8 +56,8 @@ fn opt1_and_opt2_beat_both_conventional_tanks_in_their_fill_ranges() {
     }
 }
 
+/// 210 points x 3 solves: 2.5 s in the debug profile (measured), so not ignored.
 #[test]
-#[ignore = "reproduction for the closing notes (about 2 s in release, several times that in debug): cargo test --release --test rollover_findings -- --ignored --nocapture"]
 fn convergence_sweep_halving_the_roll_increment() {
     let p = VehicleParams::default();
     let mut worst: (f64, String) = (0.0, String::new());
@@ -85,8 +85,8 @@ fn convergence_sweep_halving_the_roll_increment() {
 }
 
 #[test]
-#[ignore = "reproduction for the closing notes: cargo test --release --test rollover_findings -- --ignored --nocapture"]
 fn rigid_limit_error_against_stiffness_factor() {
+    // the error falls about tenfold per decade of stiffness and is inside 0.5 % from x100 on
     // as rollover_model::rigid_limit_half_track_over_cg_height, for a range of factors
     let mut p = VehicleParams::default();
     let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m;
@@ -95,6 +95,7 @@ fn rigid_limit_error_against_stiffness_factor() {
         a.dual_spacing_m = 0.0;
     }
     let s = sec("circular");
+    let mut errors = Vec::new();
     for factor in [1.0, 10.0, 100.0, 1e3, 1e4, 1e5] {
         let stiff = p.stiffened(factor);
         let comps = build_compartments(&stiff, &s, &cleanbore(&stiff, 0.6), LoadMode::VariableLoad, CargoModel::EquivalentRigid).unwrap();
@@ -109,6 +110,12 @@ fn rigid_limit_error_against_stiffness_factor() {
         let h = wh / w;
         let model = RollPlaneModel::new(&stiff, comps).unwrap();
         let r = solve(&model, &options(&stiff, Loading::SteadyTurn)).unwrap();
-        println!("stiffness x {factor:>7}: threshold {:.5} g, t/h = {t:.4}/{h:.4} = {:.5} g, error {:+.4} %", r.threshold_g, t / h, 100.0 * (r.threshold_g - t / h) / (t / h));
+        let err = (r.threshold_g - t / h) / (t / h);
+        println!("stiffness x {factor:>7}: threshold {:.5} g, t/h = {t:.4}/{h:.4} = {:.5} g, error {:+.4} %", r.threshold_g, t / h, 100.0 * err);
+        errors.push(err.abs());
     }
+    for w in errors.windows(2) {
+        assert!(w[1] < w[0], "{errors:?}");
+    }
+    assert!(errors[2..].iter().all(|&e| e < 0.005), "{errors:?}");
 }
