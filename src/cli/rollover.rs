@@ -113,12 +113,12 @@ fn write_history(path: &std::path::Path, r: &RolloverResult) -> std::io::Result<
 fn history_plot(path: &std::path::Path, title: &str, r: &RolloverResult) -> Result<(), tankdyn::plot::PlotError> {
     let h = &r.history;
     let ser = |label: &str, f: &dyn Fn(&rollover::ResponsePoint) -> (f64, f64)| Series::new(label, h.iter().map(f).collect());
-    let mut tires = Vec::new();
-    for (i, name) in ["tractor front", "tractor rear", "trailer"].iter().enumerate() {
-        for (j, y) in h[0].tire_positions[i].iter().enumerate() {
-            tires.push(ser(&format!("{name} y={y:+.2}"), &|p| (p.lateral_accel_g, p.tire_loads[i][j] / 1000.0)));
-        }
-    }
+    let tire_panel = |i: usize, name: &str| Panel {
+        title: format!("{name} tire loads (y > 0: inside of the turn)"),
+        x_label: "a_y (g)".into(),
+        y_label: "vertical tire load (kN)".into(),
+        series: h[0].tire_positions[i].iter().enumerate().map(|(j, y)| ser(&format!("y = {y:+.2} m"), &|p| (p.lateral_accel_g, p.tire_loads[i][j] / 1000.0))).collect(),
+    };
     let p = vec![
         Panel { title: "lateral acceleration vs trailer roll".into(), x_label: "trailer sprung roll θs3 (deg)".into(), y_label: "lateral acceleration a_y (g)".into(), series: vec![ser("a_y", &|p| (p.trailer_roll.to_degrees(), p.lateral_accel_g))] },
         Panel {
@@ -134,7 +134,9 @@ fn history_plot(path: &std::path::Path, title: &str, r: &RolloverResult) -> Resu
                 ser("unsprung 3", &|p| (p.lateral_accel_g, p.unsprung_roll[2].to_degrees())),
             ],
         },
-        Panel { title: "tire loads (y > 0: inside of the turn)".into(), x_label: "a_y (g)".into(), y_label: "vertical tire load (kN)".into(), series: tires },
+        tire_panel(0, "tractor front"),
+        tire_panel(1, "tractor rear"),
+        tire_panel(2, "trailer"),
         Panel {
             title: "load transfer ratio (F_out - F_in) / (F_out + F_in)".into(),
             x_label: "a_y (g)".into(),
@@ -148,7 +150,7 @@ fn history_plot(path: &std::path::Path, title: &str, r: &RolloverResult) -> Resu
             series: vec![ser("y", &|p| (p.lateral_accel_g, p.cargo_cg[0].y)), ser("z", &|p| (p.lateral_accel_g, p.cargo_cg[0].z))],
         },
     ];
-    panels(path, title, &p, 3)
+    panels(path, title, &p, 4)
 }
 
 /// The conventional tanks the gains are measured against (thesis Tables 3.4-3.5).
