@@ -233,6 +233,20 @@ fn write_table_group(out: &Path, group: &str, reports: &[&ProblemReport], load: 
     let outlines: Vec<Curve> = shapes.iter().map(|(l, s)| Curve::solid(outline(l, s))).collect();
     let fig = if group == "table2.3" { "2.10, perimeter <= 6.63 m" } else { "2.14, no perimeter limit" };
     sections_png(&out.join(format!("{group}_sections.png")), &format!("{group}: optima for Z_cg0 = 0.76-0.96 m (cf. Fig. {fig})"), &outlines)?;
+    // Figure 2.13 (2.3) and its Table 2.4 counterpart: the two selected optima (OPT1 for
+    // 50-70 %, OPT2 for 70-90 % fill) against the conventional tanks
+    let (z1, z2, n1, n2) = if group == "table2.3" { (0.92, 0.84, "OPT1", "OPT2") } else { (0.88, 0.80, "OPT1u", "OPT2u") };
+    let pick = |z: f64| reports.iter().zip(&shapes).find(|(r, _)| r.problem.limits.max_cg_height.is_some_and(|m| (m - z).abs() < 1e-9)).map(|(_, s)| s.1.clone());
+    if let (Some(a), Some(b)) = (pick(z1), pick(z2)) {
+        let curves = vec![
+            Curve::solid(outline(&format!("our {n1}, Z_cg0 = {z1:.2} m"), &a)),
+            Curve::solid(outline(&format!("our {n2}, Z_cg0 = {z2:.2} m"), &b)),
+            Curve::dashed(outline("circular", &catalog::section("circular")?)).with_color(7),
+            Curve::dashed(outline("modified oval", &catalog::section("modified_oval")?)).with_color(5),
+        ];
+        let fig = if group == "table2.3" { " (cf. Fig. 2.13)" } else { "" };
+        sections_png(&out.join(format!("{group}_selected_optima.png")), &format!("{group}: {n1} (for 50-70 % fill) and {n2} (70-90 %) vs conventional tanks{fig}"), &curves)?;
+    }
     // Means and sums at fills 0.5..0.9 step 0.1.
     let coarse = [0.5, 0.6, 0.7, 0.8, 0.9];
     let mut sums = Vec::new();
