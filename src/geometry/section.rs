@@ -246,7 +246,7 @@ impl Section {
             let (roots, nr) = if (f0 > sagitta && f1 > sagitta) || (f0 < -sagitta && f1 < -sagitta) {
                 ([Station::default(); 2], 0) // wholly on one side: no crossing possible
             } else {
-                seg.crossings_from(normal, offset, self.segment_stations[idx])
+                seg.crossings(normal, offset)
             };
             if nr == 0 {
                 // No interior crossing: the whole segment lies on one side (it may touch the line).

@@ -122,14 +122,6 @@ impl Segment {
     /// Stations strictly inside the range where the segment crosses the line `n·p = offset`,
     /// sorted ascending (at most two for a line or an arc of a convex boundary).
     pub fn crossings(&self, normal: Vec2, offset: f64) -> ([Station; 2], usize) {
-        self.crossings_from(normal, offset, self.end_stations())
-    }
-
-    /// [`Segment::crossings`] with the segment's end stations given (cached by the section):
-    /// an arc's candidate crossing directions come from the addition formulas, a cheap
-    /// cross-product test drops those outside the arc, and one `atan2` (the angle from the
-    /// start) is taken per remaining crossing.
-    pub fn crossings_from(&self, normal: Vec2, offset: f64, stations: (Station, Station)) -> ([Station; 2], usize) {
         let mut out = [Station::default(); 2];
         let mut count = 0;
         match *self {
@@ -155,27 +147,17 @@ impl Segment {
                     let (cos_phi, sin_phi) = (a / rho, b / rho);
                     let cos_d = (c / rho).clamp(-1.0, 1.0);
                     let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
-                    let sweep = end_angle - start_angle;
-                    let (st0, st1) = stations;
-                    for sign in [-1.0, 1.0] {
-                        // cos(phi ± d), sin(phi ± d) by the addition formulas
-                        let (cos_t, sin_t) = (cos_phi * cos_d - sign * sin_phi * sin_d, sin_phi * cos_d + sign * cos_phi * sin_d);
-                        let sin_from_start = sin_t * st0.cos - cos_t * st0.sin; // sin(t - t0)
-                        let cos_from_start = cos_t * st0.cos + sin_t * st0.sin;
-                        if sweep < PI {
-                            // Inside a short arc: sin(t - t0) >= 0 and sin(t1 - t) >= 0 (up to rounding).
-                            let sin_to_end = st1.sin * cos_t - st1.cos * sin_t;
-                            if sin_from_start < -1e-12 || sin_to_end < -1e-12 {
-                                continue;
-                            }
-                        }
-                        let mut from_start = sin_from_start.atan2(cos_from_start);
-                        if from_start < 0.0 {
-                            from_start += 2.0 * PI;
-                        }
-                        let t = start_angle + from_start;
-                        if from_start > 0.0 && from_start < sweep && !(count == 1 && t == out[0].t) {
-                            out[count] = Station { t, cos: cos_t, sin: sin_t };
+                    let phi = b.atan2(a);
+                    let delta = sin_d.atan2(cos_d);
+                    for (cand, sign) in [(phi - delta, -1.0), (phi + delta, 1.0)] {
+                        let t = start_angle + wrap_positive(cand - start_angle);
+                        if t > start_angle && t < end_angle && !(count == 1 && t == out[0].t) {
+                            // cos(phi ± d), sin(phi ± d) by the addition formulas
+                            out[count] = Station {
+                                t,
+                                cos: cos_phi * cos_d - sign * sin_phi * sin_d,
+                                sin: sin_phi * cos_d + sign * cos_phi * sin_d,
+                            };
                             count += 1;
                         }
                     }
@@ -329,6 +311,21 @@ impl Segment {
             }
         }
     }
+}
+
+/// `x` reduced to [0, 2 pi) (cheap for the small multiples of 2 pi that occur here).
+fn wrap_positive(mut x: f64) -> f64 {
+    const TAU: f64 = 2.0 * PI;
+    if !(x.abs() < 64.0 * TAU) {
+        return x.rem_euclid(TAU);
+    }
+    while x < 0.0 {
+        x += TAU;
+    }
+    while x >= TAU {
+        x -= TAU;
+    }
+    x
 }
 
 /// Exact Green's integrals along the straight line p0 → p1.
