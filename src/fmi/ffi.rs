@@ -5,7 +5,7 @@
 //! turns the result back into C. No global state: every `fmi2Component` owns everything.
 #![allow(unsafe_code)]
 
-use super::instance::{Instance, LogSink, State, Status, StatusKind};
+use super::instance::{FmuState, Instance, LogSink, State, Status, StatusKind};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -58,6 +58,30 @@ struct Component {
     instance: Instance,
     /// Storage behind the pointers handed out by fmi2GetString (valid until the next call).
     strings: Vec<CString>,
+    /// Storage behind the pointer handed out by fmi2GetStringStatus.
+    status_text: CString,
+    /// The FMU states handed out (fmi2FMUstate = pointer to a boxed [`FmuState`]). A handle
+    /// passed back in is looked up here by address before it is used, so a foreign or freed
+    /// handle is refused without being dereferenced.
+    fmu_states: Vec<Box<FmuState>>,
+}
+
+impl Component {
+    fn fmu_state_index(&self, handle: Fmi2FmuState) -> Option<usize> {
+        self.fmu_states.iter().position(|b| std::ptr::eq(&**b as *const FmuState, handle as *const FmuState))
+    }
+
+    /// Store `state` in the handle `*slot` (reused if it is one of ours, else a new one).
+    fn store_fmu_state(&mut self, slot: &mut Fmi2FmuState, state: FmuState) {
+        match self.fmu_state_index(*slot) {
+            Some(i) => *self.fmu_states[i] = state,
+            None => {
+                let boxed = Box::new(state);
+                *slot = &*boxed as *const FmuState as Fmi2FmuState;
+                self.fmu_states.push(boxed);
+            }
+        }
+    }
 }
 
 /// The environment pointer is the importer's; the FMU only hands it back to the logger.
@@ -230,7 +254,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = if fmu_guid.is_null() { None } else { Some(CStr::from_ptr(fmu_guid).to_string_lossy().into_owned()) };
         let location = c_str(fmu_resource_location);
         match Instance::new(name, fmu_type, guid.as_deref(), location, logger, logging_on != 0) {
-            Ok(instance) => Box::into_raw(Box::new(Component { magic: MAGIC, instance, strings: Vec::new() })) as Fmi2Component,
+            Ok(instance) => Box::into_raw(Box::new(Component { magic: MAGIC, instance, strings: Vec::new(), status_text: CString::default(), fmu_states: Vec::new() })) as Fmi2Component,
             Err(_) => std::ptr::null_mut(),
         }
     }));
@@ -390,51 +414,141 @@ pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueRef
 }
 
 // ---------------------------------------------------------------------------------------
-// FMU state (not supported yet: canGetAndSetFMUstate=false; issue 6)
+// FMU state (issue 6): deep copies held by the component, versioned pointer-free bytes
 // ---------------------------------------------------------------------------------------
 
-const NO_FMU_STATE: &str = "canGetAndSetFMUstate=false and canSerializeFMUstate=false in modelDescription.xml";
+const UNKNOWN_STATE: &str = "not an fmi2FMUstate of this instance (never handed out, or already freed)";
 
+/// `*state == NULL` allocates a new FMU state; a handle of this instance is overwritten.
+///
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `state` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, _state: *mut Fmi2FmuState) -> Fmi2Status {
-    with_component(c, "fmi2GetFMUstate", |comp| comp.instance.unsupported("fmi2GetFMUstate", NO_FMU_STATE))
+pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    with_component(c, F, |comp| {
+        if state.is_null() {
+            return comp.instance.null_argument(F, "FMUstate");
+        }
+        if !(*state).is_null() && comp.fmu_state_index(*state).is_none() {
+            return comp.instance.invalid_argument(F, "*FMUstate", format!("{:p}", *state), UNKNOWN_STATE);
+        }
+        match comp.instance.get_fmu_state() {
+            Ok(saved) => {
+                comp.store_fmu_state(&mut *state, saved);
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
 }
 
 /// # Safety
 /// `c` is NULL or a live component.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, _state: Fmi2FmuState) -> Fmi2Status {
-    with_component(c, "fmi2SetFMUstate", |comp| comp.instance.unsupported("fmi2SetFMUstate", NO_FMU_STATE))
+pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    with_component(c, F, |comp| {
+        let Some(i) = comp.fmu_state_index(state) else {
+            return comp.instance.invalid_argument(F, "FMUstate", format!("{state:p}"), UNKNOWN_STATE);
+        };
+        let saved = (*comp.fmu_states[i]).clone();
+        comp.instance.set_fmu_state(&saved)
+    })
+}
+
+/// Frees the state and sets `*state` to NULL; `*state == NULL` is a no-op.
+///
+/// # Safety
+/// `c` is NULL or a live component; `state` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    with_component(c, F, |comp| {
+        if state.is_null() || (*state).is_null() {
+            return Status::Ok;
+        }
+        let Some(i) = comp.fmu_state_index(*state) else {
+            return comp.instance.invalid_argument(F, "*FMUstate", format!("{:p}", *state), UNKNOWN_STATE);
+        };
+        comp.fmu_states.swap_remove(i);
+        *state = std::ptr::null_mut();
+        Status::Ok
+    })
 }
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `size` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, _state: *mut Fmi2FmuState) -> Fmi2Status {
-    with_component(c, "fmi2FreeFMUstate", |comp| comp.instance.unsupported("fmi2FreeFMUstate", NO_FMU_STATE))
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, state: Fmi2FmuState, size: *mut usize) -> Fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    with_component(c, F, |comp| {
+        if size.is_null() {
+            return comp.instance.null_argument(F, "size");
+        }
+        let Some(i) = comp.fmu_state_index(state) else {
+            return comp.instance.invalid_argument(F, "FMUstate", format!("{state:p}"), UNKNOWN_STATE);
+        };
+        let saved = (*comp.fmu_states[i]).clone();
+        match comp.instance.serialize_fmu_state(&saved) {
+            Ok(bytes) => {
+                *size = bytes.len();
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
 }
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `bytes` NULL or `size` writable bytes.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: Fmi2Component, _state: Fmi2FmuState, _size: *mut usize) -> Fmi2Status {
-    with_component(c, "fmi2SerializedFMUstateSize", |comp| comp.instance.unsupported("fmi2SerializedFMUstateSize", NO_FMU_STATE))
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, state: Fmi2FmuState, bytes: *mut c_char, size: usize) -> Fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    with_component(c, F, |comp| {
+        let Some(i) = comp.fmu_state_index(state) else {
+            return comp.instance.invalid_argument(F, "FMUstate", format!("{state:p}"), UNKNOWN_STATE);
+        };
+        let saved = (*comp.fmu_states[i]).clone();
+        let serialized = match comp.instance.serialize_fmu_state(&saved) {
+            Ok(b) => b,
+            Err(status) => return status,
+        };
+        if size < serialized.len() {
+            return comp.instance.invalid_argument(F, "size", size.to_string(), "smaller than fmi2SerializedFMUstateSize");
+        }
+        let Some(out) = slice_mut(bytes as *mut u8, serialized.len()) else {
+            return comp.instance.null_argument(F, "serializedState");
+        };
+        out.copy_from_slice(&serialized);
+        Status::Ok
+    })
 }
 
+/// Creates a new FMU state from the bytes (or overwrites `*state` if it is one of ours).
+/// Bytes of another format version or FMU, truncated or corrupt bytes give fmi2Error.
+///
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `bytes` NULL or `size` readable bytes; `state` NULL or
+/// writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: Fmi2Component, _state: Fmi2FmuState, _bytes: *mut c_char, _size: usize) -> Fmi2Status {
-    with_component(c, "fmi2SerializeFMUstate", |comp| comp.instance.unsupported("fmi2SerializeFMUstate", NO_FMU_STATE))
-}
-
-/// # Safety
-/// `c` is NULL or a live component.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, _bytes: *const c_char, _size: usize, _state: *mut Fmi2FmuState) -> Fmi2Status {
-    with_component(c, "fmi2DeSerializeFMUstate", |comp| comp.instance.unsupported("fmi2DeSerializeFMUstate", NO_FMU_STATE))
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: Fmi2Component, bytes: *const c_char, size: usize, state: *mut Fmi2FmuState) -> Fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    with_component(c, F, |comp| {
+        if state.is_null() {
+            return comp.instance.null_argument(F, "FMUstate");
+        }
+        let Some(input) = slice(bytes as *const u8, size) else {
+            return comp.instance.null_argument(F, "serializedState");
+        };
+        match comp.instance.deserialize_fmu_state(input) {
+            Ok(saved) => {
+                comp.store_fmu_state(&mut *state, saved);
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
 }
 
 /// # Safety
@@ -459,32 +573,40 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 // ---------------------------------------------------------------------------------------
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; the arrays NULL or of `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
-    _nvr: usize,
-    _order: *const c_int,
-    _value: *const f64,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *const f64,
 ) -> Fmi2Status {
-    with_component(c, "fmi2SetRealInputDerivatives", |comp| {
-        comp.instance.unsupported("fmi2SetRealInputDerivatives", "canInterpolateInputs=false: inputs are held over a step")
+    const F: &str = "fmi2SetRealInputDerivatives";
+    with_component(c, F, |comp| {
+        let Some(vrs) = slice(vr, nvr) else { return comp.instance.null_argument(F, "vr") };
+        let Some(orders) = slice(order, nvr) else { return comp.instance.null_argument(F, "order") };
+        let Some(values) = slice(value, nvr) else { return comp.instance.null_argument(F, "value") };
+        comp.instance.set_real_input_derivatives(vrs, orders, values)
     })
 }
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; the arrays NULL or of `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
-    _nvr: usize,
-    _order: *const c_int,
-    _value: *mut f64,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    order: *const c_int,
+    value: *mut f64,
 ) -> Fmi2Status {
-    with_component(c, "fmi2GetRealOutputDerivatives", |comp| {
-        comp.instance.unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=0")
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    with_component(c, F, |comp| {
+        let Some(vrs) = slice(vr, nvr) else { return comp.instance.null_argument(F, "vr") };
+        let Some(orders) = slice(order, nvr) else { return comp.instance.null_argument(F, "order") };
+        let Some(values) = slice_mut(value, nvr) else { return comp.instance.null_argument(F, "value") };
+        comp.instance.get_real_output_derivatives(vrs, orders, values)
     })
 }
 
@@ -512,8 +634,19 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 /// # Safety
 /// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, _value: *mut Fmi2Status) -> Fmi2Status {
-    with_component(c, "fmi2GetStatus", |comp| comp.instance.get_status(StatusKind::from_raw(s)))
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, value: *mut Fmi2Status) -> Fmi2Status {
+    with_component(c, "fmi2GetStatus", |comp| {
+        if value.is_null() {
+            return comp.instance.null_argument("fmi2GetStatus", "value");
+        }
+        match comp.instance.get_status(StatusKind::from_raw(s)) {
+            Ok(status) => {
+                *value = status as Fmi2Status;
+                Status::Ok
+            }
+            Err(status) => status,
+        }
+    })
 }
 
 /// # Safety
@@ -535,11 +668,20 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, s: c_int, value: *m
 }
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, _s: c_int, _value: *mut c_int) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, s: c_int, value: *mut c_int) -> Fmi2Status {
     with_component(c, "fmi2GetIntegerStatus", |comp| {
-        comp.instance.unsupported("fmi2GetIntegerStatus", "FMI 2.0 defines no Integer status")
+        if value.is_null() {
+            return comp.instance.null_argument("fmi2GetIntegerStatus", "value");
+        }
+        match comp.instance.get_integer_status(StatusKind::from_raw(s)) {
+            Ok(x) => {
+                *value = x;
+                Status::Ok
+            }
+            Err(status) => status,
+        }
     })
 }
 
@@ -562,11 +704,21 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, s: c_int, value:
 }
 
 /// # Safety
-/// `c` is NULL or a live component.
+/// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, _s: c_int, _value: *mut Fmi2String) -> Fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, s: c_int, value: *mut Fmi2String) -> Fmi2Status {
     with_component(c, "fmi2GetStringStatus", |comp| {
-        comp.instance.unsupported("fmi2GetStringStatus", "fmi2PendingStatus only applies to asynchronous steps (canRunAsynchronuously=false)")
+        if value.is_null() {
+            return comp.instance.null_argument("fmi2GetStringStatus", "value");
+        }
+        match comp.instance.get_string_status(StatusKind::from_raw(s)) {
+            Ok(text) => {
+                comp.status_text = c_text(&text);
+                *value = comp.status_text.as_ptr();
+                Status::Ok
+            }
+            Err(status) => status,
+        }
     })
 }
 

@@ -10,7 +10,8 @@
 //! unsupported function log the reason and return fmi2Error without applying anything.
 #![forbid(unsafe_code)]
 
-use super::model::{Model, ModelError, ModelInfo, StepOutcome};
+use super::model::{Capabilities, Model, ModelError, ModelInfo, StepOutcome};
+use super::state::{self, StateBytesError, StateReader, StateWriter};
 use super::variables::{Causality, Kind, Value, VarType, Variability, Variable};
 use std::path::PathBuf;
 use thiserror::Error;
@@ -96,6 +97,8 @@ pub enum GlueError {
     UnknownLogCategory(String),
     #[error("{function}: {source}")]
     Model { function: &'static str, source: ModelError },
+    #[error("{function}: {source}")]
+    StateBytes { function: &'static str, source: StateBytesError },
 }
 
 /// Why `fmi2Instantiate` refused to create an instance.
@@ -131,6 +134,122 @@ pub struct Instance {
     time: f64,
     last_successful_time: f64,
     model_terminated: bool,
+    /// Status the last fmi2DoStep returned (for fmi2GetStatus(fmi2DoStepStatus)).
+    last_step_status: Status,
+    /// First derivatives of Real inputs set by fmi2SetRealInputDerivatives, (vr, du/dt).
+    /// They stay in force until set again (or fmi2Reset); the base value is the input's
+    /// current value, which after each step is the extrapolated end value.
+    input_derivatives: Vec<(u32, f64)>,
+    /// d(output)/dt over the last communication step, (vr, value), for
+    /// fmi2GetRealOutputDerivatives.
+    output_derivatives: Vec<(u32, f64)>,
+    capabilities: Capabilities,
+}
+
+/// A deep copy of everything that shapes the future of an instance: the glue's time
+/// keeping, mode and input derivatives, and the model's own bytes ([`Model::save_state`]).
+/// Logging settings, the instance name and the resource location are not part of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmuState {
+    guid: &'static str,
+    glue: GlueState,
+    model: Vec<u8>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct GlueState {
+    state: State,
+    tolerance: Option<f64>,
+    start_time: f64,
+    stop_time: Option<f64>,
+    time: f64,
+    last_successful_time: f64,
+    model_terminated: bool,
+    last_step_status: Status,
+    input_derivatives: Vec<(u32, f64)>,
+    output_derivatives: Vec<(u32, f64)>,
+}
+
+fn state_code(s: State) -> u8 {
+    match s {
+        State::Instantiated => 0,
+        State::InitializationMode => 1,
+        State::StepComplete => 2,
+        State::StepFailed => 3,
+        State::Terminated => 4,
+        State::Error => 5,
+        State::Fatal => 6,
+    }
+}
+
+fn state_from_code(c: u8) -> Result<State, StateBytesError> {
+    Ok(match c {
+        0 => State::Instantiated,
+        1 => State::InitializationMode,
+        2 => State::StepComplete,
+        3 => State::StepFailed,
+        4 => State::Terminated,
+        5 => State::Error,
+        other => return Err(StateBytesError::Invalid { what: "glue mode", value: other.to_string() }),
+    })
+}
+
+fn status_from_code(c: u8) -> Result<Status, StateBytesError> {
+    Ok(match c {
+        0 => Status::Ok,
+        1 => Status::Warning,
+        2 => Status::Discard,
+        3 => Status::Error,
+        4 => Status::Fatal,
+        5 => Status::Pending,
+        other => return Err(StateBytesError::Invalid { what: "last step status", value: other.to_string() }),
+    })
+}
+
+fn write_pairs(w: &mut StateWriter, pairs: &[(u32, f64)]) {
+    w.u64(pairs.len() as u64);
+    for &(vr, x) in pairs {
+        w.u32(vr).f64(x);
+    }
+}
+
+fn read_pairs(r: &mut StateReader<'_>, what: &'static str) -> Result<Vec<(u32, f64)>, StateBytesError> {
+    let n = r.u64(what)?;
+    if n > 1 << 20 {
+        return Err(StateBytesError::Invalid { what, value: format!("{n} entries") });
+    }
+    (0..n).map(|_| Ok((r.u32(what)?, r.finite(what)?))).collect()
+}
+
+impl GlueState {
+    fn write(&self, w: &mut StateWriter) {
+        w.u8(state_code(self.state))
+            .opt_f64(self.tolerance)
+            .f64(self.start_time)
+            .opt_f64(self.stop_time)
+            .f64(self.time)
+            .f64(self.last_successful_time)
+            .bool(self.model_terminated)
+            .u8(self.last_step_status as u8);
+        write_pairs(w, &self.input_derivatives);
+        write_pairs(w, &self.output_derivatives);
+    }
+
+    fn read(r: &mut StateReader<'_>) -> Result<GlueState, StateBytesError> {
+        let g = GlueState {
+            state: state_from_code(r.u8("glue mode")?)?,
+            tolerance: r.opt_f64("tolerance")?,
+            start_time: r.finite("start time")?,
+            stop_time: r.opt_f64("stop time")?,
+            time: r.finite("time")?,
+            last_successful_time: r.finite("last successful time")?,
+            model_terminated: r.bool("terminated flag")?,
+            last_step_status: status_from_code(r.u8("last step status")?)?,
+            input_derivatives: read_pairs(r, "input derivatives")?,
+            output_derivatives: read_pairs(r, "output derivatives")?,
+        };
+        Ok(g)
+    }
 }
 
 /// The model whose GUID is `guid`, from the registry of this binary.
@@ -179,10 +298,12 @@ impl Instance {
             log_refusal(&e);
             return Err(e);
         };
+        let model = (info.create)();
+        let capabilities = model.capabilities();
         let instance = Instance {
             instance_name: name,
             info,
-            model: (info.create)(),
+            model,
             state: State::Instantiated,
             logger,
             category_on: vec![logging_on; info.log_categories.len()],
@@ -193,6 +314,10 @@ impl Instance {
             time: 0.0,
             last_successful_time: 0.0,
             model_terminated: false,
+            last_step_status: Status::Ok,
+            input_derivatives: Vec::new(),
+            output_derivatives: Vec::new(),
+            capabilities,
         };
         instance.trace(&format!(
             "fmi2Instantiate: {} ({}) as \"{}\", resources {:?}",
@@ -258,6 +383,11 @@ impl Instance {
         }
         self.log(Status::Error, "logStatusError", &GlueError::Unsupported { function, reason }.to_string());
         Status::Error
+    }
+
+    /// Reject an argument value (logged, no state change).
+    pub fn invalid_argument(&mut self, function: &'static str, argument: &'static str, value: String, reason: &'static str) -> Status {
+        self.fail(GlueError::InvalidArgument { function, argument, value, reason })
     }
 
     /// Reject a NULL argument.
@@ -355,21 +485,150 @@ impl Instance {
         Status::Ok
     }
 
-    /// `fmi2Reset`: a fresh model at its start values, back in the instantiated state.
+    /// `fmi2Reset`: a fresh model at its start values and the glue as after
+    /// fmi2Instantiate (time, experiment, input and output derivatives cleared), back in
+    /// the instantiated state. Logging settings and saved FMU states are kept.
     pub fn reset(&mut self) -> Status {
         if self.state == State::Fatal {
             return Status::Fatal;
         }
         self.trace("fmi2Reset");
         self.model = (self.info.create)();
-        self.state = State::Instantiated;
-        self.tolerance = None;
-        self.start_time = 0.0;
-        self.stop_time = None;
-        self.time = 0.0;
-        self.last_successful_time = 0.0;
-        self.model_terminated = false;
+        self.restore_glue(&GlueState {
+            state: State::Instantiated,
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_successful_time: 0.0,
+            model_terminated: false,
+            last_step_status: Status::Ok,
+            input_derivatives: Vec::new(),
+            output_derivatives: Vec::new(),
+        });
         Status::Ok
+    }
+
+    fn glue_state(&self) -> GlueState {
+        GlueState {
+            state: self.state,
+            tolerance: self.tolerance,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            time: self.time,
+            last_successful_time: self.last_successful_time,
+            model_terminated: self.model_terminated,
+            last_step_status: self.last_step_status,
+            input_derivatives: self.input_derivatives.clone(),
+            output_derivatives: self.output_derivatives.clone(),
+        }
+    }
+
+    fn restore_glue(&mut self, g: &GlueState) {
+        self.state = g.state;
+        self.tolerance = g.tolerance;
+        self.start_time = g.start_time;
+        self.stop_time = g.stop_time;
+        self.time = g.time;
+        self.last_successful_time = g.last_successful_time;
+        self.model_terminated = g.model_terminated;
+        self.last_step_status = g.last_step_status;
+        self.input_derivatives = g.input_derivatives.clone();
+        self.output_derivatives = g.output_derivatives.clone();
+    }
+
+    /// The model's optional capabilities (as declared in the XML).
+    pub fn capabilities(&self) -> Capabilities {
+        self.capabilities
+    }
+
+    // -----------------------------------------------------------------------------------
+    // FMU state
+    // -----------------------------------------------------------------------------------
+
+    const FMU_STATE_STATES: &'static [State] = &[
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+    ];
+
+    fn check_fmu_state_call(&mut self, function: &'static str) -> Result<(), Status> {
+        self.expect_state(function, Self::FMU_STATE_STATES)?;
+        if !self.capabilities.fmu_state {
+            return Err(self.unsupported(function, "canGetAndSetFMUstate=false for this model"));
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetFMUstate`: a deep copy of the current state.
+    pub fn get_fmu_state(&mut self) -> Result<FmuState, Status> {
+        const F: &str = "fmi2GetFMUstate";
+        self.check_fmu_state_call(F)?;
+        match self.model.save_state() {
+            Ok(model) => Ok(FmuState { guid: self.info.guid, glue: self.glue_state(), model }),
+            Err(source) => Err(self.fail(GlueError::Model { function: F, source })),
+        }
+    }
+
+    /// A fresh model restored from `bytes` (the running model is not touched).
+    fn restored_model(&self, bytes: &[u8]) -> Result<Box<dyn Model>, ModelError> {
+        let mut model = (self.info.create)();
+        model.restore_state(bytes)?;
+        Ok(model)
+    }
+
+    /// `fmi2SetFMUstate`: the instance continues exactly as from the saved point.
+    pub fn set_fmu_state(&mut self, saved: &FmuState) -> Status {
+        const F: &str = "fmi2SetFMUstate";
+        if let Err(s) = self.check_fmu_state_call(F) {
+            return s;
+        }
+        if saved.guid != self.info.guid {
+            let e = StateBytesError::OtherFmu { found: saved.guid.to_string(), expected: self.info.guid.to_string() };
+            return self.fail(GlueError::StateBytes { function: F, source: e });
+        }
+        match self.restored_model(&saved.model) {
+            Ok(model) => {
+                self.model = model;
+                self.restore_glue(&saved.glue);
+                Status::Ok
+            }
+            Err(source) => self.fail(GlueError::Model { function: F, source }),
+        }
+    }
+
+    /// `fmi2SerializeFMUstate` bytes of a state (see [`super::state`] for the layout).
+    pub fn serialize_fmu_state(&mut self, saved: &FmuState) -> Result<Vec<u8>, Status> {
+        self.check_fmu_state_call("fmi2SerializeFMUstate")?;
+        let mut w = StateWriter::new();
+        saved.glue.write(&mut w);
+        w.bytes(&saved.model);
+        Ok(state::encode(saved.guid, &w.into_bytes()))
+    }
+
+    /// `fmi2DeSerializeFMUstate`: check the bytes completely (header, checksum, GUID, glue
+    /// part, and the model part by restoring it into a scratch model) before accepting them.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8]) -> Result<FmuState, Status> {
+        const F: &str = "fmi2DeSerializeFMUstate";
+        self.check_fmu_state_call(F)?;
+        let parsed = state::decode(self.info.guid, bytes).and_then(|payload| {
+            let mut r = StateReader::new(payload);
+            let glue = GlueState::read(&mut r)?;
+            let model = r.bytes("model state")?.to_vec();
+            r.finish()?;
+            Ok((glue, model))
+        });
+        let (glue, model) = match parsed {
+            Ok(p) => p,
+            Err(source) => return Err(self.fail(GlueError::StateBytes { function: F, source })),
+        };
+        if let Err(source) = self.restored_model(&model) {
+            return Err(self.fail(GlueError::Model { function: F, source }));
+        }
+        Ok(FmuState { guid: self.info.guid, glue, model })
     }
 
     const GET_STATES: &'static [State] =
@@ -558,10 +817,24 @@ impl Instance {
                 return self.fail(GlueError::PastStopTime { end, stop_time });
             }
         }
-        match self.model.do_step(current_communication_point, step_size) {
+        let outputs_before = if self.capabilities.output_derivatives { self.real_outputs() } else { None };
+        let interpolated: Vec<(u32, f64, f64)> = self.interpolated_inputs();
+        let outcome = if interpolated.is_empty() {
+            self.model.do_step(current_communication_point, step_size)
+        } else {
+            self.interpolated_step(&interpolated, current_communication_point, step_size)
+        };
+        let status = match outcome {
             Ok(StepOutcome::Completed) => {
                 self.time = end;
                 self.last_successful_time = end;
+                for &(vr, u0, du) in &interpolated {
+                    let _ = self.set_interpolated(vr, u0 + du * step_size);
+                }
+                self.output_derivatives = match (outputs_before, self.real_outputs()) {
+                    (Some(y0), Some(y1)) => y0.iter().zip(&y1).map(|(&(vr, a), &(_, b))| (vr, (b - a) / step_size)).collect(),
+                    _ => Vec::new(),
+                };
                 Status::Ok
             }
             Ok(StepOutcome::Discard { last_successful_time, reason }) => {
@@ -569,6 +842,7 @@ impl Instance {
                 self.last_successful_time = last_successful_time;
                 self.model_terminated = true;
                 self.state = State::StepFailed;
+                self.output_derivatives.clear();
                 self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep: step from {current_communication_point} by {step_size} discarded at t = {last_successful_time}: {reason}"));
                 Status::Discard
             }
@@ -577,18 +851,162 @@ impl Instance {
                 self.log(Status::Error, "logStatusError", &GlueError::Model { function: f, source }.to_string());
                 Status::Error
             }
+        };
+        self.last_step_status = status;
+        status
+    }
+
+    /// Current values of all Real outputs (None if the model cannot evaluate them now).
+    fn real_outputs(&mut self) -> Option<Vec<(u32, f64)>> {
+        let mut out = Vec::new();
+        for v in self.info.variables {
+            if v.causality == Causality::Output && v.var_type() == VarType::Real {
+                match self.model.get(v.value_reference) {
+                    Ok(Value::Real(x)) => out.push((v.value_reference, x)),
+                    _ => return None,
+                }
+            }
         }
+        Some(out)
+    }
+
+    /// (vr, value at the step start, derivative) of the inputs with a non-zero derivative.
+    fn interpolated_inputs(&mut self) -> Vec<(u32, f64, f64)> {
+        let derivatives: Vec<(u32, f64)> = self.input_derivatives.iter().copied().filter(|&(_, d)| d != 0.0).collect();
+        let mut out = Vec::with_capacity(derivatives.len());
+        for (vr, d) in derivatives {
+            if let Ok(Value::Real(u0)) = self.model.get(vr) {
+                out.push((vr, u0, d));
+            }
+        }
+        out
+    }
+
+    /// Set an interpolated input, clamped to the variable's min/max.
+    fn set_interpolated(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let (lo, hi) = match self.info.variable(vr).map(|v| v.kind) {
+            Some(Kind::Real { min, max, .. }) => (min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)),
+            _ => (f64::NEG_INFINITY, f64::INFINITY),
+        };
+        self.model.set(vr, Value::Real(value.clamp(lo, hi)))
+    }
+
+    /// One communication step cut into sub-steps of at most the model's interpolation step,
+    /// each with the interpolated inputs at their linear extrapolation to the sub-step
+    /// midpoint: u(t) = u(tc) + du/dt (t - tc).
+    fn interpolated_step(&mut self, inputs: &[(u32, f64, f64)], tc: f64, h: f64) -> Result<StepOutcome, ModelError> {
+        let dt = self.capabilities.interpolation_step.unwrap_or(f64::INFINITY);
+        let n = if dt.is_finite() && dt > 0.0 { ((h / dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize } else { 1 };
+        let sub = h / n as f64;
+        let mut outcome = StepOutcome::Completed;
+        for i in 0..n {
+            let start = i as f64 * sub;
+            let length = if i + 1 == n { h - start } else { sub };
+            let mid = start + 0.5 * length;
+            for &(vr, u0, du) in inputs {
+                self.set_interpolated(vr, u0 + du * mid)?;
+            }
+            outcome = self.model.do_step(tc + start, length)?;
+            if matches!(outcome, StepOutcome::Discard { .. }) {
+                break;
+            }
+        }
+        Ok(outcome)
+    }
+
+    /// `fmi2SetRealInputDerivatives`: first derivatives of continuous Real inputs. All
+    /// entries are checked before any is stored.
+    pub fn set_real_input_derivatives(&mut self, value_references: &[u32], orders: &[i32], values: &[f64]) -> Status {
+        const F: &str = "fmi2SetRealInputDerivatives";
+        if let Err(s) = self.expect_state(F, &[State::Instantiated, State::InitializationMode, State::StepComplete]) {
+            return s;
+        }
+        if self.capabilities.interpolation_step.is_none() {
+            return self.unsupported(F, "canInterpolateInputs=false for this model: inputs are held over a step");
+        }
+        for ((&vr, &order), &value) in value_references.iter().zip(orders).zip(values) {
+            let var = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(e) => return self.fail(e),
+            };
+            if var.causality != Causality::Input || var.variability != Variability::Continuous {
+                return self.fail(GlueError::InvalidArgument { function: F, argument: "vr", value: var.name.to_string(), reason: "not a continuous Real input" });
+            }
+            if order != 1 {
+                return self.fail(GlueError::InvalidArgument { function: F, argument: "order", value: format!("{order} (for {})", var.name), reason: "only order 1 is supported (maxInputDerivativeOrder is not declared, linear interpolation)" });
+            }
+            if !value.is_finite() {
+                return self.fail(GlueError::NonFinite { function: F, name: var.name, value });
+            }
+        }
+        for (&vr, &value) in value_references.iter().zip(values) {
+            match self.input_derivatives.iter_mut().find(|(v, _)| *v == vr) {
+                Some(entry) => entry.1 = value,
+                None => self.input_derivatives.push((vr, value)),
+            }
+        }
+        Status::Ok
+    }
+
+    /// `fmi2GetRealOutputDerivatives` (order 1): the finite difference of each Real output
+    /// over the last completed communication step, (y(t) - y(t - h)) / h with y(t - h) read
+    /// after the master set the inputs at t - h; 0 before the first step.
+    pub fn get_real_output_derivatives(&mut self, value_references: &[u32], orders: &[i32], values: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetRealOutputDerivatives";
+        if let Err(s) = self.expect_state(F, Self::GET_STATES) {
+            return s;
+        }
+        if !self.capabilities.output_derivatives {
+            return self.unsupported(F, "maxOutputDerivativeOrder=0 for this model");
+        }
+        for (i, (&vr, &order)) in value_references.iter().zip(orders).enumerate() {
+            let var = match self.lookup(F, vr, VarType::Real) {
+                Ok(v) => v,
+                Err(e) => return self.fail(e),
+            };
+            if var.causality != Causality::Output {
+                return self.fail(GlueError::InvalidArgument { function: F, argument: "vr", value: var.name.to_string(), reason: "not a Real output" });
+            }
+            if order != 1 {
+                return self.fail(GlueError::InvalidArgument { function: F, argument: "order", value: format!("{order} (for {})", var.name), reason: "maxOutputDerivativeOrder=1" });
+            }
+            values[i] = self.output_derivatives.iter().find(|(v, _)| *v == vr).map(|&(_, d)| d).unwrap_or(0.0);
+        }
+        Status::Ok
     }
 
     const STATUS_STATES: &'static [State] = &[State::StepComplete, State::StepFailed, State::Terminated, State::Error];
 
-    /// `fmi2GetStatus`: asynchronous stepping is not supported, so neither kind applies.
-    pub fn get_status(&mut self, kind: StatusKind) -> Status {
-        if self.state == State::Fatal {
-            return Status::Fatal;
+    /// `fmi2GetStatus(fmi2DoStepStatus)`: the status the last fmi2DoStep returned (steps
+    /// run synchronously, so it is never fmi2Pending).
+    pub fn get_status(&mut self, kind: StatusKind) -> Result<Status, Status> {
+        const F: &str = "fmi2GetStatus";
+        self.expect_state(F, Self::STATUS_STATES)?;
+        match kind {
+            StatusKind::DoStepStatus => Ok(self.last_step_status),
+            other => Err(self.fail(GlueError::InvalidArgument { function: F, argument: "s", value: format!("{other:?}"), reason: "only fmi2DoStepStatus is defined for fmi2GetStatus" })),
         }
-        let _ = kind;
-        self.unsupported("fmi2GetStatus", "fmi2DoStep never returns fmi2Pending (canRunAsynchronuously=false)")
+    }
+
+    /// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status kind, so every kind is
+    /// refused with a message naming it.
+    pub fn get_integer_status(&mut self, kind: StatusKind) -> Result<i32, Status> {
+        const F: &str = "fmi2GetIntegerStatus";
+        self.expect_state(F, Self::STATUS_STATES)?;
+        Err(self.fail(GlueError::InvalidArgument { function: F, argument: "s", value: format!("{kind:?}"), reason: "FMI 2.0 defines no Integer status kind" }))
+    }
+
+    /// `fmi2GetStringStatus(fmi2PendingStatus)`: a description of the (never pending) step.
+    pub fn get_string_status(&mut self, kind: StatusKind) -> Result<String, Status> {
+        const F: &str = "fmi2GetStringStatus";
+        self.expect_state(F, Self::STATUS_STATES)?;
+        match kind {
+            StatusKind::PendingStatus => Ok(format!(
+                "no asynchronous step is running (canRunAsynchronuously=false); the last fmi2DoStep returned {:?}, t = {}",
+                self.last_step_status, self.time
+            )),
+            other => Err(self.fail(GlueError::InvalidArgument { function: F, argument: "s", value: format!("{other:?}"), reason: "only fmi2PendingStatus is defined for fmi2GetStringStatus" })),
+        }
     }
 
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.

@@ -17,6 +17,7 @@ pub mod instance;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod model_description;
+pub mod state;
 pub mod tank_slosh;
 #[cfg(test)]
 mod test_model;
@@ -27,7 +28,7 @@ use model::ModelInfo;
 static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO];
 /// Unit tests of the glue also see a small internal model (never packaged).
 #[cfg(test)]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &test_model::INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &test_model::INFO, &test_model::PLAIN_INFO];
 
 /// Every model this binary serves (one FMU each).
 pub fn models() -> &'static [&'static ModelInfo] {

@@ -1,6 +1,7 @@
 //! The model side of the FMI layer: what a model provides, free of any C type or pointer.
 #![forbid(unsafe_code)]
 
+use super::state::StateBytesError;
 use super::variables::{Value, Variable};
 use thiserror::Error;
 
@@ -78,6 +79,34 @@ pub enum ModelError {
     /// The physics failed for the current parameters and inputs.
     #[error("{context}: {reason}")]
     Physics { context: &'static str, reason: String },
+    /// The model does not implement an optional capability (see [`Capabilities`]).
+    #[error("{what} is not supported by this model")]
+    Unsupported { what: &'static str },
+    /// Saved state bytes the model cannot restore.
+    #[error("cannot restore the FMU state: {0}")]
+    BadState(#[from] StateBytesError),
+}
+
+/// Optional FMI capabilities of a model. The glue writes the `<CoSimulation>` flags from
+/// them and refuses the corresponding calls for a model that does not declare them. The
+/// defaults (all off) suit a model that implements only the required methods.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Capabilities {
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`: [`Model::save_state`] and
+    /// [`Model::restore_state`] are implemented (and cover everything that shapes the
+    /// future of the model: a fresh model restored from the bytes continues bit-identically).
+    pub fmu_state: bool,
+    /// `canInterpolateInputs`: `Some(dt)` lets the glue cut a communication step into
+    /// sub-steps of at most `dt` s (the model's internal step; `f64::INFINITY` for a model
+    /// without dynamics) and call [`Model::do_step`] on each with the inputs that have an
+    /// input derivative set to their linearly extrapolated value at the sub-step midpoint.
+    /// The model must give the same results whether a step comes in one call or in
+    /// consecutive sub-step calls (apart from the changed inputs).
+    pub interpolation_step: Option<f64>,
+    /// `maxOutputDerivativeOrder=1`: the glue answers `fmi2GetRealOutputDerivatives` (order 1)
+    /// with the finite difference of the Real outputs over the last communication step, which
+    /// costs two reads of every Real output per step ([`Model::get`] must be cheap enough).
+    pub output_derivatives: bool,
 }
 
 /// Result of one communication step.
@@ -106,4 +135,27 @@ pub trait Model: Send {
     /// Advance from `time` to `time + step` with inputs held, using internal sub-steps that
     /// are independent of `step` where the model has dynamics.
     fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError>;
+
+    /// Optional capabilities (default: none). Must not depend on parameter values: the
+    /// XML is written from a fresh instance.
+    fn capabilities(&self) -> Capabilities {
+        Capabilities::default()
+    }
+
+    /// Everything that shapes the model's future (parameters, inputs, states, histories,
+    /// solver memory) as pointer-free bytes, e.g. with [`super::state::StateWriter`]. The
+    /// glue adds the header (magic, version, GUID, length, checksum) and its own state
+    /// (time, mode, input derivatives). Required when [`Capabilities::fmu_state`] is true.
+    fn save_state(&self) -> Result<Vec<u8>, ModelError> {
+        Err(ModelError::Unsupported { what: "FMU state (save)" })
+    }
+
+    /// Restore what [`Model::save_state`] wrote. The glue calls it on a fresh instance
+    /// from [`ModelInfo::create`] and swaps that in only on success, so an error leaves the
+    /// running model untouched. Reject bytes that do not parse with
+    /// [`ModelError::BadState`].
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let _ = bytes;
+        Err(ModelError::Unsupported { what: "FMU state (restore)" })
+    }
 }

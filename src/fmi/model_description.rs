@@ -175,10 +175,16 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         escape(info.description),
         env!("CARGO_PKG_VERSION")
     );
+    // The optional capabilities come from a fresh instance (they do not depend on values).
+    let caps = (info.create)().capabilities();
     let _ = writeln!(
         xml,
-        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\" providesDirectionalDerivative=\"false\"/>",
-        escape(info.model_identifier)
+        "  <CoSimulation modelIdentifier=\"{}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"{}\" maxOutputDerivativeOrder=\"{}\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"{}\" canSerializeFMUstate=\"{}\" providesDirectionalDerivative=\"false\"/>",
+        escape(info.model_identifier),
+        caps.interpolation_step.is_some(),
+        caps.output_derivatives as u8,
+        caps.fmu_state,
+        caps.fmu_state
     );
     let units = units_used(info);
     if !units.is_empty() {

@@ -11,7 +11,8 @@
 //! down (about +x), pitch positive nose down (about +y).
 #![forbid(unsafe_code)]
 
-use super::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::state::{StateBytesError, StateReader, StateWriter};
 use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM, KILOGRAM_PER_CUBIC_METRE, KILOGRAM_SQUARE_METRE,
     METRE, METRE_PER_SECOND_SQUARED, NEWTON, NEWTON_METRE, RADIAN,
@@ -325,5 +326,39 @@ impl Model for TankSlosh {
             Ok(_) => Ok(StepOutcome::Completed),
             Err(e) => Ok(StepOutcome::Discard { last_successful_time: time, reason: e.to_string() }),
         }
+    }
+
+    /// FMU state, input interpolation (no dynamics: one sub-step; the extrapolated end
+    /// value is what the outputs after the step see) and output derivatives (finite
+    /// difference in the glue; the outputs are cached, so reading them is cheap).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities { fmu_state: true, interpolation_step: Some(f64::INFINITY), output_derivatives: true }
+    }
+
+    /// Parameters and held inputs: the model has no other state (the cargo and the loads
+    /// are caches, rebuilt deterministically from these).
+    fn save_state(&self) -> Result<Vec<u8>, ModelError> {
+        let p = &self.parameters;
+        let mut w = StateWriter::new();
+        w.str(&p.shape).f64(p.length).f64(p.fill).f64(p.density).i32(mode_code(p.mode));
+        w.f64(self.accel[0]).f64(self.accel[1]).f64(self.accel[2]).f64(self.roll).f64(self.pitch);
+        Ok(w.into_bytes())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = StateReader::new(bytes);
+        let shape = r.string("tank.shape")?;
+        let (length, fill, density) = (r.finite("tank.length")?, r.finite("cargo.fill")?, r.finite("cargo.density")?);
+        let mode = match r.i32("cargo.mode")? {
+            0 => CargoMode::QuasiStatic,
+            1 => CargoMode::Rigid,
+            other => return Err(StateBytesError::Invalid { what: "cargo.mode", value: other.to_string() }.into()),
+        };
+        let accel = [r.finite("accel.x")?, r.finite("accel.y")?, r.finite("accel.z")?];
+        let (roll, pitch) = (r.finite("tank.roll")?, r.finite("tank.pitch")?);
+        r.finish()?;
+        shape_section(&shape)?;
+        *self = TankSlosh { parameters: TankSloshParameters { shape, length, fill, density, mode }, accel, roll, pitch, cargo: None, load: None };
+        Ok(())
     }
 }

@@ -4,7 +4,8 @@
 //! `y` exceeds `limit`.
 #![forbid(unsafe_code)]
 
-use super::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::state::{StateReader, StateWriter};
 use super::variables::{Causality, Initial, Kind, Value, Variability, Variable, METRE, SECOND};
 
 pub const GUID: &str = "{00000000-0000-4000-8000-00000000test}";
@@ -110,5 +111,61 @@ impl Model for Lag {
             }
         }
         Ok(StepOutcome::Completed)
+    }
+
+    fn capabilities(&self) -> Capabilities {
+        Capabilities { fmu_state: true, interpolation_step: Some(INTERNAL_STEP), output_derivatives: true }
+    }
+    fn save_state(&self) -> Result<Vec<u8>, ModelError> {
+        let mut w = StateWriter::new();
+        w.f64(self.tau).f64(self.limit).f64(self.u).f64(self.y).str(&self.label);
+        Ok(w.into_bytes())
+    }
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = StateReader::new(bytes);
+        let (tau, limit, u, y) = (r.finite("tau")?, r.finite("limit")?, r.finite("u")?, r.finite("y")?);
+        let label = r.string("label")?;
+        r.finish()?;
+        *self = Lag { tau, limit, u, y, label };
+        Ok(())
+    }
+}
+
+/// GUID of [`PLAIN_INFO`].
+pub const PLAIN_GUID: &str = "{00000000-0000-4000-8000-0000000plain}";
+
+/// The same lag without any optional capability (the trait's defaults): the glue must
+/// refuse FMU state, input and output derivatives for it.
+pub static PLAIN_INFO: ModelInfo = ModelInfo {
+    model_name: "GlueTestPlainLag",
+    model_identifier: "GlueTestPlainLag",
+    guid: PLAIN_GUID,
+    description: "internal test model without optional capabilities",
+    variables: &VARIABLES,
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
+    log_categories: LOG_CATEGORIES,
+    create: || Box::new(PlainLag(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() })),
+};
+
+struct PlainLag(Lag);
+
+impl Model for PlainLag {
+    fn info(&self) -> &'static ModelInfo {
+        &PLAIN_INFO
+    }
+    fn get(&mut self, vr: u32) -> Result<Value, ModelError> {
+        self.0.get(vr)
+    }
+    fn set(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
+        self.0.set(vr, value)
+    }
+    fn enter_initialization(&mut self, t: f64) -> Result<(), ModelError> {
+        self.0.enter_initialization(t)
+    }
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        self.0.exit_initialization()
+    }
+    fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError> {
+        self.0.do_step(time, step)
     }
 }

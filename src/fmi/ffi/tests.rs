@@ -1,7 +1,7 @@
 //! C-API tests of the glue against the internal test model (the product model TankSlosh is
 //! tested through the packaged FMU in tests/fmi_*.rs and python/).
 use super::*;
-use crate::fmi::test_model::{GUID, INTERNAL_STEP, VR_LABEL, VR_LIMIT, VR_TAU, VR_U, VR_Y};
+use crate::fmi::test_model::{GUID, INTERNAL_STEP, PLAIN_GUID, VR_LABEL, VR_LIMIT, VR_TAU, VR_U, VR_Y};
 use std::sync::Mutex;
 
 /// One logged message: (status, category, format, text).
@@ -269,15 +269,336 @@ fn strings_round_trip_and_percent_signs_reach_the_log_verbatim() {
 #[test]
 fn unsupported_functions_return_error_with_a_message() {
     let log = Log(Mutex::new(Vec::new()));
-    let c = instantiate(&log, &guid());
+    let plain = CString::new(PLAIN_GUID).unwrap();
+    let c = instantiate(&log, &plain);
+    assert!(!c.is_null());
     unsafe {
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut state), 3);
         assert!(last_error(&log).3.contains("fmi2GetFMUstate is not supported"));
+        assert!(state.is_null());
+        let mut size = 0usize;
+        assert_eq!(fmi2DeSerializeFMUstate(c, [0 as c_char; 4].as_ptr(), 4, &mut state), 3);
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), 3);
         assert_eq!(fmi2CancelStep(c), 3);
-        assert_eq!(fmi2SetRealInputDerivatives(c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null()), 3);
+        let (vr, order, value) = ([VR_U], [1], [1.0]);
+        assert_eq!(fmi2SetRealInputDerivatives(c, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr()), 3);
+        assert!(last_error(&log).3.contains("canInterpolateInputs=false"), "{:?}", last_error(&log));
         assert_eq!(fmi2GetDirectionalDerivative(c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut()), 3);
         assert_eq!(component_state(c), Some(State::Instantiated), "unsupported calls change nothing");
+        to_step_complete(c);
+        let mut d = [f64::NAN];
+        assert_eq!(fmi2GetRealOutputDerivatives(c, [VR_Y].as_ptr(), 1, order.as_ptr(), d.as_mut_ptr()), 3);
+        assert!(last_error(&log).3.contains("maxOutputDerivativeOrder=0"));
+        fmi2FreeInstance(c);
+    }
+}
+
+/// Run `n` steps of `h` with input `u(t)`, returning y after each step.
+fn run(c: Fmi2Component, t0: f64, n: usize, h: f64, u: impl Fn(f64) -> f64) -> Vec<f64> {
+    let mut ys = Vec::with_capacity(n);
+    for i in 0..n {
+        let t = t0 + i as f64 * h;
+        unsafe {
+            assert_eq!(fmi2SetReal(c, [VR_U].as_ptr(), 1, [u(t)].as_ptr()), 0);
+            assert_eq!(fmi2DoStep(c, t, h, 1), 0, "step at {t}");
+            let mut y = [f64::NAN];
+            assert_eq!(fmi2GetReal(c, [VR_Y].as_ptr(), 1, y.as_mut_ptr()), 0);
+            ys.push(y[0]);
+        }
+    }
+    ys
+}
+
+fn bits(xs: &[f64]) -> Vec<u64> {
+    xs.iter().map(|x| x.to_bits()).collect()
+}
+
+fn serialize(c: Fmi2Component, state: Fmi2FmuState) -> Vec<u8> {
+    unsafe {
+        let mut size = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, &mut size), 0);
+        let mut bytes = vec![0u8; size];
+        assert_eq!(fmi2SerializeFMUstate(c, state, bytes.as_mut_ptr() as *mut c_char, size), 0);
+        bytes
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_are_bit_identical() {
+    let log = Log(Mutex::new(Vec::new()));
+    let c = instantiate(&log, &guid());
+    let u = |t: f64| (3.0 * t).sin() + 0.3;
+    unsafe {
+        to_step_complete(c);
+        let h = 0.01;
+        run(c, 0.0, 20, h, u);
+        // an input derivative is glue state: it must be saved and restored too
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), [0.7].as_ptr()), 0);
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), 0);
+        assert!(!state.is_null());
+        let first = run(c, 0.2, 30, h, u);
+        assert_eq!(fmi2SetFMUstate(c, state), 0);
+        let again = run(c, 0.2, 30, h, u);
+        assert_eq!(bits(&first), bits(&again), "restore and rerun");
+        // the state survives its use and can be updated in place
+        let same = state;
+        assert_eq!(fmi2GetFMUstate(c, &mut state), 0);
+        assert_eq!(state, same, "an existing handle is overwritten, not reallocated");
+        assert_eq!(fmi2SetFMUstate(c, state), 0);
+        let mut t_now = [0.0];
+        assert_eq!(fmi2GetRealStatus(c, 2, t_now.as_mut_ptr()), 0);
+        assert!((t_now[0] - 0.5).abs() < 1e-12, "{}", t_now[0]);
+        // back to t = 0.2 through bytes, in a new instance
+        let mut early: Fmi2FmuState = std::ptr::null_mut();
+        let c0 = instantiate(&log, &guid());
+        to_step_complete(c0);
+        run(c0, 0.0, 20, h, u);
+        assert_eq!(fmi2SetRealInputDerivatives(c0, [VR_U].as_ptr(), 1, [1].as_ptr(), [0.7].as_ptr()), 0);
+        assert_eq!(fmi2GetFMUstate(c0, &mut early), 0);
+        let bytes = serialize(c0, early);
+        let fresh = instantiate(&log, &guid());
+        let mut restored: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut restored), 0);
+        assert_eq!(component_state(fresh), Some(State::Instantiated), "deserializing alone changes nothing");
+        assert_eq!(fmi2SetFMUstate(fresh, restored), 0);
+        assert_eq!(component_state(fresh), Some(State::StepComplete));
+        let from_bytes = run(fresh, 0.2, 30, h, u);
+        assert_eq!(bits(&first), bits(&from_bytes), "serialize, deserialize in a new instance, rerun");
+        // serialization is deterministic
+        assert_eq!(serialize(fresh, restored), bytes);
+        // a handle of another instance is refused, not dereferenced
+        assert_eq!(fmi2SetFMUstate(c, restored), 3);
+        assert!(last_error(&log).3.contains("not an fmi2FMUstate of this instance"));
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), 0);
+        assert!(state.is_null());
+        assert_eq!(fmi2SetFMUstate(c, same), 3, "a freed handle is refused");
+        assert_eq!(fmi2FreeFMUstate(c, &mut state), 0, "freeing NULL is harmless");
+        for x in [c, c0, fresh] {
+            fmi2FreeInstance(x);
+        }
+    }
+}
+
+#[test]
+fn bad_state_bytes_give_error_with_a_message_and_change_nothing() {
+    let log = Log(Mutex::new(Vec::new()));
+    let c = instantiate(&log, &guid());
+    unsafe {
+        to_step_complete(c);
+        run(c, 0.0, 5, 0.1, |_| 1.0);
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c, &mut state), 0);
+        let good = serialize(c, state);
+        // the same layout, written by a TankSlosh instance: another FMU
+        let slosh_guid = CString::new(crate::fmi::tank_slosh::GUID).unwrap();
+        let other = instantiate(&log, &slosh_guid);
+        let mut other_state: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(other, &mut other_state), 0);
+        let other_bytes = serialize(other, other_state);
+        let mut version = good.clone();
+        version[8] = 99;
+        let mut flipped = good.clone();
+        let mid = good.len() / 2;
+        flipped[mid] ^= 0x01;
+        let mut cases: Vec<(&str, Vec<u8>, &str)> = vec![
+            ("empty", Vec::new(), "too few"),
+            ("garbage", vec![0xAB; 64], "not a tankdyn FMU state"),
+            ("other version", version, "version 99"),
+            ("other FMU", other_bytes, "another FMU"),
+            ("corrupt", flipped, "checksum mismatch"),
+        ];
+        for cut in [good.len() - 1, good.len() / 2, 30] {
+            cases.push(("truncated", good[..cut].to_vec(), "does not fit"));
+        }
+        cases.push(("truncated header", good[..20].to_vec(), "too few"));
+        let mut extended = good.clone();
+        extended.push(0);
+        cases.push(("extended", extended, "does not fit"));
+        for (what, bytes, expected) in cases {
+            let mut out: Fmi2FmuState = std::ptr::null_mut();
+            let p = if bytes.is_empty() { [0 as c_char].as_ptr() } else { bytes.as_ptr() as *const c_char };
+            assert_eq!(fmi2DeSerializeFMUstate(c, p, bytes.len(), &mut out), 3, "{what}");
+            let (status, _, format, text) = last_error(&log);
+            assert_eq!((status, format.as_str()), (3, "%s"));
+            assert!(text.contains(expected), "{what}: {text}");
+            assert!(out.is_null(), "{what}: no state created");
+            assert_eq!(component_state(c), Some(State::StepComplete), "{what}: the instance goes on");
+        }
+        // a correct checksum over a payload that does not parse: rebuilt with a valid CRC
+        let payload_start = 16 + GUID.len() + 8;
+        let payload = &good[payload_start..good.len() - 4];
+        let bad_mode = {
+            let mut p = payload.to_vec();
+            p[0] = 17; // glue mode code
+            crate::fmi::state::encode(GUID, &p)
+        };
+        let short_model = crate::fmi::state::encode(GUID, &payload[..payload.len() - 3]);
+        for (what, bytes, expected) in [("bad mode", bad_mode, "glue mode = 17"), ("short model part", short_model, "truncated")] {
+            let mut out: Fmi2FmuState = std::ptr::null_mut();
+            assert_eq!(fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut out), 3, "{what}");
+            assert!(last_error(&log).3.contains(expected), "{what}: {}", last_error(&log).3);
+        }
+        // NULL arguments
+        assert_eq!(fmi2DeSerializeFMUstate(c, std::ptr::null(), 10, &mut state), 3);
+        assert_eq!(fmi2GetFMUstate(c, std::ptr::null_mut()), 3);
+        assert_eq!(fmi2SerializedFMUstateSize(c, state, std::ptr::null_mut()), 3);
+        let mut small = vec![0u8; 8];
+        assert_eq!(fmi2SerializeFMUstate(c, state, small.as_mut_ptr() as *mut c_char, small.len()), 3);
+        // and the good bytes still work after all that
+        let mut out: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(c, good.as_ptr() as *const c_char, good.len(), &mut out), 0);
+        assert_eq!(fmi2SetFMUstate(c, out), 0);
+        fmi2FreeInstance(other);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn reset_reruns_bit_identically() {
+    let log = Log(Mutex::new(Vec::new()));
+    let c = instantiate(&log, &guid());
+    let u = |t: f64| 1.0 - (-t).exp();
+    unsafe {
+        let setup = |c| {
+            assert_eq!(fmi2SetReal(c, [VR_TAU].as_ptr(), 1, [0.2].as_ptr()), 0);
+            to_step_complete(c);
+        };
+        setup(c);
+        let first = run(c, 0.0, 40, 0.025, u);
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), [5.0].as_ptr()), 0);
+        run(c, 1.0, 3, 0.025, u);
+        assert_eq!(fmi2Reset(c), 0);
+        assert_eq!(component_state(c), Some(State::Instantiated));
+        let mut tau = [0.0];
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2GetReal(c, [VR_TAU].as_ptr(), 1, tau.as_mut_ptr()), 0);
+        assert_eq!(tau[0], 0.5, "parameters back at their start values");
+        assert_eq!(fmi2Reset(c), 0);
+        setup(c);
+        let second = run(c, 0.0, 40, 0.025, u);
+        assert_eq!(bits(&first), bits(&second), "input derivatives and time are reset too");
+        // reset from the terminated state as well
+        assert_eq!(fmi2Terminate(c), 0);
+        assert_eq!(fmi2Reset(c), 0);
+        setup(c);
+        assert_eq!(bits(&run(c, 0.0, 40, 0.025, u)), bits(&first));
+        fmi2FreeInstance(c);
+    }
+}
+
+/// y(t) of dy/dt = (u - y)/tau, y(0) = 0, for the ramp u = r t: r (t - tau (1 - e^{-t/tau})).
+fn ramp_response(r: f64, tau: f64, t: f64) -> f64 {
+    r * (t - tau * (1.0 - (-t / tau).exp()))
+}
+
+#[test]
+fn input_derivatives_make_a_coarse_step_track_a_ramp() {
+    let log = Log(Mutex::new(Vec::new()));
+    let (r, tau, t_end) = (2.0, 0.5, 2.0);
+    let ramp = move |t: f64| r * t;
+    let max_error = |h: f64, with_derivative: bool| unsafe {
+        let c = instantiate(&log, &guid());
+        to_step_complete(c);
+        if with_derivative {
+            assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), [r].as_ptr()), 0);
+        }
+        let n = (t_end / h).round() as usize;
+        let ys = run(c, 0.0, n, h, ramp);
+        fmi2FreeInstance(c);
+        ys.iter().enumerate().map(|(i, y)| (y - ramp_response(r, tau, (i + 1) as f64 * h)).abs()).fold(0.0, f64::max)
+    };
+    let fine = max_error(INTERNAL_STEP, false);
+    let coarse_held = max_error(0.1, false);
+    let coarse_interpolated = max_error(0.1, true);
+    println!("ramp u = {r} t through the lag (tau = {tau} s), max |y - exact| over [0, {t_end}] s:");
+    println!("  fine step h = {INTERNAL_STEP} s, held inputs:        {fine:.3e}");
+    println!("  coarse step h = 0.1 s, held inputs:         {coarse_held:.3e}");
+    println!("  coarse step h = 0.1 s, input derivative set: {coarse_interpolated:.3e}");
+    assert!(coarse_held > 0.05, "the held input lags by up to r h: {coarse_held}");
+    assert!(coarse_interpolated < coarse_held / 50.0, "{coarse_interpolated} vs {coarse_held}");
+    // with the derivative the coarse run is as good as the fine one (both use the same
+    // internal step; midpoint inputs on 1 ms sub-steps)
+    assert!(coarse_interpolated < 2.0 * fine + 1e-9, "{coarse_interpolated} vs fine {fine}");
+    // after the step the input holds the extrapolated end value
+    unsafe {
+        let c = instantiate(&log, &guid());
+        to_step_complete(c);
+        assert_eq!(fmi2SetReal(c, [VR_U].as_ptr(), 1, [1.0].as_ptr()), 0);
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), [r].as_ptr()), 0);
+        assert_eq!(fmi2DoStep(c, 0.0, 0.25, 1), 0);
+        let mut u = [0.0];
+        assert_eq!(fmi2GetReal(c, [VR_U].as_ptr(), 1, u.as_mut_ptr()), 0);
+        assert_eq!(u[0], 1.0 + r * 0.25);
+        // bad calls: order 2, an output, NaN
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [2].as_ptr(), [1.0].as_ptr()), 3);
+        assert!(last_error(&log).3.contains("only order 1"));
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_Y].as_ptr(), 1, [1].as_ptr(), [1.0].as_ptr()), 3);
+        assert!(last_error(&log).3.contains("not a continuous Real input"));
+        assert_eq!(fmi2SetRealInputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), [f64::NAN].as_ptr()), 3);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn output_derivatives_are_the_slope_over_the_last_step() {
+    let log = Log(Mutex::new(Vec::new()));
+    let c = instantiate(&log, &guid());
+    unsafe {
+        to_step_complete(c);
+        let mut d = [f64::NAN];
+        assert_eq!(fmi2GetRealOutputDerivatives(c, [VR_Y].as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()), 0);
+        assert_eq!(d[0], 0.0, "0 before the first step");
+        let h = 0.05;
+        let ys = run(c, 0.0, 10, h, |_| 1.0);
+        assert_eq!(fmi2GetRealOutputDerivatives(c, [VR_Y].as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()), 0);
+        assert_eq!(d[0], (ys[9] - ys[8]) / h);
+        // against the closed form: y = 1 - e^{-t/tau}, mean slope over [0.45, 0.5]
+        let y = |t: f64| 1.0 - (-t / 0.5f64).exp();
+        assert!((d[0] - (y(0.5) - y(0.45)) / h).abs() < 1e-9, "{}", d[0]);
+        assert_eq!(fmi2GetRealOutputDerivatives(c, [VR_Y].as_ptr(), 1, [2].as_ptr(), d.as_mut_ptr()), 3);
+        assert_eq!(fmi2GetRealOutputDerivatives(c, [VR_U].as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()), 3);
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn the_status_family_answers() {
+    let log = Log(Mutex::new(Vec::new()));
+    let c = instantiate(&log, &guid());
+    unsafe {
+        let mut st = -1;
+        to_step_complete(c);
+        run(c, 0.0, 2, 0.1, |_| 1.0);
+        assert_eq!(fmi2GetStatus(c, 0, &mut st), 0);
+        assert_eq!(st, 0, "fmi2DoStepStatus = fmi2OK");
+        assert_eq!(fmi2GetStatus(c, 2, &mut st), 3);
+        assert!(last_error(&log).3.contains("only fmi2DoStepStatus"));
+        let mut text: Fmi2String = std::ptr::null();
+        assert_eq!(fmi2GetStringStatus(c, 1, &mut text), 0);
+        assert!(CStr::from_ptr(text).to_str().unwrap().contains("no asynchronous step"));
+        assert_eq!(fmi2GetStringStatus(c, 0, &mut text), 3);
+        let mut i = 7;
+        assert_eq!(fmi2GetIntegerStatus(c, 0, &mut i), 3);
+        assert!(last_error(&log).3.contains("no Integer status"));
+        assert_eq!(i, 7);
+        let mut b = 9;
+        assert_eq!(fmi2GetBooleanStatus(c, 3, &mut b), 0);
+        assert_eq!(b, 0);
+        // make the model give up: limit 0.5 with u = 1
+        assert_eq!(fmi2SetReal(c, [VR_LIMIT].as_ptr(), 1, [0.5].as_ptr()), 0);
+        assert_eq!(fmi2DoStep(c, 0.2, 1.0, 1), 2);
+        assert_eq!(fmi2GetStatus(c, 0, &mut st), 0);
+        assert_eq!(st, 2, "fmi2Discard");
+        assert_eq!(fmi2GetBooleanStatus(c, 3, &mut b), 0);
+        assert_eq!(b, 1);
+        let mut t = [0.0];
+        assert_eq!(fmi2GetRealStatus(c, 2, t.as_mut_ptr()), 0);
+        assert!(t[0] > 0.2 && t[0] < 1.2, "{}", t[0]);
+        for f in [fmi2GetStatus as unsafe extern "C" fn(Fmi2Component, c_int, *mut Fmi2Status) -> Fmi2Status] {
+            assert_eq!(f(c, 0, std::ptr::null_mut()), 3, "NULL value");
+        }
         fmi2FreeInstance(c);
     }
 }
