@@ -13,6 +13,7 @@
 //! | rollover | [`rollover`] | static roll-plane model and rollover threshold (thesis ch. 3) |
 //! | optimize | [`optimize`] | tank shape optimisation (thesis 2.5-2.6) |
 //! | vehicle | [`vehicle`] | tires, suspension, brakes, bodies of the tractor-semitrailer |
+//! | control | [`control`] | controllers acting on the vehicle: wheel-slip ABS |
 //! | simulation | [`simulation`] | integrators, maneuvers |
 //! | fmi | [`fmi`] | FMI 2.0 CS: variables tables, models, state machine, C API (the only `unsafe`) |
 //! | packaging | [`packaging`] | modelDescription.xml and `.fmu` archives |
@@ -26,6 +27,7 @@ pub mod slosh;
 pub mod rollover;
 pub mod optimize;
 pub mod vehicle;
+pub mod control;
 pub mod simulation;
 pub mod fmi;
 pub mod packaging;

@@ -1,0 +1,657 @@
+//! Wheel-slip anti-lock brake controller of a pneumatically braked commercial vehicle,
+//! one channel per wheel end (individual control, "6S/6M"-style with every wheel end sensed
+//! and modulated), as a sampled-data controller.
+//!
+//! # Logic
+//!
+//! The per-channel cycle is the classic threshold logic of the Bosch ABS control cycle
+//! (Bosch Automotive Handbook, "Antilock braking system (ABS)": phases of pressure
+//! increase, hold and reduction switched by the wheel-peripheral deceleration threshold
+//! -a, the re-acceleration thresholds +a and +A and the slip switching threshold lambda_1),
+//! which the service literature describes the same way for production systems, e.g. the
+//! "ABS control cycle curves" of Subaru's service manual (thresholds -b0, +b10, +b20: hold at
+//! -b0, decrease below the slip setting, hold at +b10, increase at +b20, hold/increase pulses
+//! below +b20, immediate decrease at the next -b0). Commercial-vehicle ABS (Wabco ABS-D
+//! brochure 815 010 001 3; Meritor WABCO MM-28; Bendix EC-30 modulators with a hold and an
+//! exhaust solenoid per channel) works on the same principle with air modulator valves that
+//! can only *increase* (pass the treadle pressure), *hold* or *exhaust*.
+//!
+//! Phases ([`Phase`]) and their command `p_cmd,k`:
+//!
+//! | phase | command | left when |
+//! |---|---|---|
+//! | `Inactive` | treadle (override off) | `a < -a_dec` (-> `Hold`, or `Release` if also slip > lambda_1), or slip > lambda_lock (-> `Release`) |
+//! | `Hold` | chamber pressure at entry | slip > lambda_1 (-> `Release`); `a >= -a_dec` (-> `Reapply`) |
+//! | `Release` | 0 (exhaust) | `a >= -a_dec` and slip <= lambda_lock (-> `HoldRecover`) |
+//! | `HoldRecover` | chamber pressure at entry | `a > +A` (-> `ApplyFast`); `a < +a` and slip < lambda_1 (-> `Reapply`); slip > lambda_lock, or slip > lambda_1 with `a < +a` for `recover_time` (-> `Release`) |
+//! | `ApplyFast` | + `apply_rate` per s | `a < -a_dec` (-> `Release`); `a <= +A` (-> `HoldRecover`) |
+//! | `Reapply` | + `reapply_rate` per s (stepped) | `a < -a_dec` (-> `Release`); at the treadle demand for `exit_time` (-> `Inactive`) |
+//!
+//! Every channel is `Inactive` (the treadle passes) when the ABS is disabled, when the
+//! treadle is below `min_treadle` or when the reference speed is below `min_speed`.
+//!
+//! Sign conventions: wheel-peripheral acceleration `a = d(omega r)/dt`, positive when the
+//! wheel speeds up; slip in the ISO 8855 / TankVehicle convention kappa = (omega r - v)/v,
+//! negative under braking; the thresholds are positive magnitudes of *brake* slip -kappa.
+//!
+//! # Sampling and the pressure estimate
+//!
+//! The controller runs every `cycle_time` at `t0 + k cycle_time` (k = 1, 2, ...). At each
+//! sample it reads the held inputs, differentiates the wheel-peripheral speed over one cycle
+//! and low-passes it (`accel_filter_time`), then switches phases. Commands are held between
+//! samples (zero-order hold: a stepped increase, like the pulsed inlet valve). Hold and the
+//! start of a re-apply need the chamber pressure, which a plain ABS does not measure: each
+//! channel runs an observer of the vehicle's brake pneumatics, the cascade of two first-order
+//! lags (transport-delay lag `T_d`, chamber lag `tau`, per wheel end, the structure of
+//! `tankdyn::vehicle::model`) driven by the command in force, integrated exactly over each
+//! cycle. The pressure command while `Inactive` is the live treadle (the modulator is open),
+//! and an active command never exceeds the live treadle.
+#![forbid(unsafe_code)]
+
+use thiserror::Error;
+
+/// Controller errors, each naming the value.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum AbsError {
+    #[error("ABS parameter {name} = {value} rejected: {reason}")]
+    InvalidParameter { name: String, value: f64, reason: &'static str },
+    #[error("ABS input {name} = {value} rejected: {reason}")]
+    InvalidInput { name: String, value: f64, reason: &'static str },
+    #[error("{what}: expected {expected} wheel ends, got {got}")]
+    ChannelCount { what: &'static str, expected: usize, got: usize },
+    #[error("ABS state {what} = {value} is invalid")]
+    InvalidState { what: &'static str, value: String },
+}
+
+/// Controller parameters (all channels alike). Sources at each default in [`Default`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct AbsParams {
+    /// Master switch; off = every channel passes the treadle.
+    pub enabled: bool,
+    /// Effective rolling radius used to turn wheel spin into peripheral speed, m.
+    pub wheel_radius: f64,
+    /// Controller sampling period, s.
+    pub cycle_time: f64,
+    /// -a: wheel-peripheral deceleration threshold (magnitude), m/s2.
+    pub decel_threshold: f64,
+    /// +a: re-acceleration threshold, m/s2.
+    pub accel_threshold: f64,
+    /// +A: high re-acceleration threshold, m/s2 (> +a).
+    pub accel_threshold_high: f64,
+    /// lambda_1: brake-slip switching threshold (magnitude of kappa), -.
+    pub slip_threshold: f64,
+    /// lambda_lock: deep brake slip that releases whatever the deceleration, -.
+    pub slip_lock: f64,
+    /// Reference speed below which the ABS is passive, m/s.
+    pub min_speed: f64,
+    /// Treadle pressure below which the ABS is passive, Pa.
+    pub min_treadle: f64,
+    /// Time constant of the low-pass on the differentiated wheel speed, s.
+    pub accel_filter_time: f64,
+    /// Command increase rate in `ApplyFast`, Pa/s.
+    pub apply_rate: f64,
+    /// Command increase rate in `Reapply` (mean of the stepped increase), Pa/s.
+    pub reapply_rate: f64,
+    /// Longest `HoldRecover` with slip above lambda_1 and no re-acceleration before a new
+    /// release, s.
+    pub recover_time: f64,
+    /// Time at the treadle demand after which a re-applying channel leaves ABS control, s.
+    pub exit_time: f64,
+}
+
+impl Default for AbsParams {
+    /// Defaults. Structure from the sources in the module docs; the numbers are
+    /// engineering choices where no public value exists (production calibrations are
+    /// proprietary: Kienhoefer & Cebon, "An investigation of ABS strategies for articulated
+    /// vehicles", and the Wabco ABS-D brochure give the logic but not the calibration):
+    fn default() -> Self {
+        AbsParams {
+            enabled: true,
+            // r0 - delta/3 of TankVehicle's tire (free radius 0.499 m, data/vehicle_dynamic.toml)
+            // with the static deflections of 20-33 mm of its wheel ends: 0.488-0.493 m.
+            wheel_radius: 0.49,
+            // Engineering choice: 5 ms; production ECUs loop in a few ms and complete 5-12
+            // pressure cycles per second (BMW DSC service description), i.e. ~20 samples
+            // per cycle.
+            cycle_time: 0.005,
+            // Engineering choice: 10 m/s2 (1.02 g) sits above the highest deceleration a wheel
+            // rolling with the vehicle reaches (the tire's peak mu 0.84 of the .tir, PDX1),
+            // so it flags only a wheel running away from the vehicle.
+            decel_threshold: 10.0,
+            // Engineering choices: +a = 2 m/s2 (wheel back near vehicle speed) and
+            // +A = 10 m/s2 (fast recovery on a high-friction surface: re-apply quickly), the
+            // ordering -a, +a < +A of the Bosch cycle.
+            accel_threshold: 2.0,
+            accel_threshold_high: 10.0,
+            // Engineering choice: 15 % brake slip. The tire's Fx peak lies near
+            // kappa = 0.15 on a wet road (mu scale 0.5) and 0.3 dry for TankVehicle's stand-in
+            // tire (peak at normalised slip C tan(pi/2C) with C = 1.65, PKX1 = 6.34): releasing
+            // at 15 % keeps the wheel on the stable side of the peak on both.
+            slip_threshold: 0.15,
+            // Engineering choice: beyond 50 % brake slip the wheel is close to locked.
+            slip_lock: 0.5,
+            // ~7 km/h: production ABS goes passive at walking speeds (Land Rover: no ABS
+            // below ~10 km/h; Meritor WABCO MM-28 self-test at ~6 km/h); engineering choice.
+            min_speed: 2.0,
+            // 35 kPa: the brake push-out pressure of data/vehicle_dynamic.toml; below it
+            // the brake makes no torque.
+            min_treadle: 35.0e3,
+            // Engineering choice: 10 ms, two cycles, smoothing the one-cycle difference.
+            accel_filter_time: 0.01,
+            // Engineering choices, in the range the chamber lags allow (tractor lag cascade
+            // 0.075 + 0.125 s: a 600 kPa step takes ~0.3 s): fast 2 MPa/s, stepped 0.5 MPa/s.
+            apply_rate: 2.0e6,
+            reapply_rate: 0.5e6,
+            // Engineering choices.
+            recover_time: 0.3,
+            exit_time: 1.0,
+        }
+    }
+}
+
+impl AbsParams {
+    pub fn validate(&self) -> Result<(), AbsError> {
+        let bad = |name: &str, value: f64, reason| Err(AbsError::InvalidParameter { name: name.to_string(), value, reason });
+        for (name, v) in [
+            ("wheel.radius", self.wheel_radius),
+            ("abs.cycle_time", self.cycle_time),
+            ("abs.decel_threshold", self.decel_threshold),
+            ("abs.accel_threshold", self.accel_threshold),
+            ("abs.accel_threshold_high", self.accel_threshold_high),
+            ("abs.slip_threshold", self.slip_threshold),
+            ("abs.slip_lock", self.slip_lock),
+            ("abs.apply_rate", self.apply_rate),
+            ("abs.reapply_rate", self.reapply_rate),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return bad(name, v, "must be finite and > 0");
+            }
+        }
+        for (name, v) in [
+            ("abs.min_speed", self.min_speed),
+            ("abs.min_treadle", self.min_treadle),
+            ("abs.accel_filter_time", self.accel_filter_time),
+            ("abs.recover_time", self.recover_time),
+            ("abs.exit_time", self.exit_time),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(name, v, "must be finite and >= 0");
+            }
+        }
+        if self.accel_threshold_high <= self.accel_threshold {
+            return bad("abs.accel_threshold_high", self.accel_threshold_high, "must exceed abs.accel_threshold (+A > +a)");
+        }
+        if self.slip_lock <= self.slip_threshold || self.slip_lock > 1.0 {
+            return bad("abs.slip_lock", self.slip_lock, "must lie in (abs.slip_threshold, 1]");
+        }
+        Ok(())
+    }
+}
+
+/// The observer's model of one wheel end's brake pneumatics (TankVehicle: axle
+/// `brake_delay`, `brake_time_constant`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChannelPneumatics {
+    /// Time constant of the first-order stand-in for the transport delay, s.
+    pub delay_lag: f64,
+    /// Chamber time constant, s.
+    pub chamber_lag: f64,
+}
+
+/// Control phase of a channel (the integer codes are the FMU's `abs.phase[k]`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    Inactive = 0,
+    Hold = 1,
+    Release = 2,
+    HoldRecover = 3,
+    ApplyFast = 4,
+    Reapply = 5,
+}
+
+impl Phase {
+    pub fn code(self) -> u8 {
+        self as u8
+    }
+    pub fn from_code(c: u8) -> Option<Phase> {
+        Some(match c {
+            0 => Phase::Inactive,
+            1 => Phase::Hold,
+            2 => Phase::Release,
+            3 => Phase::HoldRecover,
+            4 => Phase::ApplyFast,
+            5 => Phase::Reapply,
+            _ => return None,
+        })
+    }
+}
+
+/// Saveable state of one channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelState {
+    pub phase: Phase,
+    /// Time in the current phase, s.
+    pub phase_time: f64,
+    /// Peripheral speed at the last sample, m/s (`None` before the first sample).
+    pub last_speed: Option<f64>,
+    /// Filtered peripheral acceleration, m/s2.
+    pub accel: f64,
+    /// Active command, Pa (used when the phase is not `Inactive`).
+    pub command: f64,
+    /// Observer: delay-lag stage and chamber pressure, Pa.
+    pub estimate: [f64; 2],
+    /// Time spent at the treadle demand while re-applying, s.
+    pub at_demand_time: f64,
+}
+
+impl Default for ChannelState {
+    fn default() -> Self {
+        ChannelState { phase: Phase::Inactive, phase_time: 0.0, last_speed: None, accel: 0.0, command: 0.0, estimate: [0.0; 2], at_demand_time: 0.0 }
+    }
+}
+
+/// Saveable state of the controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AbsState {
+    pub channels: Vec<ChannelState>,
+    /// Time origin of the sampling grid, s.
+    pub start_time: f64,
+    /// Index of the last sample taken (0: none yet).
+    pub samples: u64,
+}
+
+/// Inputs of one sample.
+#[derive(Debug, Clone, Copy)]
+pub struct AbsInputs<'a> {
+    /// Wheel spin per wheel end, rad/s (positive rolling forward).
+    pub omega: &'a [f64],
+    /// Reference (vehicle) speed, m/s.
+    pub vehicle_speed: f64,
+    /// Treadle (foot-valve) pressure, Pa.
+    pub treadle: f64,
+}
+
+/// The controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AbsController {
+    params: AbsParams,
+    pneumatics: Vec<ChannelPneumatics>,
+    state: AbsState,
+}
+
+/// Exact solution over `dt` of `x1' = (u - x1)/a, x2' = (x1 - x2)/b` for constant `u`.
+pub fn lag_cascade(x: [f64; 2], u: f64, a: f64, b: f64, dt: f64) -> [f64; 2] {
+    let (e1, e2) = (x[0] - u, x[1] - u);
+    let ea = (-dt / a).exp();
+    let eb = (-dt / b).exp();
+    let coupling = if ((a - b) / b).abs() > 1e-6 { a / (a - b) * (ea - eb) } else { dt / b * eb };
+    [u + e1 * ea, u + e2 * eb + e1 * coupling]
+}
+
+fn check_input(name: impl Fn() -> String, value: f64) -> Result<f64, AbsError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(AbsError::InvalidInput { name: name(), value, reason: "not finite" })
+    }
+}
+
+impl AbsController {
+    /// A controller for `pneumatics.len()` wheel ends.
+    pub fn new(params: AbsParams, pneumatics: Vec<ChannelPneumatics>) -> Result<AbsController, AbsError> {
+        params.validate()?;
+        for (k, p) in pneumatics.iter().enumerate() {
+            for (what, v) in [("delay_lag", p.delay_lag), ("chamber_lag", p.chamber_lag)] {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(AbsError::InvalidParameter { name: format!("channel {k} {what}"), value: v, reason: "must be finite and > 0" });
+                }
+            }
+        }
+        let n = pneumatics.len();
+        Ok(AbsController { params, pneumatics, state: AbsState { channels: vec![ChannelState::default(); n], start_time: 0.0, samples: 0 } })
+    }
+
+    pub fn params(&self) -> &AbsParams {
+        &self.params
+    }
+    pub fn channels(&self) -> usize {
+        self.pneumatics.len()
+    }
+    pub fn state(&self) -> &AbsState {
+        &self.state
+    }
+
+    /// Replace the state (checked: channel count, finite values).
+    pub fn set_state(&mut self, state: AbsState) -> Result<(), AbsError> {
+        if state.channels.len() != self.channels() {
+            return Err(AbsError::ChannelCount { what: "ABS state", expected: self.channels(), got: state.channels.len() });
+        }
+        let finite = |what: &'static str, v: f64| if v.is_finite() { Ok(()) } else { Err(AbsError::InvalidState { what, value: v.to_string() }) };
+        finite("start time", state.start_time)?;
+        for c in &state.channels {
+            finite("phase time", c.phase_time)?;
+            finite("last speed", c.last_speed.unwrap_or(0.0))?;
+            finite("acceleration", c.accel)?;
+            finite("command", c.command)?;
+            finite("estimate", c.estimate[0])?;
+            finite("estimate", c.estimate[1])?;
+            finite("time at demand", c.at_demand_time)?;
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// Start (or restart) at `t0`: every channel inactive, no sample taken.
+    pub fn start(&mut self, t0: f64) {
+        let n = self.channels();
+        self.state = AbsState { channels: vec![ChannelState::default(); n], start_time: t0, samples: 0 };
+    }
+
+    /// Time of sample `k`.
+    fn sample_time(&self, k: u64) -> f64 {
+        self.state.start_time + k as f64 * self.params.cycle_time
+    }
+
+    /// Take every sample in `(t, t + h]` with the inputs held.
+    pub fn advance(&mut self, t: f64, h: f64, inputs: &AbsInputs<'_>) -> Result<(), AbsError> {
+        self.check_inputs(inputs)?;
+        let end = t + h;
+        let tolerance = 1e-9 * (1.0 + end.abs());
+        while self.sample_time(self.state.samples + 1) <= end + tolerance {
+            self.sample(inputs);
+            self.state.samples += 1;
+        }
+        Ok(())
+    }
+
+    fn check_inputs(&self, inputs: &AbsInputs<'_>) -> Result<(), AbsError> {
+        if inputs.omega.len() != self.channels() {
+            return Err(AbsError::ChannelCount { what: "wheel.omega", expected: self.channels(), got: inputs.omega.len() });
+        }
+        for (k, &w) in inputs.omega.iter().enumerate() {
+            check_input(|| format!("wheel.omega[{k}]"), w)?;
+        }
+        check_input(|| "vehicle.speed".into(), inputs.vehicle_speed)?;
+        check_input(|| "brake.treadle_pressure".into(), inputs.treadle)?;
+        Ok(())
+    }
+
+    /// Brake slip magnitude -kappa of wheel `omega` at reference speed `v` (>= 0 braking).
+    pub fn brake_slip(&self, omega: f64, v: f64) -> f64 {
+        -self.slip(omega, v)
+    }
+
+    /// Longitudinal slip kappa = (omega r - v) / max(v, min_speed, 0.1 m/s), ISO sign.
+    pub fn slip(&self, omega: f64, v: f64) -> f64 {
+        let denom = v.abs().max(self.params.min_speed).max(0.1);
+        (omega * self.params.wheel_radius - v) / denom
+    }
+
+    /// The command of channel k as sent to the vehicle, and whether it overrides the
+    /// treadle, given the live treadle pressure.
+    pub fn command(&self, k: usize, treadle: f64) -> (f64, bool) {
+        let c = &self.state.channels[k];
+        let treadle = treadle.max(0.0);
+        match c.phase {
+            Phase::Inactive => (treadle, false),
+            _ => (c.command.clamp(0.0, treadle), true),
+        }
+    }
+
+    /// One controller sample at the current inputs.
+    fn sample(&mut self, inputs: &AbsInputs<'_>) {
+        let p = self.params.clone();
+        let dt = p.cycle_time;
+        let treadle = inputs.treadle.max(0.0);
+        let v_ref = inputs.vehicle_speed.max(0.0);
+        let allowed = p.enabled && treadle > p.min_treadle && v_ref > p.min_speed;
+        let alpha = dt / (p.accel_filter_time + dt);
+        for k in 0..self.channels() {
+            let (command_in_force, _) = self.command(k, treadle);
+            let slip = self.brake_slip(inputs.omega[k], v_ref);
+            let pn = self.pneumatics[k];
+            let c = &mut self.state.channels[k];
+            // observer over the cycle that just ended, with the command that was in force
+            c.estimate = lag_cascade(c.estimate, command_in_force, pn.delay_lag, pn.chamber_lag, dt);
+            // differentiated, filtered peripheral speed
+            let v_w = inputs.omega[k] * p.wheel_radius;
+            let raw = match c.last_speed {
+                Some(prev) => (v_w - prev) / dt,
+                None => 0.0,
+            };
+            c.last_speed = Some(v_w);
+            c.accel += alpha * (raw - c.accel);
+            c.phase_time += dt;
+            let a = c.accel;
+            let chamber = c.estimate[1];
+            let decel = a < -p.decel_threshold;
+            let deep = slip > p.slip_lock;
+            let next = if !allowed {
+                Phase::Inactive
+            } else {
+                match c.phase {
+                    Phase::Inactive if deep || (decel && slip > p.slip_threshold) => Phase::Release,
+                    Phase::Inactive if decel => Phase::Hold,
+                    Phase::Inactive => Phase::Inactive,
+                    Phase::Hold if deep || slip > p.slip_threshold => Phase::Release,
+                    Phase::Hold if !decel => Phase::Reapply,
+                    Phase::Hold => Phase::Hold,
+                    Phase::Release if !decel && !deep => Phase::HoldRecover,
+                    Phase::Release => Phase::Release,
+                    Phase::HoldRecover if deep => Phase::Release,
+                    Phase::HoldRecover if a > p.accel_threshold_high => Phase::ApplyFast,
+                    Phase::HoldRecover if a < p.accel_threshold && slip < p.slip_threshold => Phase::Reapply,
+                    Phase::HoldRecover if a < p.accel_threshold && c.phase_time >= p.recover_time => Phase::Release,
+                    Phase::HoldRecover => Phase::HoldRecover,
+                    Phase::ApplyFast if decel || deep => Phase::Release,
+                    Phase::ApplyFast if a <= p.accel_threshold_high => Phase::HoldRecover,
+                    Phase::ApplyFast => Phase::ApplyFast,
+                    Phase::Reapply if decel || deep => Phase::Release,
+                    Phase::Reapply if c.at_demand_time >= p.exit_time => Phase::Inactive,
+                    Phase::Reapply => Phase::Reapply,
+                }
+            };
+            if next != c.phase {
+                c.phase_time = 0.0;
+                c.at_demand_time = 0.0;
+                // entering a hold or an increase starts from the observed chamber pressure
+                c.command = match next {
+                    Phase::Hold | Phase::HoldRecover | Phase::ApplyFast | Phase::Reapply => chamber,
+                    Phase::Release | Phase::Inactive => 0.0,
+                };
+            }
+            c.phase = next;
+            match next {
+                Phase::ApplyFast => c.command += p.apply_rate * dt,
+                Phase::Reapply => {
+                    c.command += p.reapply_rate * dt;
+                    if c.command >= treadle {
+                        c.at_demand_time += dt;
+                    }
+                }
+                _ => {}
+            }
+            c.command = c.command.clamp(0.0, treadle);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::rig::QuarterRig;
+
+    fn tractor() -> ChannelPneumatics {
+        ChannelPneumatics { delay_lag: 0.075, chamber_lag: 0.125 }
+    }
+
+    #[test]
+    fn lag_cascade_is_exact() {
+        // against a fine RK4 of the two lags
+        let (a, b, u, dt) = (0.075, 0.125, 6e5, 0.05);
+        let mut x = [1e5, 3e4];
+        let n = 5000;
+        let h = dt / n as f64;
+        let f = |x: [f64; 2]| [(u - x[0]) / a, (x[0] - x[1]) / b];
+        for _ in 0..n {
+            let k1 = f(x);
+            let k2 = f([x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1]]);
+            let k3 = f([x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1]]);
+            let k4 = f([x[0] + h * k3[0], x[1] + h * k3[1]]);
+            for i in 0..2 {
+                x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+        let exact = lag_cascade([1e5, 3e4], u, a, b, dt);
+        assert!((exact[0] - x[0]).abs() < 1e-6 && (exact[1] - x[1]).abs() < 1e-6, "{exact:?} vs {x:?}");
+        // equal time constants: the limit
+        let e = lag_cascade([1e5, 3e4], u, 0.1, 0.1, dt);
+        let near = lag_cascade([1e5, 3e4], u, 0.1 * (1.0 + 1e-5), 0.1, dt);
+        assert!((e[1] - near[1]).abs() < 1.0, "{e:?} {near:?}");
+    }
+
+    #[test]
+    fn defaults_validate_and_bad_values_are_named() {
+        AbsParams::default().validate().unwrap();
+        let bad = AbsParams { accel_threshold_high: 1.0, ..AbsParams::default() };
+        assert!(bad.validate().unwrap_err().to_string().contains("abs.accel_threshold_high"));
+        let bad = AbsParams { cycle_time: 0.0, ..AbsParams::default() };
+        assert!(bad.validate().unwrap_err().to_string().contains("abs.cycle_time"));
+        assert!(AbsController::new(AbsParams::default(), vec![ChannelPneumatics { delay_lag: -1.0, chamber_lag: 0.1 }]).is_err());
+    }
+
+    /// Brake the rig from `v0` with treadle `treadle` for `t_end` s, the controller sampled at
+    /// communication step `h`; returns (time, slip, chamber pressure, command, phase) rows.
+    fn brake(params: AbsParams, v0: f64, treadle: f64, t_end: f64) -> Vec<(f64, f64, f64, f64, Phase)> {
+        let mut rig = QuarterRig::wet(v0);
+        let mut abs = AbsController::new(params, vec![rig.pneumatics()]).unwrap();
+        abs.start(0.0);
+        let h = 0.001;
+        let mut rows = Vec::new();
+        let mut t = 0.0;
+        while t < t_end - 1e-12 {
+            let (cmd, _) = abs.command(0, treadle);
+            rig.step(cmd, h);
+            abs.advance(t, h, &AbsInputs { omega: &[rig.omega], vehicle_speed: rig.v, treadle }).unwrap();
+            t += h;
+            rows.push((t, rig.slip(), rig.p[1], abs.command(0, treadle).0, abs.state().channels[0].phase));
+        }
+        rows
+    }
+
+    #[test]
+    fn without_abs_the_wet_wheel_locks() {
+        let rows = brake(AbsParams { enabled: false, ..AbsParams::default() }, 20.0, 700e3, 3.0);
+        let locked_at = rows.iter().find(|r| r.1 > 0.99).map(|r| r.0);
+        println!("ABS off: wheel locked at t = {locked_at:?} s");
+        assert!(locked_at.is_some_and(|t| t < 1.5), "the rig must be able to lock the wheel: {locked_at:?}");
+        assert!(rows.iter().all(|r| r.4 == Phase::Inactive));
+    }
+
+    #[test]
+    fn a_locking_wheel_is_released_and_pressure_recovers() {
+        let rows = brake(AbsParams::default(), 20.0, 700e3, 3.0);
+        // the first release comes before the wheel locks
+        let first_release = rows.iter().find(|r| r.4 == Phase::Release).expect("ABS must release");
+        let max_slip_before = rows.iter().take_while(|r| r.0 <= first_release.0).map(|r| r.1).fold(0.0, f64::max);
+        assert!(max_slip_before < 0.6, "released at slip {max_slip_before}");
+        // after the initial transient the wheel never locks and keeps rolling
+        let settled: Vec<_> = rows.iter().filter(|r| r.0 > 0.5 && r.0 < 2.8).collect();
+        let max_slip = settled.iter().map(|r| r.1).fold(0.0, f64::max);
+        let mean_slip = settled.iter().map(|r| r.1).sum::<f64>() / settled.len() as f64;
+        // pressure recovers after every release: re-apply phases and a chamber pressure that
+        // rises again above half its minimum-to-maximum range after the first release
+        let releases = rows.windows(2).filter(|w| w[0].4 != Phase::Release && w[1].4 == Phase::Release).count();
+        let p_after: Vec<f64> = rows.iter().filter(|r| r.0 > first_release.0).map(|r| r.2).collect();
+        let (p_min_i, p_min) = p_after.iter().enumerate().fold((0, f64::MAX), |m, (i, &p)| if p < m.1 { (i, p) } else { m });
+        let p_recovered = p_after[p_min_i..].iter().cloned().fold(0.0, f64::max);
+        println!(
+            "ABS on: first release at t = {:.3} s (slip {:.3}), {releases} release(s), slip in [0.5, 2.8] s: max {max_slip:.3}, mean {mean_slip:.3}; chamber min {:.0} Pa then back to {:.0} Pa",
+            first_release.0, first_release.1, p_min, p_recovered
+        );
+        assert!(max_slip < 0.9, "the wheel must not lock: max slip {max_slip}");
+        assert!(rows.iter().any(|r| r.4 == Phase::Reapply || r.4 == Phase::ApplyFast), "pressure must be re-applied");
+        assert!(p_recovered > p_min + 50e3, "pressure recovers: min {p_min}, later max {p_recovered}");
+        assert!(releases >= 2, "a real cycle repeats: {releases}");
+        // and it still brakes: the mean slip stays at a braking level
+        assert!(mean_slip > 0.03, "{mean_slip}");
+    }
+
+    #[test]
+    fn no_action_in_normal_braking_or_on_slip_alone() {
+        // moderate braking on the wet rig: the wheel stays far from the thresholds
+        let rows = brake(AbsParams::default(), 20.0, 150e3, 2.0);
+        let max_slip = rows.iter().map(|r| r.1).fold(0.0, f64::max);
+        assert!(max_slip < 0.1, "{max_slip}");
+        assert!(rows.iter().all(|r| r.4 == Phase::Inactive), "no ABS action in moderate braking");
+        // slip above lambda_1 without deceleration (a smaller tire, a turn): no action
+        let mut abs = AbsController::new(AbsParams::default(), vec![tractor()]).unwrap();
+        abs.start(0.0);
+        let v = 20.0;
+        let omega = 0.75 * v / 0.49; // 25 % brake slip, steady
+        for i in 0..200 {
+            abs.advance(i as f64 * 0.005, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle: 600e3 }).unwrap();
+        }
+        assert_eq!(abs.state().channels[0].phase, Phase::Inactive);
+        assert_eq!(abs.command(0, 600e3), (600e3, false));
+        // deep slip does release even without deceleration
+        let omega = 0.3 * v / 0.49;
+        abs.advance(1.0, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle: 600e3 }).unwrap();
+        // the step change of speed is a huge deceleration anyway; hold it steady afterwards
+        for i in 1..50 {
+            abs.advance(1.0 + i as f64 * 0.005, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle: 600e3 }).unwrap();
+        }
+        assert_eq!(abs.state().channels[0].phase, Phase::Release);
+        assert_eq!(abs.command(0, 600e3), (0.0, true));
+        // below the cut-out speed or without braking: passive
+        abs.advance(1.25, 0.005, &AbsInputs { omega: &[0.0], vehicle_speed: 1.0, treadle: 600e3 }).unwrap();
+        assert_eq!(abs.command(0, 600e3), (600e3, false));
+    }
+
+    #[test]
+    fn deceleration_alone_holds_then_reapplies() {
+        let mut abs = AbsController::new(AbsParams::default(), vec![tractor()]).unwrap();
+        abs.start(0.0);
+        let v = 20.0;
+        let mut omega = v / 0.49;
+        let treadle = 600e3;
+        for i in 0..100 {
+            abs.advance(i as f64 * 0.005, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle }).unwrap();
+        }
+        // the wheel decelerates at 15 m/s2 for 20 ms: slip reaches only 1.5 %
+        for i in 100..104 {
+            omega -= 15.0 * 0.005 / 0.49;
+            abs.advance(i as f64 * 0.005, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle }).unwrap();
+        }
+        assert_eq!(abs.state().channels[0].phase, Phase::Hold);
+        let (held, overridden) = abs.command(0, treadle);
+        assert!(overridden && held > 0.0 && held < treadle, "holds the observed chamber pressure {held}");
+        // the wheel steadies: the hold ends in a stepped re-apply
+        for i in 104..140 {
+            abs.advance(i as f64 * 0.005, 0.005, &AbsInputs { omega: &[omega], vehicle_speed: v, treadle }).unwrap();
+        }
+        assert_eq!(abs.state().channels[0].phase, Phase::Reapply);
+        assert!(abs.command(0, treadle).0 > held);
+    }
+
+    #[test]
+    fn sampling_is_independent_of_the_communication_step() {
+        let run = |h: f64| {
+            let mut abs = AbsController::new(AbsParams::default(), vec![tractor(); 2]).unwrap();
+            abs.start(0.0);
+            let mut out = Vec::new();
+            let mut t: f64 = 0.0;
+            while t < 1.0 - 1e-9 {
+                // inputs change only at multiples of 0.1 s (the coarsest h), so every h
+                // holds the same values at every sample
+                let w = 40.0 - 30.0 * ((t + 1e-9) / 0.1).floor() * 0.1;
+                abs.advance(t, h, &AbsInputs { omega: &[w, 40.0], vehicle_speed: 19.6, treadle: 5e5 }).unwrap();
+                t += h;
+            }
+            out.push(abs.state().clone());
+            out
+        };
+        assert_eq!(run(0.1), run(0.005));
+        assert_eq!(run(0.1), run(0.02));
+    }
+}

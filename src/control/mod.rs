@@ -1,0 +1,7 @@
+//! Control layer: controllers that act on the vehicle through its inputs (issue 6), e.g.
+//! the wheel-slip ABS of [`abs`]. Depends on nothing above it; the FMI wrappers live in
+//! `crate::fmi`.
+#![forbid(unsafe_code)]
+
+pub mod abs;
+pub mod rig;
