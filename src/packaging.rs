@@ -32,6 +32,7 @@ pub enum PackagingError {
 fn documentation_fragment(info: &ModelInfo) -> &'static str {
     match info.model_identifier {
         "TankSlosh" => include_str!("../docs/TankSlosh.html"),
+        "AbsController" => include_str!("../docs/AbsController.html"),
         _ => "",
     }
 }
@@ -100,6 +101,7 @@ pub fn documentation_html(info: &ModelInfo) -> String {
 pub fn draw_model_png(info: &ModelInfo, path: &Path) -> Result<(), PackagingError> {
     match info.model_identifier {
         "TankSlosh" => draw_tank_slosh(path),
+        "AbsController" => draw_abs_controller(path),
         _ => Err(PackagingError::Drawing { model: info.model_identifier, reason: "no drawing defined".into() }),
     }
 }
@@ -115,6 +117,49 @@ fn draw_tank_slosh(path: &Path) -> Result<(), PackagingError> {
     let title = format!("TankSlosh: {DEFAULT_SHAPE}, fill {DEFAULT_FILL}, at rest");
     let marks = vec![("origin (lowest point)".to_string(), Vec2 { y: 0.0, z: 0.0 })];
     crate::plot::section_with_liquid(path, &title, &section, HalfPlane { normal: up, offset }, &marks).map_err(|e| err(e.to_string()))
+}
+
+/// A wet-road stop of the one-wheel-end rig ([`crate::control::rig`]) with and without the
+/// ABS: wheel and vehicle speed, chamber pressure and command, from the library itself.
+fn draw_abs_controller(path: &Path) -> Result<(), PackagingError> {
+    use crate::control::abs::{AbsController, AbsInputs, AbsParams};
+    use crate::control::rig::QuarterRig;
+    use crate::plot::{Panel, Series};
+    let err = |reason: String| PackagingError::Drawing { model: "AbsController", reason };
+    let treadle = 700e3;
+    let h = 0.001;
+    let mut panels = Vec::new();
+    for enabled in [true, false] {
+        let mut rig = QuarterRig::wet(20.0);
+        let mut abs = AbsController::new(AbsParams { enabled, ..AbsParams::default() }, vec![rig.pneumatics()]).map_err(|e| err(e.to_string()))?;
+        abs.start(0.0);
+        let (mut speeds, mut wheel, mut chamber, mut command) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut t = 0.0;
+        while t < 3.0 {
+            let (cmd, _) = abs.command(0, treadle);
+            rig.step(cmd, h);
+            abs.advance(t, h, &AbsInputs { omega: &[rig.omega], vehicle_speed: rig.v, treadle }).map_err(|e| err(e.to_string()))?;
+            t += h;
+            speeds.push((t, rig.v));
+            wheel.push((t, rig.omega * rig.radius));
+            chamber.push((t, rig.p[1] / 1e3));
+            command.push((t, abs.command(0, treadle).0 / 1e3));
+        }
+        let label = if enabled { "ABS on" } else { "ABS off" };
+        panels.push(Panel {
+            title: format!("{label}: speeds (wet road, 700 kPa treadle)"),
+            x_label: "t [s]".into(),
+            y_label: "m/s".into(),
+            series: vec![Series { label: "vehicle".into(), points: speeds }, Series { label: "wheel (omega r)".into(), points: wheel }],
+        });
+        panels.push(Panel {
+            title: format!("{label}: brake pressure"),
+            x_label: "t [s]".into(),
+            y_label: "kPa".into(),
+            series: vec![Series { label: "command".into(), points: command }, Series { label: "chamber".into(), points: chamber }],
+        });
+    }
+    crate::plot::panels(path, "AbsController on a one-wheel-end rig", &panels, 2).map_err(|e| err(e.to_string()))
 }
 
 /// The cdylib next to the running executable (`target/release/libtankdyn.so` for

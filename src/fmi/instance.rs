@@ -817,6 +817,8 @@ impl Instance {
                 return self.fail(GlueError::PastStopTime { end, stop_time });
             }
         }
+        // the interpolation step may follow a parameter (e.g. a controller's cycle time)
+        self.capabilities.interpolation_step = self.model.capabilities().interpolation_step;
         let outputs_before = if self.capabilities.output_derivatives { self.real_outputs() } else { None };
         let interpolated: Vec<(u32, f64, f64)> = self.interpolated_inputs();
         let outcome = if interpolated.is_empty() {

@@ -6,6 +6,8 @@
 //! * [`ffi`]: the exported `fmi2*` C functions (the crate's only `unsafe` code).
 //! * [`model_description`]: `modelDescription.xml` generated from the table.
 //! * [`tank_slosh`]: the TankSlosh model (quasi-static cargo loads).
+//! * [`abs_controller`]: the AbsController model (wheel-slip ABS, [`crate::control::abs`]).
+//! * [`state`]: the serialized FMU-state format.
 //!
 //! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
 //! passed, from [`models`].
@@ -19,16 +21,17 @@ pub mod ffi;
 pub mod model_description;
 pub mod state;
 pub mod tank_slosh;
+pub mod abs_controller;
 #[cfg(test)]
 mod test_model;
 
 use model::ModelInfo;
 
 #[cfg(not(test))]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &abs_controller::INFO];
 /// Unit tests of the glue also see a small internal model (never packaged).
 #[cfg(test)]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &test_model::INFO, &test_model::PLAIN_INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &abs_controller::INFO, &test_model::INFO, &test_model::PLAIN_INFO];
 
 /// Every model this binary serves (one FMU each).
 pub fn models() -> &'static [&'static ModelInfo] {
@@ -37,5 +40,5 @@ pub fn models() -> &'static [&'static ModelInfo] {
 
 /// The product models, by model identifier (what `package` writes as FMUs).
 pub fn product_models() -> Vec<&'static ModelInfo> {
-    vec![&tank_slosh::INFO]
+    vec![&tank_slosh::INFO, &abs_controller::INFO]
 }

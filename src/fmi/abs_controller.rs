@@ -1,0 +1,490 @@
+//! AbsController: the wheel-slip ABS of [`crate::control::abs`] as an FMU model, one channel
+//! per TankVehicle wheel end. It reads the wheel spins, the vehicle speed and the treadle
+//! pressure and writes per-wheel-end pressure commands with override flags, which connect to
+//! the TankVehicle inputs of the same names.
+//!
+//! Wheel-end index k (as in TankVehicle, `src/vehicle/outputs.rs`): axle i (front to rear:
+//! steer, drive 1, drive 2, trailer 1-3) left = 2 i, right = 2 i + 1. The count
+//! [`WHEEL_ENDS`] is structural (FMI 2.0 has no arrays): it equals twice the axle count of
+//! `data/vehicle_dynamic.toml` (checked by a test), and the observer of each channel uses
+//! that file's brake lags of its axle.
+#![forbid(unsafe_code)]
+
+use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::state::{StateBytesError, StateReader, StateWriter};
+use super::variables::{
+    BaseUnit, Causality, DisplayUnit, Initial, Kind, Unit, Value, Variability, Variable, METRE, METRE_PER_SECOND,
+    METRE_PER_SECOND_SQUARED, SECOND,
+};
+use crate::control::abs::{AbsController, AbsError, AbsInputs, AbsParams, AbsState, ChannelPneumatics, ChannelState, Phase};
+use crate::vehicle::params::VehicleParams;
+
+/// Fixed GUID of AbsController (changes only when the interface changes incompatibly).
+pub const GUID: &str = "{3c9a7e52-81d4-4f6b-a0e3-5d2b7c19f4a8}";
+
+/// Wheel ends of TankVehicle (6 axles x 2): the number of ABS channels.
+pub const WHEEL_ENDS: usize = 12;
+
+/// The vehicle data the channel observers are calibrated with.
+pub const VEHICLE_TOML: &str = include_str!("../../data/vehicle_dynamic.toml");
+
+/// Pascal, displayed in kPa and bar.
+pub const PASCAL: Unit = Unit {
+    name: "Pa",
+    base: BaseUnit { kg: 1, m: -1, s: -2, a: 0, k: 0, mol: 0, cd: 0, rad: 0 },
+    display_units: &[DisplayUnit { name: "kPa", factor: 1e-3, offset: 0.0 }, DisplayUnit { name: "bar", factor: 1e-5, offset: 0.0 }],
+};
+/// Pascal per second.
+pub const PASCAL_PER_SECOND: Unit =
+    Unit { name: "Pa/s", base: BaseUnit { kg: 1, m: -1, s: -3, a: 0, k: 0, mol: 0, cd: 0, rad: 0 }, display_units: &[] };
+/// Radian per second, displayed in rpm.
+pub const RADIAN_PER_SECOND: Unit = Unit {
+    name: "rad/s",
+    base: BaseUnit { kg: 0, m: 0, s: -1, a: 0, k: 0, mol: 0, cd: 0, rad: 1 },
+    display_units: &[DisplayUnit { name: "rpm", factor: 60.0 / (2.0 * std::f64::consts::PI), offset: 0.0 }],
+};
+
+/// Value references.
+pub mod vr {
+    pub const ENABLE: u32 = 0;
+    pub const WHEEL_RADIUS: u32 = 1;
+    pub const CYCLE_TIME: u32 = 2;
+    pub const DECEL_THRESHOLD: u32 = 3;
+    pub const ACCEL_THRESHOLD: u32 = 4;
+    pub const ACCEL_THRESHOLD_HIGH: u32 = 5;
+    pub const SLIP_THRESHOLD: u32 = 6;
+    pub const SLIP_LOCK: u32 = 7;
+    pub const MIN_SPEED: u32 = 8;
+    pub const MIN_TREADLE: u32 = 9;
+    pub const ACCEL_FILTER_TIME: u32 = 10;
+    pub const APPLY_RATE: u32 = 11;
+    pub const REAPPLY_RATE: u32 = 12;
+    pub const RECOVER_TIME: u32 = 13;
+    pub const EXIT_TIME: u32 = 14;
+    pub const VEHICLE_SPEED: u32 = 50;
+    pub const TREADLE: u32 = 51;
+    pub const ACTIVE: u32 = 60;
+    /// `wheel.omega[k]` = OMEGA + k, and so on for the per-wheel-end blocks.
+    pub const OMEGA: u32 = 100;
+    pub const PRESSURE_CMD: u32 = 200;
+    pub const OVERRIDE: u32 = 300;
+    pub const SLIP: u32 = 400;
+    pub const WHEEL_ACCEL: u32 = 500;
+    pub const PHASE: u32 = 600;
+    pub const CHAMBER_ESTIMATE: u32 = 700;
+}
+
+const fn real_param(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, start: f64, description: &'static str) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Real { start: Some(start), unit, display_unit: None, min: Some(0.0), max: None },
+    }
+}
+
+const fn real_out(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, description: &'static str) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        kind: Kind::Real { start: None, unit, display_unit: None, min: None, max: None },
+    }
+}
+
+const fn discrete_out(name: &'static str, value_reference: u32, kind: Kind, description: &'static str) -> Variable {
+    Variable { name, value_reference, description, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), kind }
+}
+
+const D: AbsDefaults = AbsDefaults::get();
+
+/// The defaults of [`AbsParams::default`] as constants for the table (checked equal by a test).
+struct AbsDefaults {
+    wheel_radius: f64,
+    cycle_time: f64,
+    decel: f64,
+    accel: f64,
+    accel_high: f64,
+    slip: f64,
+    slip_lock: f64,
+    min_speed: f64,
+    min_treadle: f64,
+    filter: f64,
+    apply: f64,
+    reapply: f64,
+    recover: f64,
+    exit: f64,
+}
+
+impl AbsDefaults {
+    const fn get() -> AbsDefaults {
+        AbsDefaults {
+            wheel_radius: 0.49,
+            cycle_time: 0.005,
+            decel: 10.0,
+            accel: 2.0,
+            accel_high: 10.0,
+            slip: 0.15,
+            slip_lock: 0.5,
+            min_speed: 2.0,
+            min_treadle: 35.0e3,
+            filter: 0.01,
+            apply: 2.0e6,
+            reapply: 0.5e6,
+            recover: 0.3,
+            exit: 1.0,
+        }
+    }
+}
+
+macro_rules! abs_variables {
+    ($($k:literal)*) => {
+        [
+            Variable {
+                name: "abs.enable",
+                value_reference: vr::ENABLE,
+                description: "ABS on; off = every channel passes the treadle (override false), for runs without ABS",
+                causality: Causality::Parameter,
+                variability: Variability::Tunable,
+                initial: Some(Initial::Exact),
+                kind: Kind::Boolean { start: Some(true) },
+            },
+            real_param("wheel.radius", vr::WHEEL_RADIUS, Some(&METRE), D.wheel_radius, "effective rolling radius turning wheel.omega into peripheral speed (TankVehicle tire: r0 - deflection/3 = 0.488-0.493 m)"),
+            real_param("abs.cycle_time", vr::CYCLE_TIME, Some(&SECOND), D.cycle_time, "controller sampling period (engineering choice)"),
+            real_param("abs.decel_threshold", vr::DECEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.decel, "-a: wheel-peripheral deceleration threshold, magnitude (engineering choice above the tire's peak mu g)"),
+            real_param("abs.accel_threshold", vr::ACCEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.accel, "+a: re-acceleration threshold (engineering choice)"),
+            real_param("abs.accel_threshold_high", vr::ACCEL_THRESHOLD_HIGH, Some(&METRE_PER_SECOND_SQUARED), D.accel_high, "+A: high re-acceleration threshold, > +a (engineering choice)"),
+            real_param("abs.slip_threshold", vr::SLIP_THRESHOLD, None, D.slip, "lambda_1: brake-slip switching threshold, magnitude of the slip (engineering choice near the tire's wet-road Fx peak)"),
+            real_param("abs.slip_lock", vr::SLIP_LOCK, None, D.slip_lock, "deep brake slip that releases without deceleration (engineering choice)"),
+            real_param("abs.min_speed", vr::MIN_SPEED, Some(&METRE_PER_SECOND), D.min_speed, "vehicle speed below which the ABS is passive (about 7 km/h)"),
+            real_param("abs.min_treadle", vr::MIN_TREADLE, Some(&PASCAL), D.min_treadle, "treadle pressure below which the ABS is passive (brake push-out pressure)"),
+            real_param("abs.accel_filter_time", vr::ACCEL_FILTER_TIME, Some(&SECOND), D.filter, "time constant of the low-pass on the differentiated wheel speed (engineering choice)"),
+            real_param("abs.apply_rate", vr::APPLY_RATE, Some(&PASCAL_PER_SECOND), D.apply, "command rise rate after a strong re-acceleration (+A) (engineering choice)"),
+            real_param("abs.reapply_rate", vr::REAPPLY_RATE, Some(&PASCAL_PER_SECOND), D.reapply, "mean rise rate of the stepped re-apply (engineering choice)"),
+            real_param("abs.recover_time", vr::RECOVER_TIME, Some(&SECOND), D.recover, "longest hold with slip above lambda_1 and no re-acceleration before a new release (engineering choice)"),
+            real_param("abs.exit_time", vr::EXIT_TIME, Some(&SECOND), D.exit, "time at the treadle demand after which a channel leaves ABS control (engineering choice)"),
+            Variable::real_input("vehicle.speed", vr::VEHICLE_SPEED, &METRE_PER_SECOND, Some("km/h"), 0.0, "reference speed for the slip (connect TankVehicle tractor.speed), >= 0"),
+            Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0, "treadle (foot-valve) pressure, gauge; the same signal TankVehicle receives"),
+            discrete_out("abs.active", vr::ACTIVE, Kind::Boolean { start: None }, "true while any channel overrides the treadle"),
+            $(Variable::real_input(concat!("wheel.omega[", $k, "]"), vr::OMEGA + $k, &RADIAN_PER_SECOND, None, 0.0, concat!("spin of wheel end ", $k, " (TankVehicle wheel.omega[", $k, "]), positive rolling forward")),)*
+            $(real_out(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, Some(&PASCAL), concat!("chamber pressure command of wheel end ", $k, " (to TankVehicle brake.pressure_cmd[", $k, "]); the treadle when not overriding")),)*
+            $(discrete_out(concat!("brake.override[", $k, "]"), vr::OVERRIDE + $k, Kind::Boolean { start: None }, concat!("ABS controls wheel end ", $k, " (to TankVehicle brake.override[", $k, "])")),)*
+            $(real_out(concat!("abs.slip[", $k, "]"), vr::SLIP + $k, None, concat!("longitudinal slip of wheel end ", $k, " seen by the ABS, (omega r - v) / v, negative braking")),)*
+            $(real_out(concat!("abs.wheel_accel[", $k, "]"), vr::WHEEL_ACCEL + $k, Some(&METRE_PER_SECOND_SQUARED), concat!("filtered peripheral acceleration of wheel end ", $k, ", positive speeding up")),)*
+            $(discrete_out(concat!("abs.phase[", $k, "]"), vr::PHASE + $k, Kind::Integer { start: None, min: Some(0), max: Some(5) }, concat!("control phase of wheel end ", $k, ": 0 inactive, 1 hold, 2 release, 3 hold (recovering), 4 fast apply, 5 stepped re-apply")),)*
+            $(real_out(concat!("abs.chamber_estimate[", $k, "]"), vr::CHAMBER_ESTIMATE + $k, Some(&PASCAL), concat!("observer estimate of the chamber pressure of wheel end ", $k)),)*
+        ]
+    };
+}
+
+/// The AbsController variables table.
+pub static VARIABLES: [Variable; 18 + 7 * WHEEL_ENDS] = abs_variables!(0 1 2 3 4 5 6 7 8 9 10 11);
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "AbsController",
+    model_identifier: "AbsController",
+    guid: GUID,
+    description: "Wheel-slip ABS for the tank vehicle: per-wheel-end hold/release/apply logic on wheel deceleration and slip thresholds",
+    variables: &VARIABLES,
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.005 },
+    log_categories: LOG_CATEGORIES,
+    create: || Box::new(AbsModel::new()),
+};
+
+/// Observer pneumatics per wheel end from the vehicle data (axle `brake_delay` and
+/// `brake_time_constant`); the tractor defaults of the brake model where the file lacks an
+/// axle.
+pub fn channel_pneumatics() -> Vec<ChannelPneumatics> {
+    let axles = toml::from_str::<VehicleParams>(VEHICLE_TOML).map(|p| p.axles).unwrap_or_default();
+    (0..WHEEL_ENDS)
+        .map(|k| match axles.get(k / 2) {
+            Some(a) => ChannelPneumatics { delay_lag: a.brake_delay, chamber_lag: a.brake_time_constant },
+            None => ChannelPneumatics { delay_lag: 0.075, chamber_lag: 0.125 },
+        })
+        .collect()
+}
+
+struct AbsModel {
+    params: AbsParams,
+    omega: [f64; WHEEL_ENDS],
+    vehicle_speed: f64,
+    treadle: f64,
+    pneumatics: Vec<ChannelPneumatics>,
+    /// Built from the parameters (`None` after a parameter changed before initialization).
+    controller: Option<AbsController>,
+}
+
+fn abs_error(context: &'static str) -> impl Fn(AbsError) -> ModelError {
+    move |e| ModelError::Physics { context, reason: e.to_string() }
+}
+
+impl AbsModel {
+    fn new() -> AbsModel {
+        AbsModel { params: AbsParams::default(), omega: [0.0; WHEEL_ENDS], vehicle_speed: 0.0, treadle: 0.0, pneumatics: channel_pneumatics(), controller: None }
+    }
+
+    fn controller(&mut self) -> Result<&mut AbsController, ModelError> {
+        if self.controller.is_none() {
+            let mut c = AbsController::new(self.params.clone(), self.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
+            c.start(0.0);
+            self.controller = Some(c);
+        }
+        self.controller.as_mut().ok_or(ModelError::Physics { context: "ABS", reason: "controller not built".into() })
+    }
+
+    fn real_param(&mut self, value_reference: u32) -> Option<&mut f64> {
+        let p = &mut self.params;
+        Some(match value_reference {
+            vr::WHEEL_RADIUS => &mut p.wheel_radius,
+            vr::CYCLE_TIME => &mut p.cycle_time,
+            vr::DECEL_THRESHOLD => &mut p.decel_threshold,
+            vr::ACCEL_THRESHOLD => &mut p.accel_threshold,
+            vr::ACCEL_THRESHOLD_HIGH => &mut p.accel_threshold_high,
+            vr::SLIP_THRESHOLD => &mut p.slip_threshold,
+            vr::SLIP_LOCK => &mut p.slip_lock,
+            vr::MIN_SPEED => &mut p.min_speed,
+            vr::MIN_TREADLE => &mut p.min_treadle,
+            vr::ACCEL_FILTER_TIME => &mut p.accel_filter_time,
+            vr::APPLY_RATE => &mut p.apply_rate,
+            vr::REAPPLY_RATE => &mut p.reapply_rate,
+            vr::RECOVER_TIME => &mut p.recover_time,
+            vr::EXIT_TIME => &mut p.exit_time,
+            _ => return None,
+        })
+    }
+
+    fn channel(value_reference: u32, base: u32) -> Option<usize> {
+        (value_reference >= base && value_reference < base + WHEEL_ENDS as u32).then(|| (value_reference - base) as usize)
+    }
+}
+
+/// Parameter order of the saved state.
+const PARAM_VRS: [u32; 14] = [
+    vr::WHEEL_RADIUS,
+    vr::CYCLE_TIME,
+    vr::DECEL_THRESHOLD,
+    vr::ACCEL_THRESHOLD,
+    vr::ACCEL_THRESHOLD_HIGH,
+    vr::SLIP_THRESHOLD,
+    vr::SLIP_LOCK,
+    vr::MIN_SPEED,
+    vr::MIN_TREADLE,
+    vr::ACCEL_FILTER_TIME,
+    vr::APPLY_RATE,
+    vr::REAPPLY_RATE,
+    vr::RECOVER_TIME,
+    vr::EXIT_TIME,
+];
+
+impl Model for AbsModel {
+    fn info(&self) -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
+        if value_reference == vr::ENABLE {
+            return Ok(Value::Boolean(self.params.enabled));
+        }
+        if let Some(x) = self.real_param(value_reference) {
+            return Ok(Value::Real(*x));
+        }
+        match value_reference {
+            vr::VEHICLE_SPEED => return Ok(Value::Real(self.vehicle_speed)),
+            vr::TREADLE => return Ok(Value::Real(self.treadle)),
+            _ => {}
+        }
+        if let Some(k) = Self::channel(value_reference, vr::OMEGA) {
+            return Ok(Value::Real(self.omega[k]));
+        }
+        let (treadle, speed, omega) = (self.treadle, self.vehicle_speed, self.omega);
+        let c = self.controller()?;
+        if value_reference == vr::ACTIVE {
+            return Ok(Value::Boolean((0..WHEEL_ENDS).any(|k| c.command(k, treadle).1)));
+        }
+        let blocks: [(u32, fn(&AbsController, usize, f64, f64, f64) -> Value); 6] = [
+            (vr::PRESSURE_CMD, |c, k, t, _, _| Value::Real(c.command(k, t).0)),
+            (vr::OVERRIDE, |c, k, t, _, _| Value::Boolean(c.command(k, t).1)),
+            (vr::SLIP, |c, _, _, v, w| Value::Real(c.slip(w, v))),
+            (vr::WHEEL_ACCEL, |c, k, _, _, _| Value::Real(c.state().channels[k].accel)),
+            (vr::PHASE, |c, k, _, _, _| Value::Integer(c.state().channels[k].phase.code() as i32)),
+            (vr::CHAMBER_ESTIMATE, |c, k, _, _, _| Value::Real(c.state().channels[k].estimate[1])),
+        ];
+        for (base, f) in blocks {
+            if let Some(k) = Self::channel(value_reference, base) {
+                return Ok(f(c, k, treadle, speed, omega[k]));
+            }
+        }
+        Err(ModelError::UnknownValueReference(value_reference))
+    }
+
+    fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
+        match (value_reference, value) {
+            (vr::ENABLE, Value::Boolean(b)) => {
+                self.params.enabled = b;
+                // tunable: takes effect at the next sample, keeping the controller state
+                if let Some(c) = self.controller.as_mut() {
+                    let state = c.state().clone();
+                    let mut rebuilt = AbsController::new(self.params.clone(), self.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
+                    rebuilt.set_state(state).map_err(abs_error("ABS state"))?;
+                    *c = rebuilt;
+                }
+            }
+            (vr::VEHICLE_SPEED, Value::Real(x)) => self.vehicle_speed = x,
+            (vr::TREADLE, Value::Real(x)) => self.treadle = x,
+            (vr, Value::Real(x)) => {
+                if let Some(k) = Self::channel(vr, vr::OMEGA) {
+                    self.omega[k] = x;
+                } else if let Some(slot) = self.real_param(vr) {
+                    *slot = x;
+                    self.controller = None;
+                } else {
+                    return Err(ModelError::UnknownValueReference(vr));
+                }
+            }
+            (other, _) => return Err(ModelError::UnknownValueReference(other)),
+        }
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self, start_time: f64) -> Result<(), ModelError> {
+        self.controller = None;
+        self.controller()?.start(start_time);
+        Ok(())
+    }
+
+    /// Parameters are final: a bad combination fails here, naming the parameter.
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        self.controller().map(|_| ())
+    }
+
+    fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError> {
+        let (omega, vehicle_speed, treadle) = (self.omega, self.vehicle_speed, self.treadle);
+        let c = self.controller()?;
+        c.advance(time, step, &AbsInputs { omega: &omega, vehicle_speed, treadle }).map_err(abs_error("ABS step"))?;
+        Ok(StepOutcome::Completed)
+    }
+
+    /// FMU state; inputs interpolated per controller cycle; output derivatives by finite
+    /// difference (outputs are cheap: no evaluation behind them).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities { fmu_state: true, interpolation_step: Some(self.params.cycle_time), output_derivatives: true }
+    }
+
+    fn save_state(&self) -> Result<Vec<u8>, ModelError> {
+        let mut w = StateWriter::new();
+        w.u32(WHEEL_ENDS as u32).bool(self.params.enabled);
+        let mut me = AbsModel { params: self.params.clone(), ..AbsModel::new() };
+        for vr in PARAM_VRS {
+            let x = me.real_param(vr).map(|x| *x).unwrap_or(f64::NAN);
+            w.f64(x);
+        }
+        w.f64s(&self.omega).f64(self.vehicle_speed).f64(self.treadle);
+        match &self.controller {
+            None => {
+                w.bool(false);
+            }
+            Some(c) => {
+                let s = c.state();
+                w.bool(true).f64(s.start_time).u64(s.samples);
+                for ch in &s.channels {
+                    w.u8(ch.phase.code()).f64(ch.phase_time).opt_f64(ch.last_speed).f64(ch.accel).f64(ch.command);
+                    w.f64(ch.estimate[0]).f64(ch.estimate[1]).f64(ch.at_demand_time);
+                }
+            }
+        }
+        Ok(w.into_bytes())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = StateReader::new(bytes);
+        let n = r.u32("wheel-end count")?;
+        if n as usize != WHEEL_ENDS {
+            return Err(StateBytesError::Invalid { what: "wheel-end count", value: n.to_string() }.into());
+        }
+        let mut m = AbsModel::new();
+        m.params.enabled = r.bool("abs.enable")?;
+        for vr in PARAM_VRS {
+            let x = r.finite("ABS parameter")?;
+            if let Some(slot) = m.real_param(vr) {
+                *slot = x;
+            }
+        }
+        let omega = r.f64s("wheel.omega")?;
+        if omega.len() != WHEEL_ENDS || omega.iter().any(|x| !x.is_finite()) {
+            return Err(StateBytesError::Invalid { what: "wheel.omega", value: format!("{omega:?}") }.into());
+        }
+        m.omega.copy_from_slice(&omega);
+        m.vehicle_speed = r.finite("vehicle.speed")?;
+        m.treadle = r.finite("brake.treadle_pressure")?;
+        if r.bool("controller built")? {
+            let start_time = r.finite("start time")?;
+            let samples = r.u64("samples")?;
+            let mut channels = Vec::with_capacity(WHEEL_ENDS);
+            for _ in 0..WHEEL_ENDS {
+                let code = r.u8("phase")?;
+                let phase = Phase::from_code(code).ok_or(StateBytesError::Invalid { what: "phase", value: code.to_string() })?;
+                channels.push(ChannelState {
+                    phase,
+                    phase_time: r.finite("phase time")?,
+                    last_speed: r.opt_f64("last speed")?,
+                    accel: r.finite("acceleration")?,
+                    command: r.finite("command")?,
+                    estimate: [r.finite("estimate")?, r.finite("estimate")?],
+                    at_demand_time: r.finite("time at demand")?,
+                });
+            }
+            let mut c = AbsController::new(m.params.clone(), m.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
+            c.set_state(AbsState { channels, start_time, samples }).map_err(abs_error("ABS state"))?;
+            m.controller = Some(c);
+        }
+        r.finish()?;
+        *self = m;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wheel_end_count_matches_the_vehicle_data() {
+        let p: VehicleParams = toml::from_str(VEHICLE_TOML).expect("data/vehicle_dynamic.toml parses");
+        assert_eq!(2 * p.axles.len(), WHEEL_ENDS);
+        let pn = channel_pneumatics();
+        assert_eq!(pn[0], ChannelPneumatics { delay_lag: p.axles[0].brake_delay, chamber_lag: p.axles[0].brake_time_constant });
+        assert_eq!(pn[11], ChannelPneumatics { delay_lag: p.axles[5].brake_delay, chamber_lag: p.axles[5].brake_time_constant });
+    }
+
+    #[test]
+    fn table_defaults_equal_the_library_defaults() {
+        let lib = AbsParams::default();
+        let mut m = AbsModel::new();
+        for v in VARIABLES.iter().filter(|v| v.causality == Causality::Parameter) {
+            let got = m.get(v.value_reference).unwrap();
+            let want = match v.kind {
+                Kind::Real { start, .. } => Value::Real(start.unwrap()),
+                Kind::Boolean { start } => Value::Boolean(start.unwrap()),
+                _ => unreachable!(),
+            };
+            assert_eq!(got, want, "{}", v.name);
+        }
+        assert_eq!(m.params, lib);
+        let names: Vec<&str> = VARIABLES.iter().map(|v| v.name).collect();
+        for k in 0..WHEEL_ENDS {
+            for prefix in ["wheel.omega", "brake.pressure_cmd", "brake.override"] {
+                assert!(names.contains(&format!("{prefix}[{k}]").as_str()), "{prefix}[{k}]");
+            }
+        }
+        let mut vrs: Vec<u32> = VARIABLES.iter().map(|v| v.value_reference).collect();
+        vrs.sort_unstable();
+        vrs.dedup();
+        assert_eq!(vrs.len(), VARIABLES.len(), "value references unique");
+    }
+}
