@@ -199,6 +199,42 @@ pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Pat
     Ok(fmu_path)
 }
 
+/// The TankVehicle + AbsController system (issue 6): SSP system structure and libcosim's
+/// OspSystemStructure, shipped in `ssp/`.
+pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../ssp/SystemStructure.ssd");
+pub const OSP_SYSTEM_STRUCTURE: &str = include_str!("../ssp/OspSystemStructure.xml");
+/// The FMUs the system files refer to (`resources/<name>.fmu` in the .ssp, `<name>.fmu` next
+/// to OspSystemStructure.xml).
+pub const SYSTEM_FMUS: [&str; 2] = ["TankVehicle", "AbsController"];
+
+/// Write `<out_dir>/TankAbs.ssp` (SystemStructure.ssd and the FMUs under resources/) and
+/// `<out_dir>/OspSystemStructure.xml`, if every FMU of [`SYSTEM_FMUS`] is in `out_dir`.
+/// Returns the .ssp path, or `None` (nothing written) when an FMU is missing.
+pub fn write_system_files(out_dir: &Path) -> Result<Option<PathBuf>, PackagingError> {
+    let fmus: Vec<PathBuf> = SYSTEM_FMUS.iter().map(|n| out_dir.join(format!("{n}.fmu"))).collect();
+    if !fmus.iter().all(|p| p.exists()) {
+        return Ok(None);
+    }
+    let osp = out_dir.join("OspSystemStructure.xml");
+    std::fs::write(&osp, OSP_SYSTEM_STRUCTURE).map_err(|source| PackagingError::Write { path: osp.clone(), source })?;
+    let ssp = out_dir.join("TankAbs.ssp");
+    let file = std::fs::File::create(&ssp).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    let mut zip = zip::ZipWriter::new(file);
+    let zerr = |source| PackagingError::Zip { path: ssp.clone(), source };
+    let deflated = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    // the FMUs are zip archives already: store them
+    let stored = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    zip.start_file("SystemStructure.ssd", deflated).map_err(zerr)?;
+    zip.write_all(SYSTEM_STRUCTURE_SSD.as_bytes()).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    for (name, path) in SYSTEM_FMUS.iter().zip(&fmus) {
+        let bytes = std::fs::read(path).map_err(|source| PackagingError::Write { path: path.clone(), source })?;
+        zip.start_file(format!("resources/{name}.fmu"), stored).map_err(zerr)?;
+        zip.write_all(&bytes).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    }
+    zip.finish().map_err(zerr)?;
+    Ok(Some(ssp))
+}
+
 /// Path of the golden copy of a model's `modelDescription.xml`.
 pub fn golden_path(repo_root: &Path, info: &ModelInfo) -> PathBuf {
     repo_root.join("modelDescription").join(format!("{}.xml", info.model_identifier))

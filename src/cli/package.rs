@@ -32,6 +32,12 @@ pub fn run(args: PackageArgs) -> Result<(), Box<dyn std::error::Error>> {
         let path = tankdyn::packaging::write_fmu(info, &library, &args.out)?;
         println!("wrote {} ({} {})", path.display(), info.model_identifier, info.guid);
     }
+    if !args.update_golden {
+        match tankdyn::packaging::write_system_files(&args.out)? {
+            Some(ssp) => println!("wrote {} and {}", ssp.display(), args.out.join("OspSystemStructure.xml").display()),
+            None => println!("TankAbs.ssp not written: it needs {:?} in {}", tankdyn::packaging::SYSTEM_FMUS, args.out.display()),
+        }
+    }
     Ok(())
 }
 
