@@ -49,8 +49,8 @@
       <Real unit="s" min="0.0" start="0.005"/>
     </ScalarVariable>
     <!-- 4 -->
-    <ScalarVariable name="abs.decel_threshold" valueReference="3" description="-a: wheel-peripheral deceleration threshold, magnitude (engineering choice above the tire&apos;s peak mu g)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="10.0"/>
+    <ScalarVariable name="abs.decel_threshold" valueReference="3" description="-a: wheel-peripheral deceleration threshold, magnitude (engineering choice calibrated on TankVehicle, docs/abs.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="4.0"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="abs.accel_threshold" valueReference="4" description="+a: re-acceleration threshold (engineering choice)" causality="parameter" variability="fixed" initial="exact">
@@ -61,8 +61,8 @@
       <Real unit="m/s2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="abs.slip_threshold" valueReference="6" description="lambda_1: brake-slip switching threshold, magnitude of the slip (engineering choice near the tire&apos;s wet-road Fx peak)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.15"/>
+    <ScalarVariable name="abs.slip_threshold" valueReference="6" description="lambda_1: brake-slip switching threshold, magnitude of the slip (engineering choice below the tires&apos; Fx peak, docs/abs.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.08"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="abs.slip_lock" valueReference="7" description="deep brake slip that releases without deceleration (engineering choice)" causality="parameter" variability="fixed" initial="exact">
@@ -86,7 +86,7 @@
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="abs.reapply_rate" valueReference="12" description="mean rise rate of the stepped re-apply (engineering choice)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa/s" min="0.0" start="500000.0"/>
+      <Real unit="Pa/s" min="0.0" start="250000.0"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="abs.recover_time" valueReference="13" description="longest hold with slip above lambda_1 and no re-acceleration before a new release (engineering choice)" causality="parameter" variability="fixed" initial="exact">

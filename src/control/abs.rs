@@ -22,7 +22,7 @@
 //! |---|---|---|
 //! | `Inactive` | treadle (override off) | `a < -a_dec` (-> `Hold`, or `Release` if also slip > lambda_1), or slip > lambda_lock (-> `Release`) |
 //! | `Hold` | chamber pressure at entry | slip > lambda_1 (-> `Release`); `a >= -a_dec` (-> `Reapply`) |
-//! | `Release` | 0 (exhaust) | `a >= -a_dec` and slip <= lambda_lock (-> `HoldRecover`) |
+//! | `Release` | 0 (exhaust) | `a >= -a_dec`, slip <= lambda_lock and the wheel recovering (slip < lambda_1 or `a > +a`) (-> `HoldRecover`) |
 //! | `HoldRecover` | chamber pressure at entry | `a > +A` (-> `ApplyFast`); `a < +a` and slip < lambda_1 (-> `Reapply`); slip > lambda_lock, or slip > lambda_1 with `a < +a` for `recover_time` (-> `Release`) |
 //! | `ApplyFast` | + `apply_rate` per s | `a < -a_dec` (-> `Release`); `a <= +A` (-> `HoldRecover`) |
 //! | `Reapply` | + `reapply_rate` per s (stepped) | `a < -a_dec` (-> `Release`); at the treadle demand for `exit_time` (-> `Inactive`) |
@@ -114,20 +114,22 @@ impl Default for AbsParams {
             // pressure cycles per second (BMW DSC service description), i.e. ~20 samples
             // per cycle.
             cycle_time: 0.005,
-            // Engineering choice: 10 m/s2 (1.02 g) sits above the highest deceleration a wheel
-            // rolling with the vehicle reaches (the tire's peak mu 0.84 of the .tir, PDX1),
-            // so it flags only a wheel running away from the vehicle.
-            decel_threshold: 10.0,
+            // Engineering choice, calibrated on TankVehicle (docs/abs.md sweep): 4 m/s2. A wheel
+            // rolling with the vehicle decelerates with it (about 3.3 m/s2 in the wet braking in
+            // a turn); the trailer chambers lag the command by 0.25 s + 0.25 s, so a later hold
+            // (e.g. 10 m/s2, above the dry peak mu g) lets the trailer wheels slip past 90 %
+            // before the pressure falls.
+            decel_threshold: 4.0,
             // Engineering choices: +a = 2 m/s2 (wheel back near vehicle speed) and
             // +A = 10 m/s2 (fast recovery on a high-friction surface: re-apply quickly), the
             // ordering -a, +a < +A of the Bosch cycle.
             accel_threshold: 2.0,
             accel_threshold_high: 10.0,
-            // Engineering choice: 15 % brake slip. The tire's Fx peak lies near
-            // kappa = 0.15 on a wet road (mu scale 0.5) and 0.3 dry for TankVehicle's stand-in
-            // tire (peak at normalised slip C tan(pi/2C) with C = 1.65, PKX1 = 6.34): releasing
-            // at 15 % keeps the wheel on the stable side of the peak on both.
-            slip_threshold: 0.15,
+            // Engineering choice: 8 % brake slip, below the tires' Fx peak (kappa = 0.15 on a wet
+            // road and 0.3 dry for TankVehicle's stand-in tire: peak at normalised slip
+            // C tan(pi/2C), C = 1.65, PKX1 = 6.34; near 0.1-0.15 for the Magic Formula .tir), so
+            // that the release starts before the peak despite the pneumatic lag (docs/abs.md).
+            slip_threshold: 0.08,
             // Engineering choice: beyond 50 % brake slip the wheel is close to locked.
             slip_lock: 0.5,
             // ~7 km/h: production ABS goes passive at walking speeds (Land Rover: no ABS
@@ -139,9 +141,10 @@ impl Default for AbsParams {
             // Engineering choice: 10 ms, two cycles, smoothing the one-cycle difference.
             accel_filter_time: 0.01,
             // Engineering choices, in the range the chamber lags allow (tractor lag cascade
-            // 0.075 + 0.125 s: a 600 kPa step takes ~0.3 s): fast 2 MPa/s, stepped 0.5 MPa/s.
+            // 0.075 + 0.125 s: a 600 kPa step takes ~0.3 s): fast 2 MPa/s, stepped 0.25 MPa/s
+            // (docs/abs.md sweep).
             apply_rate: 2.0e6,
-            reapply_rate: 0.5e6,
+            reapply_rate: 0.25e6,
             // Engineering choices.
             recover_time: 0.3,
             exit_time: 1.0,
@@ -436,7 +439,7 @@ impl AbsController {
                     Phase::Hold if deep || slip > p.slip_threshold => Phase::Release,
                     Phase::Hold if !decel => Phase::Reapply,
                     Phase::Hold => Phase::Hold,
-                    Phase::Release if !decel && !deep => Phase::HoldRecover,
+                    Phase::Release if !decel && !deep && (slip < p.slip_threshold || a > p.accel_threshold) => Phase::HoldRecover,
                     Phase::Release => Phase::Release,
                     Phase::HoldRecover if deep => Phase::Release,
                     Phase::HoldRecover if a > p.accel_threshold_high => Phase::ApplyFast,
@@ -559,19 +562,38 @@ mod tests {
         let settled: Vec<_> = rows.iter().filter(|r| r.0 > 0.5 && r.0 < 2.8).collect();
         let max_slip = settled.iter().map(|r| r.1).fold(0.0, f64::max);
         let mean_slip = settled.iter().map(|r| r.1).sum::<f64>() / settled.len() as f64;
-        // pressure recovers after every release: re-apply phases and a chamber pressure that
-        // rises again above half its minimum-to-maximum range after the first release
+        // pressure recovers after every release: each re-apply phase (after the first release)
+        // ends with a higher chamber pressure than it started with
         let releases = rows.windows(2).filter(|w| w[0].4 != Phase::Release && w[1].4 == Phase::Release).count();
-        let p_after: Vec<f64> = rows.iter().filter(|r| r.0 > first_release.0).map(|r| r.2).collect();
-        let (p_min_i, p_min) = p_after.iter().enumerate().fold((0, f64::MAX), |m, (i, &p)| if p < m.1 { (i, p) } else { m });
-        let p_recovered = p_after[p_min_i..].iter().cloned().fold(0.0, f64::max);
+        let mut reapplies: Vec<(f64, f64, f64)> = Vec::new(); // (start time, p start, p end)
+        for w in rows.windows(2).filter(|w| w[0].0 > first_release.0) {
+            match (w[0].4 == Phase::Reapply, w[1].4 == Phase::Reapply) {
+                (false, true) => reapplies.push((w[1].0, w[1].2, w[1].2)),
+                (true, true) => {
+                    if let Some(last) = reapplies.last_mut() {
+                        last.2 = w[1].2;
+                    }
+                }
+                _ => {}
+            }
+        }
+        let long: Vec<_> = reapplies.iter().filter(|r| r.2 != r.1).collect();
+        let mut seq = Vec::new();
+        for w in rows.windows(2) {
+            if w[0].4 != w[1].4 {
+                seq.push(format!("{:.3}:{:?}@{:.0}kPa,s={:.3}", w[1].0, w[1].4, w[1].2 / 1e3, w[1].1));
+            }
+        }
+        println!("phases: {}", seq.join(" "));
         println!(
-            "ABS on: first release at t = {:.3} s (slip {:.3}), {releases} release(s), slip in [0.5, 2.8] s: max {max_slip:.3}, mean {mean_slip:.3}; chamber min {:.0} Pa then back to {:.0} Pa",
-            first_release.0, first_release.1, p_min, p_recovered
+            "ABS on: first release at t = {:.3} s (slip {:.3}), {releases} release(s), slip in [0.5, 2.8] s: max {max_slip:.3}, mean {mean_slip:.3}; re-applies (t, p0 -> p1 kPa): {:?}",
+            first_release.0,
+            first_release.1,
+            long.iter().map(|r| (format!("{:.2}", r.0), (r.1 / 1e3).round(), (r.2 / 1e3).round())).collect::<Vec<_>>()
         );
         assert!(max_slip < 0.9, "the wheel must not lock: max slip {max_slip}");
-        assert!(rows.iter().any(|r| r.4 == Phase::Reapply || r.4 == Phase::ApplyFast), "pressure must be re-applied");
-        assert!(p_recovered > p_min + 50e3, "pressure recovers: min {p_min}, later max {p_recovered}");
+        assert!(long.len() >= 2, "pressure must be re-applied after releases: {reapplies:?}");
+        assert!(long.iter().all(|r| r.2 > r.1 + 1e3), "each re-apply raises the chamber pressure: {reapplies:?}");
         assert!(releases >= 2, "a real cycle repeats: {releases}");
         // and it still brakes: the mean slip stays at a braking level
         assert!(mean_slip > 0.03, "{mean_slip}");
