@@ -32,6 +32,7 @@ pub enum PackagingError {
 fn documentation_fragment(info: &ModelInfo) -> &'static str {
     match info.model_identifier {
         "TankSlosh" => include_str!("../docs/TankSlosh.html"),
+        "AbsController" => include_str!("../docs/AbsController.html"),
         _ => "",
     }
 }
@@ -100,6 +101,7 @@ pub fn documentation_html(info: &ModelInfo) -> String {
 pub fn draw_model_png(info: &ModelInfo, path: &Path) -> Result<(), PackagingError> {
     match info.model_identifier {
         "TankSlosh" => draw_tank_slosh(path),
+        "AbsController" => draw_abs_controller(path),
         _ => Err(PackagingError::Drawing { model: info.model_identifier, reason: "no drawing defined".into() }),
     }
 }
@@ -115,6 +117,49 @@ fn draw_tank_slosh(path: &Path) -> Result<(), PackagingError> {
     let title = format!("TankSlosh: {DEFAULT_SHAPE}, fill {DEFAULT_FILL}, at rest");
     let marks = vec![("origin (lowest point)".to_string(), Vec2 { y: 0.0, z: 0.0 })];
     crate::plot::section_with_liquid(path, &title, &section, HalfPlane { normal: up, offset }, &marks).map_err(|e| err(e.to_string()))
+}
+
+/// A wet-road stop of the one-wheel-end rig ([`crate::control::rig`]) with and without the
+/// ABS: wheel and vehicle speed, chamber pressure and command, from the library itself.
+fn draw_abs_controller(path: &Path) -> Result<(), PackagingError> {
+    use crate::control::abs::{AbsController, AbsInputs, AbsParams};
+    use crate::control::rig::QuarterRig;
+    use crate::plot::{Panel, Series};
+    let err = |reason: String| PackagingError::Drawing { model: "AbsController", reason };
+    let treadle = 700e3;
+    let h = 0.001;
+    let mut panels = Vec::new();
+    for enabled in [true, false] {
+        let mut rig = QuarterRig::wet(20.0);
+        let mut abs = AbsController::new(AbsParams { enabled, ..AbsParams::default() }, vec![rig.pneumatics()]).map_err(|e| err(e.to_string()))?;
+        abs.start(0.0);
+        let (mut speeds, mut wheel, mut chamber, mut command) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut t = 0.0;
+        while t < 3.0 {
+            let (cmd, _) = abs.command(0, treadle);
+            rig.step(cmd, h);
+            abs.advance(t, h, &AbsInputs { omega: &[rig.omega], vehicle_speed: rig.v, treadle }).map_err(|e| err(e.to_string()))?;
+            t += h;
+            speeds.push((t, rig.v));
+            wheel.push((t, rig.omega * rig.radius));
+            chamber.push((t, rig.p[1] / 1e3));
+            command.push((t, abs.command(0, treadle).0 / 1e3));
+        }
+        let label = if enabled { "ABS on" } else { "ABS off" };
+        panels.push(Panel {
+            title: format!("{label}: speeds (wet road, 700 kPa treadle)"),
+            x_label: "t [s]".into(),
+            y_label: "m/s".into(),
+            series: vec![Series { label: "vehicle".into(), points: speeds }, Series { label: "wheel (omega r)".into(), points: wheel }],
+        });
+        panels.push(Panel {
+            title: format!("{label}: brake pressure"),
+            x_label: "t [s]".into(),
+            y_label: "kPa".into(),
+            series: vec![Series { label: "command".into(), points: command }, Series { label: "chamber".into(), points: chamber }],
+        });
+    }
+    crate::plot::panels(path, "AbsController on a one-wheel-end rig", &panels, 2).map_err(|e| err(e.to_string()))
 }
 
 /// The cdylib next to the running executable (`target/release/libtankdyn.so` for
@@ -152,6 +197,42 @@ pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Pat
     }
     zip.finish().map_err(zerr)?;
     Ok(fmu_path)
+}
+
+/// The TankVehicle + AbsController system (issue 6): SSP system structure and libcosim's
+/// OspSystemStructure, shipped in `ssp/`.
+pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../ssp/SystemStructure.ssd");
+pub const OSP_SYSTEM_STRUCTURE: &str = include_str!("../ssp/OspSystemStructure.xml");
+/// The FMUs the system files refer to (`resources/<name>.fmu` in the .ssp, `<name>.fmu` next
+/// to OspSystemStructure.xml).
+pub const SYSTEM_FMUS: [&str; 2] = ["TankVehicle", "AbsController"];
+
+/// Write `<out_dir>/TankAbs.ssp` (SystemStructure.ssd and the FMUs under resources/) and
+/// `<out_dir>/OspSystemStructure.xml`, if every FMU of [`SYSTEM_FMUS`] is in `out_dir`.
+/// Returns the .ssp path, or `None` (nothing written) when an FMU is missing.
+pub fn write_system_files(out_dir: &Path) -> Result<Option<PathBuf>, PackagingError> {
+    let fmus: Vec<PathBuf> = SYSTEM_FMUS.iter().map(|n| out_dir.join(format!("{n}.fmu"))).collect();
+    if !fmus.iter().all(|p| p.exists()) {
+        return Ok(None);
+    }
+    let osp = out_dir.join("OspSystemStructure.xml");
+    std::fs::write(&osp, OSP_SYSTEM_STRUCTURE).map_err(|source| PackagingError::Write { path: osp.clone(), source })?;
+    let ssp = out_dir.join("TankAbs.ssp");
+    let file = std::fs::File::create(&ssp).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    let mut zip = zip::ZipWriter::new(file);
+    let zerr = |source| PackagingError::Zip { path: ssp.clone(), source };
+    let deflated = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    // the FMUs are zip archives already: store them
+    let stored = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    zip.start_file("SystemStructure.ssd", deflated).map_err(zerr)?;
+    zip.write_all(SYSTEM_STRUCTURE_SSD.as_bytes()).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    for (name, path) in SYSTEM_FMUS.iter().zip(&fmus) {
+        let bytes = std::fs::read(path).map_err(|source| PackagingError::Write { path: path.clone(), source })?;
+        zip.start_file(format!("resources/{name}.fmu"), stored).map_err(zerr)?;
+        zip.write_all(&bytes).map_err(|source| PackagingError::Write { path: ssp.clone(), source })?;
+    }
+    zip.finish().map_err(zerr)?;
+    Ok(Some(ssp))
 }
 
 /// Path of the golden copy of a model's `modelDescription.xml`.
