@@ -32,6 +32,7 @@ pub enum PackagingError {
 fn documentation_fragment(info: &ModelInfo) -> &'static str {
     match info.model_identifier {
         "TankSlosh" => include_str!("../docs/TankSlosh.html"),
+        "TankVehicle" => include_str!("../docs/TankVehicle.html"),
         _ => "",
     }
 }
@@ -100,6 +101,7 @@ pub fn documentation_html(info: &ModelInfo) -> String {
 pub fn draw_model_png(info: &ModelInfo, path: &Path) -> Result<(), PackagingError> {
     match info.model_identifier {
         "TankSlosh" => draw_tank_slosh(path),
+        "TankVehicle" => draw_tank_vehicle(path),
         _ => Err(PackagingError::Drawing { model: info.model_identifier, reason: "no drawing defined".into() }),
     }
 }
@@ -115,6 +117,48 @@ fn draw_tank_slosh(path: &Path) -> Result<(), PackagingError> {
     let title = format!("TankSlosh: {DEFAULT_SHAPE}, fill {DEFAULT_FILL}, at rest");
     let marks = vec![("origin (lowest point)".to_string(), Vec2 { y: 0.0, z: 0.0 })];
     crate::plot::section_with_liquid(path, &title, &section, HalfPlane { normal: up, offset }, &marks).map_err(|e| err(e.to_string()))
+}
+
+/// Side view of the default vehicle (x forward, z up, m): sprung bodies, tank, wheels with
+/// their wheel-end indices k, kingpin and c.g.s, from `VehicleParams::default()`.
+fn draw_tank_vehicle(path: &Path) -> Result<(), PackagingError> {
+    use crate::plot::{line_chart, Series};
+    use crate::vehicle::params::{Unit, VehicleParams};
+    let p = VehicleParams::default();
+    let kingpin_x = p.fifth_wheel.x;
+    // trailer x are from the kingpin; draw everything from the steer axle
+    let earth_x = |unit: Unit, x: f64| if unit == Unit::Trailer { kingpin_x + x } else { x };
+    let rect = |x0: f64, x1: f64, z0: f64, z1: f64| vec![(x0, z0), (x1, z0), (x1, z1), (x0, z1), (x0, z0)];
+    let r0 = p.tire.free_radius;
+    let mut series = vec![
+        Series::new("ground", vec![(-19.0, 0.0), (2.5, 0.0)]),
+        Series::new("tractor (cab + frame)", {
+            let mut v = rect(-5.8, 1.4, 0.9, 1.25);
+            v.extend(rect(-0.8, 1.4, 1.25, 3.2));
+            v
+        }),
+    ];
+    let tank_x = kingpin_x + p.tank.x;
+    let z0 = p.tank.bottom_height;
+    series.push(Series::new("tank 12.19 m (circular, R 1 m)", rect(tank_x - 6.095, tank_x + 6.095, z0, z0 + 2.0)));
+    series.push(Series::new(
+        "liquid at fill 0.5",
+        vec![(tank_x - 6.095, z0 + 1.0), (tank_x + 6.095, z0 + 1.0)],
+    ));
+    for (i, a) in p.axles.iter().enumerate() {
+        let x = earth_x(a.unit, a.x);
+        let circle: Vec<(f64, f64)> = (0..=36).map(|j| {
+            let t = j as f64 * std::f64::consts::PI / 18.0;
+            (x + r0 * t.cos(), r0 + r0 * t.sin())
+        }).collect();
+        series.push(Series::new(format!("{} (k = {}, {})", a.name, 2 * i, 2 * i + 1), circle));
+    }
+    series.push(Series::new("kingpin / fifth wheel", vec![(kingpin_x, p.fifth_wheel.height - 0.15), (kingpin_x, p.fifth_wheel.height + 0.15)]));
+    let cg = |x: f64, z: f64| vec![(x - 0.2, z), (x + 0.2, z), (x, z), (x, z + 0.2), (x, z - 0.2)];
+    series.push(Series::new("tractor c.g.", cg(p.tractor.cg_x, p.tractor.cg_height)));
+    series.push(Series::new("trailer (empty) c.g.", cg(kingpin_x + p.trailer.cg_x, p.trailer.cg_height)));
+    line_chart(path, "TankVehicle: side view (x forward, z up; wheel ends k = 2 i left, 2 i + 1 right)", "x from the steer axle (m)", "z (m)", &series)
+        .map_err(|e| PackagingError::Drawing { model: "TankVehicle", reason: e.to_string() })
 }
 
 /// The cdylib next to the running executable (`target/release/libtankdyn.so` for

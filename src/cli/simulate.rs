@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use tankdyn::plot::{panels, Panel, Series};
 use tankdyn::simulation::maneuver::{by_name, names};
-use tankdyn::simulation::runner::{run as run_maneuver, Trace, INTERNAL_STEP};
+use tankdyn::simulation::runner::{run as run_maneuver, run_held, Trace, INTERNAL_STEP};
 use tankdyn::simulation::setup::{build_model, cargo_mode};
 
 #[derive(clap::Args)]
@@ -32,6 +32,13 @@ pub struct SimulateArgs {
     /// Output sampling step, s
     #[arg(long, default_value_t = 0.01)]
     pub output_step: f64,
+    /// Run as a co-simulation master does: inputs sampled at every multiple of this step (s)
+    /// and held over it, the FMU's own stepping (compare with TankVehicle.fmu in FMPy)
+    #[arg(long)]
+    pub hold_inputs: Option<f64>,
+    /// Road friction scale (default: the maneuver's, 1.0 dry or 0.5 wet)
+    #[arg(long)]
+    pub mu: Option<f64>,
     /// Output directory
     #[arg(long, default_value = "out/simulate")]
     pub out: PathBuf,
@@ -45,8 +52,11 @@ pub fn run(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
     for shape in &a.shape {
         for c in &a.cargo {
             let mode = cargo_mode(c)?;
-            let model = build_model(a.vehicle.as_deref(), shape, a.fill, a.density, mode, man.mu, man.speed_mode)?;
-            let trace = run_maneuver(&model, &man, INTERNAL_STEP, a.output_step)?;
+            let model = build_model(a.vehicle.as_deref(), shape, a.fill, a.density, mode, a.mu.unwrap_or(man.mu), man.speed_mode)?;
+            let trace = match a.hold_inputs {
+                Some(h) => run_held(&model, &man, INTERNAL_STEP, h)?,
+                None => run_maneuver(&model, &man, INTERNAL_STEP, a.output_step)?,
+            };
             let label = format!("{shape}, {c}, fill {}", a.fill);
             let file = a.out.join(format!("{}_{}_{}_fill{}.csv", man.name, sanitize(shape), c, a.fill));
             std::fs::write(&file, trace.to_csv())?;

@@ -6,6 +6,7 @@
 //! * [`ffi`]: the exported `fmi2*` C functions (the crate's only `unsafe` code).
 //! * [`model_description`]: `modelDescription.xml` generated from the table.
 //! * [`tank_slosh`]: the TankSlosh model (quasi-static cargo loads).
+//! * [`tank_vehicle`]: the TankVehicle model (the dynamic tractor-tank-semitrailer).
 //!
 //! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
 //! passed, from [`models`].
@@ -18,16 +19,17 @@ pub mod instance;
 pub mod ffi;
 pub mod model_description;
 pub mod tank_slosh;
+pub mod tank_vehicle;
 #[cfg(test)]
 mod test_model;
 
 use model::ModelInfo;
 
 #[cfg(not(test))]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO];
 /// Unit tests of the glue also see a small internal model (never packaged).
 #[cfg(test)]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &test_model::INFO];
+static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &test_model::INFO];
 
 /// Every model this binary serves (one FMU each).
 pub fn models() -> &'static [&'static ModelInfo] {
@@ -36,5 +38,5 @@ pub fn models() -> &'static [&'static ModelInfo] {
 
 /// The product models, by model identifier (what `package` writes as FMUs).
 pub fn product_models() -> Vec<&'static ModelInfo> {
-    vec![&tank_slosh::INFO]
+    vec![&tank_slosh::INFO, &tank_vehicle::INFO]
 }

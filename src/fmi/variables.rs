@@ -88,6 +88,18 @@ pub const METRE_PER_SECOND_SQUARED: Unit = Unit {
     base: BaseUnit { m: 1, s: -2, ..NO_BASE },
     display_units: &[DisplayUnit { name: "g", factor: 1.0 / crate::STANDARD_GRAVITY, offset: 0.0 }],
 };
+/// Radian per second, displayed in deg/s.
+pub const RADIAN_PER_SECOND: Unit = Unit {
+    name: "rad/s",
+    base: BaseUnit { s: -1, rad: 1, ..NO_BASE },
+    display_units: &[DisplayUnit { name: "deg/s", factor: 180.0 / std::f64::consts::PI, offset: 0.0 }],
+};
+/// Pascal, displayed in kPa.
+pub const PASCAL: Unit = Unit {
+    name: "Pa",
+    base: BaseUnit { kg: 1, m: -1, s: -2, ..NO_BASE },
+    display_units: &[DisplayUnit { name: "kPa", factor: 1e-3, offset: 0.0 }],
+};
 /// Kilogram per cubic metre.
 pub const KILOGRAM_PER_CUBIC_METRE: Unit =
     Unit { name: "kg/m3", base: BaseUnit { kg: 1, m: -3, ..NO_BASE }, display_units: &[] };

@@ -5,3 +5,4 @@ pub mod integrator;
 pub mod maneuver;
 pub mod runner;
 pub mod setup;
+pub mod stepper;

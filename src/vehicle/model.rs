@@ -116,6 +116,8 @@ pub struct Evaluation {
     pub wheel_slip: Vec<f64>,
     /// Slip angle per wheel end, rad.
     pub wheel_slip_angle: Vec<f64>,
+    /// Effective rolling radius per wheel end, m: free radius - deflection / 3.
+    pub wheel_rolling_radius: Vec<f64>,
     /// Tire forces per wheel end in the heading (yaw-only) frame, N.
     pub wheel_force: Vec<[f64; 2]>,
     /// Body-frame kinematic acceleration of each sprung c.g. (tractor, empty-trailer c.g.), m/s2.
@@ -380,6 +382,7 @@ impl<T: TireForceModel> VehicleModel<T> {
         let mut wheel_fz = vec![0.0; nw];
         let mut wheel_slip = vec![0.0; nw];
         let mut wheel_alpha = vec![0.0; nw];
+        let mut wheel_r_eff = vec![0.0; nw];
         let mut wheel_force = vec![[0.0; 2]; nw];
         let kt = p.tire.vertical_stiffness;
         let ct = p.tire.vertical_damping;
@@ -426,6 +429,7 @@ impl<T: TireForceModel> VehicleModel<T> {
                 let (fx, fy, mz) = (nt * fx_t, nt * fy_t, nt * mz_t);
                 wheel_slip[k] = kappa;
                 wheel_alpha[k] = alpha;
+                wheel_r_eff[k] = r_eff;
                 let fxh = cd * fx - sd * fy;
                 let fyh = sd * fx + cd * fy;
                 wheel_force[k] = [fxh, fyh];
@@ -563,6 +567,7 @@ impl<T: TireForceModel> VehicleModel<T> {
             wheel_fz,
             wheel_slip,
             wheel_slip_angle: wheel_alpha,
+            wheel_rolling_radius: wheel_r_eff,
             wheel_force,
             body_accel,
             kingpin_force: lambda,

@@ -41,9 +41,9 @@ pub fn output_names(n_wheels: usize) -> Vec<String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for q in ["omega", "slip", "Fz", "dlf"] {
+    for q in ["wheel.omega", "wheel.slip", "wheel.Fz", "wheel.dlf", "wheel.speed", "brake.chamber_pressure"] {
         for k in 0..n_wheels {
-            n.push(format!("wheel.{q}[{k}]"));
+            n.push(format!("{q}[{k}]"));
         }
     }
     n
@@ -91,6 +91,14 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
     v.extend_from_slice(&ev.wheel_fz);
     for k in 0..nw {
         v.push(if static_fz[k] > 0.0 { ev.wheel_fz[k] / static_fz[k] } else { 0.0 });
+    }
+    // m/s, circumferential speed omega * effective rolling radius (= forward speed when free rolling)
+    for k in 0..nw {
+        v.push(x[lay.wheel(k)] * ev.wheel_rolling_radius[k]);
+    }
+    // Pa, brake chamber pressure (gauge)
+    for k in 0..nw {
+        v.push(x[lay.brake(k) + 1]);
     }
     v
 }

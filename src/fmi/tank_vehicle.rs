@@ -1,0 +1,504 @@
+//! TankVehicle: the dynamic 5-axle tractor-tank-semitrailer with liquid load shift (issue 5)
+//! as an FMU model, plus the per-wheel-end brake interface an ABS controller needs (issue 6
+//! item 1).
+//!
+//! This file is only the FMI face: the variables table, parameter handling and the mapping of
+//! value references to the model's named outputs. The physics is
+//! [`crate::vehicle::model::VehicleModel`] (built by [`crate::simulation::setup::build_model`]),
+//! stepped by [`crate::simulation::stepper::Stepper`]: fixed internal RK4 sub-steps of at most
+//! [`INTERNAL_STEP`] (1 ms, justified by the convergence test in tests/vehicle_dynamics.rs),
+//! independent of the communication step, with the inputs held over each communication step.
+//!
+//! Outputs are evaluated on demand at the current state and inputs, so they are valid in
+//! initialization mode (the static equilibrium at `speed.initial`) and after every step. When
+//! the roll or pitch of a body leaves the model's valid range, `fmi2DoStep` returns
+//! fmi2Discard with the reason, at the last internal sub-step whose outputs are finite.
+//!
+//! Axes: ISO 8855 (x forward, y left, z up); roll positive right side down, yaw positive
+//! to the left. Wheel-end index k: axle i (0 steer, 1-2 drive tandem, 3-5 trailer tri-axle,
+//! front to rear), left k = 2 i, right k = 2 i + 1.
+#![forbid(unsafe_code)]
+
+use super::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::variables::{
+    Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
+    METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
+};
+use crate::simulation::setup::{build_model, cargo_mode, section};
+use crate::simulation::stepper::Stepper;
+use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
+use crate::vehicle::outputs::output_values;
+use crate::vehicle::tire::magic_formula::MagicFormula;
+use std::path::Path;
+
+/// Fixed GUID of TankVehicle (changes only when the interface changes incompatibly).
+pub const GUID: &str = "{3c8f1d52-7b9e-4a06-b2d4-58e1f0a7c913}";
+
+/// Number of wheel ends of the interface (6 axles x 2); a `vehicle.file` must have 6 axles.
+pub const WHEEL_ENDS: usize = 12;
+
+/// Internal RK4 step, s (the native runner's step; see tests/vehicle_dynamics.rs).
+pub const INTERNAL_STEP: f64 = crate::simulation::runner::INTERNAL_STEP;
+
+/// Initial (and, in constant mode, held) speed, m/s: 60 km/h, the braking-in-a-turn speed
+/// of `tankdyn simulate` ([unverified placeholder] in src/simulation/maneuver.rs).
+pub const DEFAULT_SPEED: f64 = 60.0 / 3.6;
+/// Default tank shape: circular (the `tankdyn simulate` default), catalogue data/tank_catalog.csv.
+pub const DEFAULT_SHAPE: &str = "circular";
+/// Half full (the middle of the thesis' range of fill ratios).
+pub const DEFAULT_FILL: f64 = 0.5;
+/// Water, kg/m3.
+pub const DEFAULT_DENSITY: f64 = 1000.0;
+
+/// Value references (the table below is the only place they are paired with names).
+pub mod vr {
+    pub const SPEED_INITIAL: u32 = 0;
+    pub const ROAD_MU: u32 = 1;
+    pub const TANK_SHAPE: u32 = 2;
+    pub const CARGO_FILL: u32 = 3;
+    pub const CARGO_DENSITY: u32 = 4;
+    pub const CARGO_MODEL: u32 = 5;
+    pub const SPEED_MODE: u32 = 6;
+    pub const VEHICLE_FILE: u32 = 7;
+    pub const STEER: u32 = 10;
+    pub const TREADLE: u32 = 11;
+    /// First of the scalar outputs, in the order of `vehicle::outputs::output_names`.
+    pub const TRACTOR_AY: u32 = 20;
+    pub const TRAILER_AY: u32 = 21;
+    pub const TRACTOR_YAW_RATE: u32 = 22;
+    pub const TRAILER_YAW_RATE: u32 = 23;
+    pub const TRACTOR_ROLL: u32 = 24;
+    pub const TRAILER_ROLL: u32 = 25;
+    pub const ARTICULATION: u32 = 26;
+    pub const TRACTOR_SPEED: u32 = 27;
+    pub const TRACTOR_X: u32 = 28;
+    pub const TRACTOR_Y: u32 = 29;
+    pub const TRAILER_LTR: u32 = 30;
+    pub const CARGO_CG_X: u32 = 31;
+    pub const CARGO_CG_Y: u32 = 32;
+    pub const CARGO_CG_Z: u32 = 33;
+    pub const ROLLOVER: u32 = 34;
+    /// `wheel.omega[k]` = WHEEL_OMEGA + k; then slip, Fz, dlf, speed at steps of 20.
+    pub const WHEEL_OMEGA: u32 = 100;
+    pub const WHEEL_SLIP: u32 = 120;
+    pub const WHEEL_FZ: u32 = 140;
+    pub const WHEEL_DLF: u32 = 160;
+    pub const WHEEL_SPEED: u32 = 180;
+    /// `brake.pressure_cmd[k]` = PRESSURE_CMD + k (Real inputs).
+    pub const PRESSURE_CMD: u32 = 200;
+    /// `brake.override[k]` = OVERRIDE + k (Boolean inputs).
+    pub const OVERRIDE: u32 = 300;
+    /// `brake.chamber_pressure[k]` = CHAMBER_PRESSURE + k (outputs).
+    pub const CHAMBER_PRESSURE: u32 = 400;
+}
+
+const fn string_parameter(name: &'static str, value_reference: u32, start: &'static str, description: &'static str) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::String { start: Some(start) },
+    }
+}
+
+const fn ratio_parameter(name: &'static str, value_reference: u32, start: f64, min: Option<f64>, max: Option<f64>, description: &'static str) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Real { start: Some(start), unit: Some(&RATIO), display_unit: None, min, max },
+    }
+}
+
+const fn ratio_output(name: &'static str, value_reference: u32, description: &'static str) -> Variable {
+    Variable {
+        name,
+        value_reference,
+        description,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        kind: Kind::Real { start: None, unit: Some(&RATIO), display_unit: None, min: None, max: None },
+    }
+}
+
+macro_rules! variables_table {
+    ($( ($k:literal, $label:literal) )*) => {
+        [
+            Variable::real_parameter("speed.initial", vr::SPEED_INITIAL, &METRE_PER_SECOND, DEFAULT_SPEED, Some(0.0), None,
+                "initial forward speed of the straight-running vehicle in static equilibrium (t = start time); with speed.mode = constant also the speed the drive controller holds"),
+            ratio_parameter("road.mu", vr::ROAD_MU, 1.0, Some(0.0), None,
+                "road friction scale of the Magic Formula tire forces (1 = dry, the .tir's own surface; the wet-road maneuvers use 0.5); must be > 0"),
+            string_parameter("tank.shape", vr::TANK_SHAPE, DEFAULT_SHAPE,
+                "tank cross-section: a name of data/tank_catalog.csv (circular, modified_oval, elliptic, modified_square, OPT1, ...) or the path of a custom section file; cleanbore tank, 12.19 m long"),
+            ratio_parameter("cargo.fill", vr::CARGO_FILL, DEFAULT_FILL, Some(0.0), Some(1.0),
+                "volume fill ratio of the tank (liquid volume / tank volume), in (0, 1]"),
+            Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None,
+                "liquid density (water 1000)"),
+            string_parameter("cargo.model", vr::CARGO_MODEL, "quasi_static",
+                "\"quasi_static\": the free surface follows the tank's specific force (3-D quasi-static load shift); \"rigid\": the equivalent rigid cargo (c.g. and inertia frozen at the static, level position)"),
+            string_parameter("speed.mode", vr::SPEED_MODE, "free",
+                "\"free\": no drive torque (rolling and braking); \"constant\": a PI drive controller on the drive axles holds speed.initial (thesis ch. 4 constant-speed model)"),
+            string_parameter("vehicle.file", vr::VEHICLE_FILE, "",
+                "optional TOML file with a complete vehicle parameter set (format of data/vehicle_dynamic.toml, 6 axles); empty = the built-in defaults; a relative path is taken from the importer's working directory"),
+            Variable::real_input("steer", vr::STEER, &RADIAN, Some("deg"), 0.0,
+                "road-wheel steer angle of the steer axle (both wheels), positive = steering left (rotation about +z)"),
+            Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0,
+                "brake treadle (application) pressure, gauge; every chamber follows it through its pneumatic delay and lag unless brake.override[k] is true (negative values act as 0)"),
+            $( Variable::real_input(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, &PASCAL, Some("kPa"), 0.0,
+                concat!("chamber pressure command of wheel end ", $k, " (", $label, "), gauge (ABS interface); used only while brake.override[", $k, "] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)")), )*
+            $( Variable {
+                name: concat!("brake.override[", $k, "]"),
+                value_reference: vr::OVERRIDE + $k,
+                description: concat!("ABS interface: false = chamber ", $k, " (", $label, ") follows brake.treadle_pressure; true = it follows brake.pressure_cmd[", $k, "] (still through the pneumatic delay and lag)"),
+                causality: Causality::Input,
+                variability: Variability::Discrete,
+                initial: None,
+                kind: Kind::Boolean { start: Some(false) },
+            }, )*
+            Variable::real_output("tractor.ay", vr::TRACTOR_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
+                "lateral kinematic acceleration of the tractor sprung c.g. along its body y axis, positive to the left (a left turn gives ay > 0)"),
+            Variable::real_output("trailer.ay", vr::TRAILER_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
+                "lateral kinematic acceleration of the semitrailer sprung c.g. (empty-trailer c.g.) along its body y axis, positive to the left"),
+            Variable::real_output("tractor.yaw_rate", vr::TRACTOR_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
+                "yaw (heading) rate of the tractor, positive = turning left"),
+            Variable::real_output("trailer.yaw_rate", vr::TRAILER_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
+                "yaw (heading) rate of the semitrailer, positive = turning left"),
+            Variable::real_output("tractor.roll", vr::TRACTOR_ROLL, &RADIAN, Some("deg"),
+                "roll angle of the tractor sprung mass to the road, positive right side down (a left turn rolls it positive)"),
+            Variable::real_output("trailer.roll", vr::TRAILER_ROLL, &RADIAN, Some("deg"),
+                "roll angle of the semitrailer sprung mass to the road, positive right side down"),
+            Variable::real_output("articulation", vr::ARTICULATION, &RADIAN, Some("deg"),
+                "articulation angle = tractor yaw - trailer yaw, positive in a steady left turn"),
+            Variable::real_output("tractor.speed", vr::TRACTOR_SPEED, &METRE_PER_SECOND, Some("km/h"),
+                "horizontal speed of the tractor sprung c.g. over the ground"),
+            Variable::real_output("tractor.x", vr::TRACTOR_X, &METRE, None,
+                "earth-frame x of the tractor sprung c.g. (x axis = initial heading; origin: the steer axle at the start)"),
+            Variable::real_output("tractor.y", vr::TRACTOR_Y, &METRE, None,
+                "earth-frame y of the tractor sprung c.g., positive to the left of the initial heading"),
+            ratio_output("trailer.ltr", vr::TRAILER_LTR,
+                "lateral load transfer ratio of the trailer axles, (sum Fz right - sum Fz left) / (sum Fz right + sum Fz left): +1 = all load on the right (outside of a left turn)"),
+            Variable::real_output("cargo.cg.x", vr::CARGO_CG_X, &METRE, None,
+                "cargo c.g. x in the tank frame (forward; origin: lowest point of the cross-section at mid-length of the tank)"),
+            Variable::real_output("cargo.cg.y", vr::CARGO_CG_Y, &METRE, None,
+                "cargo c.g. y in the tank frame, positive left (the liquid moves to -y in a left turn)"),
+            Variable::real_output("cargo.cg.z", vr::CARGO_CG_Z, &METRE, None,
+                "cargo c.g. z in the tank frame, above the lowest point of the cross-section"),
+            Variable {
+                name: "rollover",
+                value_reference: vr::ROLLOVER,
+                description: "true when every wheel end on one side of the trailer axles has lifted off (tire load < 1 N): the thesis' rollover criterion",
+                causality: Causality::Output,
+                variability: Variability::Discrete,
+                initial: Some(Initial::Calculated),
+                kind: Kind::Boolean { start: None },
+            },
+            $( Variable::real_output(concat!("wheel.omega[", $k, "]"), vr::WHEEL_OMEGA + $k, &RADIAN_PER_SECOND, None,
+                concat!("spin speed of wheel end ", $k, " (", $label, "), positive when rolling forward")), )*
+            $( ratio_output(concat!("wheel.slip[", $k, "]"), vr::WHEEL_SLIP + $k,
+                concat!("longitudinal slip of wheel end ", $k, " (", $label, "), (omega r_eff - vx) / max(|vx|, 1 m/s): negative when braking, -1 = locked")), )*
+            $( Variable::real_output(concat!("wheel.Fz[", $k, "]"), vr::WHEEL_FZ + $k, &NEWTON, None,
+                concat!("tire normal load of wheel end ", $k, " (", $label, "; duals lumped), from the tire deflection, >= 0")), )*
+            $( ratio_output(concat!("wheel.dlf[", $k, "]"), vr::WHEEL_DLF + $k,
+                concat!("dynamic load factor of wheel end ", $k, " (", $label, "): wheel.Fz / its static load at the start (0 = lifted off)")), )*
+            $( Variable::real_output(concat!("wheel.speed[", $k, "]"), vr::WHEEL_SPEED + $k, &METRE_PER_SECOND, Some("km/h"),
+                concat!("circumferential speed of wheel end ", $k, " (", $label, "): wheel.omega x effective rolling radius (free radius - deflection / 3); equals the wheel's forward speed when free rolling")), )*
+            $( Variable::real_output(concat!("brake.chamber_pressure[", $k, "]"), vr::CHAMBER_PRESSURE + $k, &PASCAL, Some("kPa"),
+                concat!("brake chamber pressure of wheel end ", $k, " (", $label, "), gauge; brake torque = gain x max(0, pressure - push-out pressure 35 kPa)")), )*
+        ]
+    };
+}
+
+/// The TankVehicle variables table (drives modelDescription.xml and get/set).
+pub static VARIABLES: [Variable; 121] = variables_table!(
+    (0, "steer axle, left") (1, "steer axle, right")
+    (2, "drive axle 1, left") (3, "drive axle 1, right")
+    (4, "drive axle 2, left") (5, "drive axle 2, right")
+    (6, "trailer axle 1, left") (7, "trailer axle 1, right")
+    (8, "trailer axle 2, left") (9, "trailer axle 2, right")
+    (10, "trailer axle 3, left") (11, "trailer axle 3, right")
+);
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "TankVehicle",
+    model_identifier: "TankVehicle",
+    guid: GUID,
+    description: "5-axle tractor-tank-semitrailer with 3-D quasi-static liquid load shift, Magic Formula tires, pneumatic brakes with per-wheel-end ABS interface (Kang 2001 ch. 4-6)",
+    variables: &VARIABLES,
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
+    log_categories: LOG_CATEGORIES,
+    create: || Box::new(TankVehicle::new()),
+};
+
+/// The parameters of the FMU (what builds the vehicle).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TankVehicleParameters {
+    pub speed_initial: f64,
+    pub road_mu: f64,
+    pub tank_shape: String,
+    pub cargo_fill: f64,
+    pub cargo_density: f64,
+    pub cargo_model: String,
+    pub speed_mode: String,
+    pub vehicle_file: String,
+}
+
+impl Default for TankVehicleParameters {
+    fn default() -> Self {
+        Self {
+            speed_initial: DEFAULT_SPEED,
+            road_mu: 1.0,
+            tank_shape: DEFAULT_SHAPE.into(),
+            cargo_fill: DEFAULT_FILL,
+            cargo_density: DEFAULT_DENSITY,
+            cargo_model: "quasi_static".into(),
+            speed_mode: "free".into(),
+            vehicle_file: String::new(),
+        }
+    }
+}
+
+fn speed_mode(name: &str, speed: f64) -> Result<SpeedMode, ModelError> {
+    match name {
+        "free" => Ok(SpeedMode::Free),
+        "constant" => Ok(SpeedMode::Constant { target: speed }),
+        other => Err(ModelError::InvalidValue { name: "speed.mode", value: other.into(), reason: "must be \"free\" or \"constant\"".into() }),
+    }
+}
+
+/// The library call the FMU makes: the vehicle model of these parameters (tests use the same
+/// path for their references).
+pub fn build_vehicle(p: &TankVehicleParameters) -> Result<VehicleModel<MagicFormula>, ModelError> {
+    let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
+    let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
+    let file = if p.vehicle_file.is_empty() { None } else { Some(Path::new(&p.vehicle_file)) };
+    let model = build_model(file, &p.tank_shape, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
+        .map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })?;
+    let n = 2 * model.params.axles.len();
+    if n != WHEEL_ENDS {
+        return Err(ModelError::InvalidValue {
+            name: "vehicle.file",
+            value: p.vehicle_file.clone(),
+            reason: format!("has {} axles ({n} wheel ends); the FMU interface has {WHEEL_ENDS} wheel ends (6 axles)", n / 2),
+        });
+    }
+    Ok(model)
+}
+
+/// Index in `vehicle::outputs::output_values` of an output value reference.
+pub fn output_index(value_reference: u32) -> Option<usize> {
+    let w = WHEEL_ENDS as u32;
+    match value_reference {
+        vr::TRACTOR_AY..=vr::ROLLOVER => Some((value_reference - vr::TRACTOR_AY) as usize),
+        vr::WHEEL_OMEGA..=199 => {
+            let (group, k) = ((value_reference - vr::WHEEL_OMEGA) / 20, (value_reference - vr::WHEEL_OMEGA) % 20);
+            (k < w).then(|| 15 + (group * w + k) as usize)
+        }
+        r if (vr::CHAMBER_PRESSURE..vr::CHAMBER_PRESSURE + w).contains(&r) => Some(15 + 5 * WHEEL_ENDS + (r - vr::CHAMBER_PRESSURE) as usize),
+        _ => None,
+    }
+}
+
+struct Simulation {
+    model: VehicleModel<MagicFormula>,
+    stepper: Stepper,
+}
+
+struct TankVehicle {
+    parameters: TankVehicleParameters,
+    steer: f64,
+    treadle: f64,
+    pressure_cmd: [f64; WHEEL_ENDS],
+    override_on: [bool; WHEEL_ENDS],
+    start_time: f64,
+    /// Built from the parameters at the start time; `None` after a parameter changed.
+    simulation: Option<Simulation>,
+    /// Outputs at the current state and inputs; `None` after an input, a parameter or the
+    /// state changed.
+    outputs: Option<Vec<f64>>,
+}
+
+impl TankVehicle {
+    fn new() -> TankVehicle {
+        TankVehicle {
+            parameters: TankVehicleParameters::default(),
+            steer: 0.0,
+            treadle: 0.0,
+            pressure_cmd: [0.0; WHEEL_ENDS],
+            override_on: [false; WHEEL_ENDS],
+            start_time: 0.0,
+            simulation: None,
+            outputs: None,
+        }
+    }
+
+    fn inputs(&self) -> VehicleInputs {
+        VehicleInputs {
+            steer: self.steer,
+            treadle_pressure: self.treadle,
+            pressure_override: (0..WHEEL_ENDS).map(|k| self.override_on[k].then_some(self.pressure_cmd[k])).collect(),
+        }
+    }
+
+    fn simulation(&mut self) -> Result<&mut Simulation, ModelError> {
+        if self.simulation.is_none() {
+            let model = build_vehicle(&self.parameters)?;
+            let stepper = Stepper::new(&model, self.parameters.speed_initial, self.start_time, INTERNAL_STEP)
+                .map_err(|e| ModelError::Physics { context: "static equilibrium", reason: e.to_string() })?;
+            self.simulation = Some(Simulation { model, stepper });
+        }
+        self.simulation.as_mut().ok_or(ModelError::Physics { context: "vehicle", reason: "not built".into() })
+    }
+
+    fn outputs(&mut self) -> Result<&[f64], ModelError> {
+        if self.outputs.is_none() {
+            let inputs = self.inputs();
+            let sim = self.simulation()?;
+            let ev = sim.stepper.evaluate(&sim.model, &inputs).map_err(|e| ModelError::Physics { context: "outputs", reason: e.to_string() })?;
+            let values = Self::values(sim, &ev);
+            self.outputs = Some(values);
+        }
+        self.outputs.as_deref().ok_or(ModelError::Physics { context: "outputs", reason: "not evaluated".into() })
+    }
+
+    fn values(sim: &Simulation, ev: &Evaluation) -> Vec<f64> {
+        output_values(&sim.model, &sim.stepper.x, ev, &sim.stepper.static_fz)
+    }
+
+    fn parameter_changed(&mut self) {
+        self.simulation = None;
+        self.outputs = None;
+    }
+}
+
+impl Model for TankVehicle {
+    fn info(&self) -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
+        let p = &self.parameters;
+        let w = WHEEL_ENDS as u32;
+        Ok(match value_reference {
+            vr::SPEED_INITIAL => Value::Real(p.speed_initial),
+            vr::ROAD_MU => Value::Real(p.road_mu),
+            vr::TANK_SHAPE => Value::String(p.tank_shape.clone()),
+            vr::CARGO_FILL => Value::Real(p.cargo_fill),
+            vr::CARGO_DENSITY => Value::Real(p.cargo_density),
+            vr::CARGO_MODEL => Value::String(p.cargo_model.clone()),
+            vr::SPEED_MODE => Value::String(p.speed_mode.clone()),
+            vr::VEHICLE_FILE => Value::String(p.vehicle_file.clone()),
+            vr::STEER => Value::Real(self.steer),
+            vr::TREADLE => Value::Real(self.treadle),
+            r if (vr::PRESSURE_CMD..vr::PRESSURE_CMD + w).contains(&r) => Value::Real(self.pressure_cmd[(r - vr::PRESSURE_CMD) as usize]),
+            r if (vr::OVERRIDE..vr::OVERRIDE + w).contains(&r) => Value::Boolean(self.override_on[(r - vr::OVERRIDE) as usize]),
+            vr::ROLLOVER => Value::Boolean(self.outputs()?[(vr::ROLLOVER - vr::TRACTOR_AY) as usize] > 0.5),
+            other => {
+                let k = output_index(other).ok_or(ModelError::UnknownValueReference(other))?;
+                let v = self.outputs()?[k];
+                if !v.is_finite() {
+                    return Err(ModelError::Physics { context: "outputs", reason: format!("output {other} is not finite ({v})") });
+                }
+                Value::Real(v)
+            }
+        })
+    }
+
+    fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
+        let w = WHEEL_ENDS as u32;
+        match (value_reference, value) {
+            (vr::SPEED_INITIAL, Value::Real(x)) => self.parameters.speed_initial = x,
+            (vr::ROAD_MU, Value::Real(x)) => {
+                if x <= 0.0 {
+                    return Err(ModelError::InvalidValue { name: "road.mu", value: x.to_string(), reason: "must be > 0".into() });
+                }
+                self.parameters.road_mu = x
+            }
+            (vr::TANK_SHAPE, Value::String(name)) => {
+                section(&name).map_err(|e| ModelError::InvalidValue { name: "tank.shape", value: name.clone(), reason: e.to_string() })?;
+                self.parameters.tank_shape = name
+            }
+            (vr::CARGO_FILL, Value::Real(x)) => {
+                if x <= 0.0 {
+                    return Err(ModelError::InvalidValue { name: "cargo.fill", value: x.to_string(), reason: "must be in (0, 1]".into() });
+                }
+                self.parameters.cargo_fill = x
+            }
+            (vr::CARGO_DENSITY, Value::Real(x)) => self.parameters.cargo_density = x,
+            (vr::CARGO_MODEL, Value::String(name)) => {
+                cargo_mode(&name).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: name.clone(), reason: e.to_string() })?;
+                self.parameters.cargo_model = name
+            }
+            (vr::SPEED_MODE, Value::String(name)) => {
+                speed_mode(&name, 0.0)?;
+                self.parameters.speed_mode = name
+            }
+            (vr::VEHICLE_FILE, Value::String(path)) => self.parameters.vehicle_file = path,
+            (vr::STEER, Value::Real(x)) => {
+                self.steer = x;
+                self.outputs = None;
+                return Ok(());
+            }
+            (vr::TREADLE, Value::Real(x)) => {
+                self.treadle = x;
+                self.outputs = None;
+                return Ok(());
+            }
+            (r, Value::Real(x)) if (vr::PRESSURE_CMD..vr::PRESSURE_CMD + w).contains(&r) => {
+                self.pressure_cmd[(r - vr::PRESSURE_CMD) as usize] = x;
+                self.outputs = None;
+                return Ok(());
+            }
+            (r, Value::Boolean(b)) if (vr::OVERRIDE..vr::OVERRIDE + w).contains(&r) => {
+                self.override_on[(r - vr::OVERRIDE) as usize] = b;
+                self.outputs = None;
+                return Ok(());
+            }
+            (other, _) => return Err(ModelError::UnknownValueReference(other)),
+        }
+        self.parameter_changed();
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self, start_time: f64) -> Result<(), ModelError> {
+        if start_time != self.start_time {
+            self.start_time = start_time;
+            self.parameter_changed();
+        }
+        Ok(())
+    }
+
+    /// Parameters are final: build the vehicle and its equilibrium now so a bad combination
+    /// fails here, with its reason.
+    fn exit_initialization(&mut self) -> Result<(), ModelError> {
+        self.outputs()?;
+        Ok(())
+    }
+
+    /// Integrates `[time, time + step]` with the inputs held, by internal RK4 sub-steps of at
+    /// most 1 ms. Leaving the valid range (or any failure of the right-hand side): fmi2Discard
+    /// at the last sub-step whose outputs are finite.
+    fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError> {
+        let inputs = self.inputs();
+        let sim = self.simulation()?;
+        let h = time + step - sim.stepper.t;
+        match sim.stepper.advance(&sim.model, &inputs, h) {
+            Ok(ev) => {
+                let values = Self::values(sim, &ev);
+                self.outputs = Some(values);
+                Ok(StepOutcome::Completed)
+            }
+            Err(stopped) => {
+                let t = stopped.time;
+                self.outputs = None;
+                Ok(StepOutcome::Discard { last_successful_time: t, reason: format!("at t = {t} s: {}", stopped.reason) })
+            }
+        }
+    }
+}
