@@ -1,7 +1,7 @@
-"""Default run (scripts/main.sh): braking in a turn, through the packaged TankSlosh.fmu.
+"""Second product of scripts/main.sh: braking in a turn through the cargo-only TankSlosh.fmu.
 
-TankVehicle.fmu does not exist yet, so the vehicle motion is an input table, not a vehicle
-simulation: a left turn building up to a steady 0.3 g lateral acceleration (0-2 s), then a
+The vehicle motion here is an input table, not a vehicle simulation (the vehicle simulation is
+python/tank_vehicle_braking_in_turn.py through TankVehicle.fmu): a left turn building up to a steady 0.3 g lateral acceleration (0-2 s), then a
 0.3 g brake application (4-7 s, 0.5 s ramps), with the tank roll from an ASSUMED
 quasi-static roll gain of 6 deg/g (typical order for a loaded tractor-semitrailer; no
 source in the thesis text we have). The horizontal road-frame acceleration is expressed in

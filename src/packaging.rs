@@ -157,7 +157,7 @@ fn draw_tank_vehicle(path: &Path) -> Result<(), PackagingError> {
     let cg = |x: f64, z: f64| vec![(x - 0.2, z), (x + 0.2, z), (x, z), (x, z + 0.2), (x, z - 0.2)];
     series.push(Series::new("tractor c.g.", cg(p.tractor.cg_x, p.tractor.cg_height)));
     series.push(Series::new("trailer (empty) c.g.", cg(kingpin_x + p.trailer.cg_x, p.trailer.cg_height)));
-    line_chart(path, "TankVehicle: side view (x forward, z up; wheel ends k = 2 i left, 2 i + 1 right)", "x from the steer axle (m)", "z (m)", &series)
+    line_chart(path, "TankVehicle side view (k = 2i left, 2i+1 right)", "x from the steer axle (m)", "z (m)", &series)
         .map_err(|e| PackagingError::Drawing { model: "TankVehicle", reason: e.to_string() })
 }
 
