@@ -265,3 +265,24 @@ fn leaving_the_valid_roll_range_discards_without_nan() {
         fmi2FreeInstance(c);
     }
 }
+
+#[test]
+fn halving_the_internal_step_changes_the_fmu_outputs_less_than_half_a_percent() {
+    // the FMU's own stepping on its default maneuver (liquid cargo, braking in a turn, dry)
+    let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
+    let model = build_vehicle(&TankVehicleParameters::default()).unwrap();
+    let key = ["trailer.ay", "trailer.roll", "articulation", "trailer.ltr", "tractor.yaw_rate", "cargo.cg.y", "wheel.slip[6]"];
+    let peaks = |h: f64| {
+        let tr = run_held(&model, &man, h, 0.01).unwrap();
+        let mut v: Vec<f64> = key.iter().map(|n| tr.column(n).unwrap().iter().fold(0.0f64, |m, x| m.max(x.abs()))).collect();
+        v.push(*tr.column("tractor.speed").unwrap().last().unwrap());
+        v
+    };
+    let coarse = peaks(INTERNAL_STEP);
+    let fine = peaks(0.5 * INTERNAL_STEP);
+    for (k, n) in key.iter().chain(["final tractor.speed"].iter()).enumerate() {
+        let rel = (coarse[k] - fine[k]) / fine[k];
+        println!("{n}: {} ms {:.6e}, {} ms {:.6e}, rel {rel:+.2e}", INTERNAL_STEP * 1e3, coarse[k], INTERNAL_STEP * 5e2, fine[k]);
+        assert!(rel.abs() < 0.005, "{n}: rel {rel}");
+    }
+}

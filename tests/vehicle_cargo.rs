@@ -101,7 +101,6 @@ fn near_fill_one_liquid_and_rigid_agree() {
 }
 
 #[test]
-#[ignore = "slosh3d bug (reported): Cargo at fill exactly 1.0 returns a static c.g. y of 0.424 m (Rigid) and c.g. x 9.4 m with negative inertia under acceleration (QuasiStatic)"]
 fn at_fill_one_liquid_and_rigid_are_identical() {
     let (k, d, a, b) = liquid_vs_rigid(1.0);
     println!("fill 1: max relative state difference {d:e} at state {k}: {a} vs {b}");
