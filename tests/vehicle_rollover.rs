@@ -182,7 +182,7 @@ fn quasi_steady_threshold_matches_the_static_roll_model_liquid() {
 }
 
 #[test]
-#[ignore = "FAILS (known, not yet explained): equivalent rigid cargo, fill 0.5, dynamic 0.393 g vs static 0.429 g (-8.4 %); the liquid case agrees to -1.0 %"]
+#[ignore = "FAILS (known, not yet explained): equivalent rigid cargo, fill 0.5, dynamic 0.393 g vs static 0.429 g (-8.4 %), independent of the steer rate (0.392 g at 0.08 deg/s); the a(roll) curves agree to ~2 % until the trailer inner wheels unload (LTR 0.97) and part after; the liquid case, whose peak comes before that, agrees to -1.0 %"]
 fn quasi_steady_threshold_matches_the_static_roll_model_rigid() {
     let rel = compare_with_static(CargoMode::Rigid, CargoModel::EquivalentRigid, "rigid");
     assert!(rel.abs() < 0.03, "rel {rel}");
@@ -269,3 +269,4 @@ fn sec_radius(sec: &Section) -> f64 {
     let (lo, hi) = sec.z_range();
     0.5 * (hi - lo)
 }
+
