@@ -1,78 +1,92 @@
-//! Real-time factor of the 10 s braking-in-a-turn (issue 5 "Performance"), natively, and the
-//! cost breakdown of one right-hand side: tires (12 Magic Formula combined-slip calls),
-//! cargo (the 3-D quasi-static load shift) and the rest. Run by scripts/bench_vehicle.sh
-//! (pinned to one core there): `cargo run --release --example bench_vehicle`.
+//! Real-time factor of the 10 s braking-in-a-turn (issue 5 "Performance"), natively, with the
+//! FMU's own stepping (inputs held over 10 ms communication steps, RK4 sub-steps of at most
+//! 5 ms), and the cost breakdown tires / cargo / rest. Run by scripts/bench_vehicle.sh (pinned
+//! to one core there): `cargo run --release --example bench_vehicle`.
+//!
+//! Times are this thread's CPU time (/proc/thread-self/schedstat), best of 7, so they mean
+//! "one core" even when other processes share the machine; wall times are printed too.
+//! Breakdown, measured in the run itself: cargo = run with the quasi-static liquid - run with
+//! the equivalent rigid cargo (a constant); tires = run with the Magic Formula - run with a
+//! linear stand-in tire (a few flops); rest = the remainder.
 use std::hint::black_box;
 use std::time::Instant;
 use tankdyn::simulation::maneuver::by_name;
 use tankdyn::simulation::runner::{run_held, INTERNAL_STEP};
 use tankdyn::simulation::setup::build_model;
-use tankdyn::slosh::loads::CargoMode;
-use tankdyn::vehicle::equilibrium::initial_state;
-use tankdyn::vehicle::model::VehicleInputs;
+use tankdyn::simulation::stepper::Stepper;
+use tankdyn::slosh::loads::{Cargo, CargoMode};
+use tankdyn::slosh::tank3d::Tank;
+use tankdyn::vehicle::model::{VehicleInputs, VehicleModel};
+use tankdyn::vehicle::params::VehicleParams;
 use tankdyn::vehicle::tire_force::TireForceModel;
 
-/// Median seconds per call of `f` over `reps` batches of `n` calls.
-fn per_call(n: usize, reps: usize, mut f: impl FnMut()) -> f64 {
-    let mut t: Vec<f64> = (0..reps)
-        .map(|_| {
-            let s = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            s.elapsed().as_secs_f64() / n as f64
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[reps / 2]
+fn thread_cpu() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|v| v.parse::<f64>().ok()))
+        .map(|ns| ns * 1e-9)
+        .unwrap_or(f64::NAN)
+}
+
+/// A linear tire with saturation-free slopes (only to measure the Magic Formula's cost).
+struct LinearTire;
+impl TireForceModel for LinearTire {
+    fn forces(&self, fz: f64, kappa: f64, alpha: f64, mu: f64) -> (f64, f64, f64) {
+        (mu * 10.0 * fz * kappa, mu * 8.0 * fz * alpha, 0.0)
+    }
+}
+
+/// (best wall s, best CPU s, right-hand sides per run) of the 10 s run on `m`.
+fn time_run<T: TireForceModel>(m: &VehicleModel<T>, man: &tankdyn::simulation::maneuver::Maneuver) -> (f64, f64, usize) {
+    let (mut wall, mut cpu) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..7 {
+        let (s, c) = (Instant::now(), thread_cpu());
+        let tr = black_box(run_held(m, man, INTERNAL_STEP, 0.01).unwrap());
+        wall = wall.min(s.elapsed().as_secs_f64());
+        cpu = cpu.min(thread_cpu() - c);
+        assert!(tr.stopped.is_none());
+    }
+    // right-hand sides per run, counted
+    let mut st = Stepper::new(m, man.speed, 0.0, INTERNAL_STEP).unwrap();
+    let mut count = 0usize;
+    for k in 0..(man.duration / 0.01).round() as usize {
+        let (steer, treadle) = man.inputs(k as f64 * 0.01);
+        let u = VehicleInputs::new(steer, treadle);
+        let mut f = |t: f64, x: &[f64]| {
+            count += 1;
+            m.derivatives(t, x, &u)
+        };
+        let h = (k + 1) as f64 * 0.01 - st.t;
+        st.advance_with(m, &mut f, &u, h).unwrap();
+        count += 1; // the end-of-step evaluation for the outputs
+    }
+    (wall, cpu, count)
 }
 
 fn main() {
     let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
     println!("maneuver {}: {}", man.name, man.description);
-    println!("internal RK4 step {} ms, outputs every 10 ms (the FMU's stepping, inputs held)", INTERNAL_STEP * 1e3);
-    for (label, mode) in [("quasi_static", CargoMode::QuasiStatic), ("rigid", CargoMode::Rigid)] {
-        let m = build_model(None, "circular", 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
-        // whole run (equilibrium + 10 s), best of 5
-        let mut best = f64::INFINITY;
-        for _ in 0..5 {
-            let s = Instant::now();
-            let tr = black_box(run_held(&m, &man, INTERNAL_STEP, 0.01).unwrap());
-            best = best.min(s.elapsed().as_secs_f64());
-            assert!(tr.stopped.is_none());
-        }
-        let n_rhs = (man.duration / INTERNAL_STEP).round() * 4.0 + man.duration / 0.01;
-        // one right-hand side at a turning, braking state
-        let mut x = initial_state(&m, man.speed).unwrap();
-        x[m.layout.body(0) + 11] = 0.05;
-        let u = VehicleInputs::new(0.8f64.to_radians(), 68.95e3);
-        let t_rhs = per_call(2000, 7, || {
-            black_box(m.evaluate(0.0, black_box(&x), &u).unwrap());
-        });
-        let t_cargo = per_call(2000, 7, || {
-            black_box(m.cargo.state(black_box([-0.5, 0.7, 0.0]), 0.01, 0.002).unwrap());
-        });
-        let t_tires = per_call(2000, 7, || {
-            let mut s = 0.0;
-            for k in 0..12 {
-                let (fx, fy, mz) = TireForceModel::forces(&m.tire, black_box(20e3 + 500.0 * k as f64), -0.005, 0.004, 1.0);
-                s += fx + fy + mz;
-            }
-            black_box(s);
-        });
-        let rhs_total = n_rhs * t_rhs;
-        println!("[{label}] native 10 s run: {:.3} s wall -> real-time factor {:.0}x (one core)", best, man.duration / best);
-        println!(
-            "[{label}]   per right-hand side {:.2} us: tires (12 MF calls) {:.2} us ({:.0} %), cargo {:.2} us ({:.0} %), rest {:.2} us ({:.0} %); {} evaluations = {:.3} s of the run",
-            t_rhs * 1e6,
-            t_tires * 1e6,
-            100.0 * t_tires / t_rhs,
-            t_cargo * 1e6,
-            100.0 * t_cargo / t_rhs,
-            (t_rhs - t_tires - t_cargo) * 1e6,
-            100.0 * (t_rhs - t_tires - t_cargo) / t_rhs,
-            n_rhs,
-            rhs_total
-        );
-    }
+    println!("RK4 sub-step at most {} ms (x clamp(V / 12 m/s, 0.2, 1)), inputs held over 10 ms steps (the FMU's stepping)", INTERNAL_STEP * 1e3);
+    let qs = build_model(None, "circular", 0.5, 1000.0, CargoMode::QuasiStatic, man.mu, man.speed_mode).unwrap();
+    let rigid = build_model(None, "circular", 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
+    let tank = Tank::cleanbore(tankdyn::geometry::catalog::section("circular").unwrap(), 12.19, 0.5).unwrap();
+    let linear = VehicleModel::new(VehicleParams::default(), LinearTire, Box::new(Cargo::new(tank, 1000.0, CargoMode::QuasiStatic).unwrap()), man.mu, man.speed_mode).unwrap();
+    let (w_qs, c_qs, n_qs) = time_run(&qs, &man);
+    let (w_r, c_r, n_r) = time_run(&rigid, &man);
+    let (_, c_lin, n_lin) = time_run(&linear, &man);
+    println!("native, quasi-static liquid: {w_qs:.3} s wall, {c_qs:.3} s CPU for 10 s -> real-time factor {:.0}x per CPU second ({:.0}x wall); {n_qs} right-hand sides, {:.2} us each", 10.0 / c_qs, 10.0 / w_qs, c_qs / n_qs as f64 * 1e6);
+    println!("native, equivalent rigid cargo: {w_r:.3} s wall, {c_r:.3} s CPU -> {:.0}x per CPU second ({:.0}x wall); {n_r} right-hand sides", 10.0 / c_r, 10.0 / w_r);
+    let per = |c: f64, n: usize| c / n as f64;
+    let cargo = per(c_qs, n_qs) - per(c_r, n_r);
+    let tires = per(c_qs, n_qs) - per(c_lin, n_lin);
+    let total = per(c_qs, n_qs);
+    println!(
+        "breakdown per right-hand side (quasi-static): cargo {:.2} us ({:.0} %), tires {:.2} us ({:.0} %), rest {:.2} us ({:.0} %) [linear-tire run: {n_lin} right-hand sides]",
+        cargo * 1e6,
+        100.0 * cargo / total,
+        tires * 1e6,
+        100.0 * tires / total,
+        (total - cargo - tires) * 1e6,
+        100.0 * (total - cargo - tires) / total
+    );
 }

@@ -16,19 +16,19 @@ table = input_table(maneuver)
 md = read_model_description(fmu)
 unzipdir = extract(fmu)
 outs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
-best = float("inf")
+best, best_cpu = float("inf"), float("inf")
 for _ in range(5):
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     simulate_fmu(unzipdir, model_description=md, input=table, output=outs, stop_time=10.0, output_interval=0.01)
-    best = min(best, time.perf_counter() - t0)
-print(f"FMPy simulate_fmu, 10 ms steps, {len(outs)} Real outputs recorded: {best:.3f} s wall -> real-time factor {10.0 / best:.0f}x")
+    best, best_cpu = min(best, time.perf_counter() - t0), min(best_cpu, time.thread_time() - c0)
+print(f"FMPy simulate_fmu, 10 ms steps, {len(outs)} Real outputs recorded: {best:.3f} s wall, {best_cpu:.3f} s CPU "
+      f"-> real-time factor {10.0 / best:.0f}x wall, {10.0 / best_cpu:.0f}x per CPU second")
 
 vr = {v.name: v.valueReference for v in md.modelVariables}
-steer = np.interp  # inputs: linear in the table
-best = float("inf")
+best, best_cpu = float("inf"), float("inf")
 for _ in range(5):
     s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bench")
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -38,8 +38,9 @@ for _ in range(5):
         s.setReal([vr["steer"], vr["brake.treadle_pressure"]],
                   [float(np.interp(t, table["time"], table["steer"])), 68.95e3 if t >= 2.0 else 0.0])
         s.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
-    best = min(best, time.perf_counter() - t0)
+    best, best_cpu = min(best, time.perf_counter() - t0), min(best_cpu, time.thread_time() - c0)
     s.terminate()
     s.freeInstance()
-print(f"FMPy FMU2Slave loop (set 2 inputs, doStep; no recording), 10 ms steps: {best:.3f} s wall -> real-time factor {10.0 / best:.0f}x")
+print(f"FMPy FMU2Slave loop (set 2 inputs, doStep; no recording), 10 ms steps: {best:.3f} s wall, {best_cpu:.3f} s CPU "
+      f"-> real-time factor {10.0 / best:.0f}x wall, {10.0 / best_cpu:.0f}x per CPU second")
 shutil.rmtree(unzipdir, ignore_errors=True)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 PY=${PYTHON:-$PWD/python/.venv/bin/python}
 [ -x "$PY" ] || PY=/work/main/python/.venv/bin/python
 cargo build --release --example bench_vehicle 2>/dev/null
-[ -f fmu/TankVehicle.fmu ] || cargo run --release -- package
+cargo run --release -- package >/dev/null  # the FMU must carry the current library
 PIN="taskset -c 0"
 command -v taskset >/dev/null || PIN=""
 echo "== native (examples/bench_vehicle.rs)"

@@ -239,7 +239,8 @@ fn friction_coefficients(tire: &Tire, fz: f64, mu: f64) -> (f64, f64) {
 fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
     let v0 = 20.0;
     // Dry road, moderate treadle: no lock; the deceleration equals the brake torques over the
-    // rolling radius plus the resistances, and never exceeds the tires' peak friction.
+    // rolling radius plus the resistances (over the mass plus the wheels' spin inertia), and
+    // never exceeds the tires' peak friction.
     let m = model(SpeedMode::Free, 20_000.0, 1.0);
     let mut x = initial_state(&m, v0).unwrap();
     let treadle = 400e3;
@@ -258,7 +259,11 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
             let fz: f64 = ev.wheel_fz.iter().sum();
             let v = forward_speed(&m, s);
             let drag = 0.5 * m.params.aero.air_density * m.params.aero.drag_area * v * v;
-            let expected = (torque / (m.params.tire.free_radius - 0.015) + m.params.tire.rolling_resistance * fz + drag) / mass;
+            // the wheels' spin inertia decelerates with the vehicle (omega' = v'/r): it adds
+            // sum J / r^2 (about 2 t, 5 % of the mass) to the mass the brake torques decelerate
+            let r = m.params.tire.free_radius - 0.015;
+            let spin_mass: f64 = m.params.axles.iter().map(|a| 2.0 * a.spin_inertia / (r * r)).sum();
+            let expected = (torque / r + m.params.tire.rolling_resistance * fz + drag) / (mass + spin_mass);
             decel.push((-ev.body_accel[0][0], expected));
         }
         for k in 0..12 {
@@ -332,14 +337,14 @@ fn halving_the_step_changes_key_outputs_less_than_half_a_percent() {
         });
         peak
     };
-    // 1 ms is the runner's internal step (the smoothed suspension Coulomb friction is the
-    // stiffest element; at 2 ms the trailer roll is 1 % off)
-    let coarse = outputs(0.001);
-    let fine = outputs(0.0005);
+    // 5 ms is the runner's and the FMU's largest internal step (used above 12 m/s; this
+    // maneuver runs at 25 m/s)
+    let coarse = outputs(tankdyn::simulation::runner::INTERNAL_STEP);
+    let fine = outputs(0.5 * tankdyn::simulation::runner::INTERNAL_STEP);
     let names = ["tractor yaw rate", "trailer ay", "trailer roll", "articulation"];
     for k in 0..4 {
         let rel = (coarse[k] - fine[k]) / fine[k];
-        println!("{}: h 1 ms {:.6}, 0.5 ms {:.6}, rel {rel:.2e}", names[k], coarse[k], fine[k]);
+        println!("{}: h 5 ms {:.6}, 2.5 ms {:.6}, rel {rel:.2e}", names[k], coarse[k], fine[k]);
         assert!(rel.abs() < 0.005);
     }
 }

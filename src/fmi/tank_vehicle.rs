@@ -5,9 +5,10 @@
 //! This file is only the FMI face: the variables table, parameter handling and the mapping of
 //! value references to the model's named outputs. The physics is
 //! [`crate::vehicle::model::VehicleModel`] (built by [`crate::simulation::setup::build_model`]),
-//! stepped by [`crate::simulation::stepper::Stepper`]: fixed internal RK4 sub-steps of at most
-//! [`INTERNAL_STEP`] (1 ms, justified by the convergence test in tests/vehicle_dynamics.rs),
-//! independent of the communication step, with the inputs held over each communication step.
+//! stepped by [`crate::simulation::stepper::Stepper`]: internal RK4 sub-steps of at most
+//! [`INTERNAL_STEP`] (5 ms, shorter below 12 m/s; justified by the convergence tests in
+//! tests/fmi_tank_vehicle.rs and tests/vehicle_dynamics.rs), independent of the communication
+//! step, with the inputs held over each communication step.
 //!
 //! Outputs are evaluated on demand at the current state and inputs, so they are valid in
 //! initialization mode (the static equilibrium at `speed.initial`) and after every step. When
@@ -37,7 +38,7 @@ pub const GUID: &str = "{3c8f1d52-7b9e-4a06-b2d4-58e1f0a7c913}";
 /// Number of wheel ends of the interface (6 axles x 2); a `vehicle.file` must have 6 axles.
 pub const WHEEL_ENDS: usize = 12;
 
-/// Internal RK4 step, s (the native runner's step; see tests/vehicle_dynamics.rs).
+/// Largest internal RK4 step, s (the native runner's; see [`crate::simulation::stepper`]).
 pub const INTERNAL_STEP: f64 = crate::simulation::runner::INTERNAL_STEP;
 
 /// Initial (and, in constant mode, held) speed, m/s: 60 km/h, the braking-in-a-turn speed
@@ -482,7 +483,7 @@ impl Model for TankVehicle {
     }
 
     /// Integrates `[time, time + step]` with the inputs held, by internal RK4 sub-steps of at
-    /// most 1 ms. Leaving the valid range (or any failure of the right-hand side): fmi2Discard
+    /// most 5 ms. Leaving the valid range (or any failure of the right-hand side): fmi2Discard
     /// at the last sub-step whose outputs are finite.
     fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError> {
         let inputs = self.inputs();

@@ -1,7 +1,8 @@
 //! Fixed-step classical Runge-Kutta (RK4) for any right-hand side `f(t, x) -> x_dot`.
 //!
-//! The integrator knows nothing of vehicles: it takes a closure. The step is justified by the
-//! convergence test in tests/vehicle_dynamics.rs (halving it changes key outputs < 0.5 %).
+//! The integrator knows nothing of vehicles: it takes a closure. The vehicle's step rule is in
+//! [`crate::simulation::stepper`], justified by the convergence tests (halving it changes key
+//! outputs < 0.5 %; measured < 1e-5).
 #![forbid(unsafe_code)]
 
 /// One RK4 step of size `h` from `(t, x)`; `f` may fail (the model's valid range), and the

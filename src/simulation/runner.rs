@@ -1,17 +1,19 @@
-//! Native runner: static equilibrium, fixed-step RK4 at `internal_step`, outputs sampled at
-//! `output_step`. Stops (with the message kept) when the model leaves its valid range.
+//! Native runner: static equilibrium, RK4 sub-steps of at most `internal_step` (the
+//! [`Stepper`] rule), outputs sampled at `output_step`. Stops (with the message kept) when the
+//! model leaves its valid range.
 #![forbid(unsafe_code)]
 
-use crate::simulation::integrator::rk4_integrate;
 use crate::simulation::maneuver::Maneuver;
-use crate::vehicle::equilibrium::initial_state;
 use crate::vehicle::model::{ModelError, VehicleInputs, VehicleModel};
 use crate::vehicle::outputs::{output_names, output_values};
 use crate::vehicle::tire_force::TireForceModel;
 use crate::simulation::stepper::Stepper;
 
-/// Internal RK4 step, s: justified by the convergence test (tests/vehicle_dynamics.rs).
-pub const INTERNAL_STEP: f64 = 0.001;
+/// Largest internal RK4 step, s (used at or above 12 m/s; shorter at lower speed, see
+/// [`crate::simulation::stepper::sub_step`]): justified by the convergence tests
+/// (tests/fmi_tank_vehicle.rs, tests/vehicle_dynamics.rs: halving it changes the key outputs
+/// by < 0.5 %).
+pub const INTERNAL_STEP: f64 = 0.005;
 
 #[derive(Debug, Clone)]
 pub struct Trace {
@@ -39,15 +41,16 @@ impl Trace {
     }
 }
 
-/// Runs `maneuver` on `model` (whose road friction and speed mode the caller set to match).
+/// Runs `maneuver` on `model` (whose road friction and speed mode the caller set to match),
+/// with the inputs evaluated continuously inside each output step (RK4 sub-steps of the
+/// [`Stepper`] rule, at most `internal_step`).
 pub fn run<T: TireForceModel>(model: &VehicleModel<T>, maneuver: &Maneuver, internal_step: f64, output_step: f64) -> Result<Trace, ModelError> {
-    let mut x = initial_state(model, maneuver.speed)?;
+    let mut stepper = Stepper::new(model, maneuver.speed, 0.0, internal_step)?;
     let inputs = |t: f64| {
         let (s, p) = maneuver.inputs(t);
         VehicleInputs::new(s, p)
     };
-    let ev0 = model.evaluate(0.0, &x, &inputs(0.0))?;
-    let static_fz = ev0.wheel_fz.clone();
+    let static_fz = stepper.static_fz.clone();
     let mut columns = vec!["time".to_string(), "steer".to_string(), "brake.treadle_pressure".to_string()];
     columns.extend(output_names(static_fz.len()));
     let mut rows = Vec::new();
@@ -57,26 +60,18 @@ pub fn run<T: TireForceModel>(model: &VehicleModel<T>, maneuver: &Maneuver, inte
         r.extend(output_values(model, x, ev, &static_fz));
         rows.push(r);
     };
-    record(0.0, &x, &ev0);
+    let ev0 = stepper.evaluate(model, &inputs(0.0))?;
+    record(0.0, &stepper.x, &ev0);
     let n = (maneuver.duration / output_step).round() as usize;
     let mut f = |t: f64, s: &[f64]| model.derivatives(t, s, &inputs(t));
     let mut stopped = None;
     for k in 0..n {
-        let (t0, t1) = (k as f64 * output_step, (k + 1) as f64 * output_step);
-        let mut trial = x.clone();
-        match rk4_integrate(&mut f, t0, t1, &mut trial, internal_step) {
-            Ok(()) => {
-                x = trial;
-                match model.evaluate(t1, &x, &inputs(t1)) {
-                    Ok(ev) => record(t1, &x, &ev),
-                    Err(e) => {
-                        stopped = Some(format!("t = {t1:.3} s: {e}"));
-                        break;
-                    }
-                }
-            }
-            Err(e) => {
-                stopped = Some(format!("t = {t0:.3}..{t1:.3} s: {e}"));
+        let t1 = (k + 1) as f64 * output_step;
+        let h = t1 - stepper.t;
+        match stepper.advance_with(model, &mut f, &inputs(t1), h) {
+            Ok(ev) => record(stepper.t, &stepper.x, &ev),
+            Err(s) => {
+                stopped = Some(format!("t = {:.3} s: {}", s.time, s.reason));
                 break;
             }
         }

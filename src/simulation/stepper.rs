@@ -1,8 +1,14 @@
 //! Co-simulation stepping of the dynamic vehicle: the state advanced over one communication
-//! step with the inputs held (zero-order hold), by fixed internal RK4 sub-steps of at most
-//! `internal_step`, independent of the communication step. Shared by the FMU
+//! step with the inputs held (zero-order hold), by internal RK4 sub-steps independent of the
+//! communication step. Shared by the FMU
 //! ([`crate::fmi::tank_vehicle`]) and the native held-input runner
 //! ([`crate::simulation::runner::run_held`]), so both do the same arithmetic.
+//!
+//! Sub-step: `internal_step * clamp(V / 12 m/s, 0.2, 1)` with V the tractor's forward speed at
+//! the start of the sub-step ([`sub_step`]). The stiffest element left (the wheel-spin slip
+//! dynamics, eigenvalue ~ C_kappa r^2 / (J max(V, 1 m/s))) grows as 1/V, so the sub-step shrinks
+//! with V: 5 ms at or above 12 m/s, 1 ms at or below 2.4 m/s with the default 5 ms
+//! ([`crate::simulation::runner::INTERNAL_STEP`]; justified by the convergence tests).
 //!
 //! When the model leaves its valid range (or any evaluation fails) inside a step, the state
 //! is kept at the last sub-step boundary whose own evaluation succeeded, so the outputs there
@@ -13,6 +19,19 @@ use crate::simulation::integrator::rk4_step;
 use crate::vehicle::equilibrium::initial_state;
 use crate::vehicle::model::{Evaluation, ModelError, VehicleInputs, VehicleModel};
 use crate::vehicle::tire_force::TireForceModel;
+
+/// Forward speed at or above which the full internal step is used, m/s.
+pub const FULL_STEP_SPEED: f64 = 12.0;
+/// Smallest fraction of the internal step (at or below 0.2 x 12 = 2.4 m/s).
+pub const MIN_STEP_FRACTION: f64 = 0.2;
+
+/// The RK4 sub-step at state `x`: `internal_step * clamp(V / 12 m/s, 0.2, 1)`, V the tractor's
+/// forward (body x) speed.
+pub fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_step: f64) -> f64 {
+    let v = x[model.layout.body(0) + 6].abs();
+    let fraction = if v.is_finite() { (v / FULL_STEP_SPEED).clamp(MIN_STEP_FRACTION, 1.0) } else { MIN_STEP_FRACTION };
+    internal_step * fraction
+}
 
 /// The model could not go on: the state is valid at `time`.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,24 +69,38 @@ impl Stepper {
 
     /// Advances by `h` with `inputs` held; returns the evaluation at the new state.
     pub fn advance<T: TireForceModel>(&mut self, model: &VehicleModel<T>, inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped> {
-        let t0 = self.t;
-        let n = ((h / self.internal_step) - 1e-9).ceil().max(1.0) as usize;
-        let hs = h / n as f64;
         let mut f = |t: f64, s: &[f64]| model.derivatives(t, s, inputs);
+        self.advance_with(model, &mut f, inputs, h)
+    }
+
+    /// Advances by `h` with the right-hand side `f` (inputs may vary inside the step);
+    /// `end_inputs` are the inputs at the end, for the returned evaluation.
+    pub fn advance_with<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped>
+    where
+        F: FnMut(f64, &[f64]) -> Result<Vec<f64>, ModelError>,
+    {
+        let t0 = self.t;
+        let t_end = t0 + h;
         let mut previous = (self.x.clone(), self.t);
-        for j in 0..n {
-            let tj = t0 + j as f64 * hs;
+        let mut tj = t0;
+        while tj < t_end - 1e-12 * (1.0 + t_end.abs()) {
+            let want = sub_step(model, &self.x, self.internal_step);
+            // the last sub-steps share the rest evenly (no sliver step at the end)
+            let left = t_end - tj;
+            let n = (left / want - 1e-9).ceil().max(1.0);
+            let hs = left / n;
             previous.0.copy_from_slice(&self.x);
             previous.1 = tj;
             // rk4_step leaves the state untouched when a stage fails; the state at tj passed
             // its own evaluation (stage 1 of this step, or the end check of the last step).
-            if let Err(reason) = rk4_step(&mut f, tj, &mut self.x, hs) {
+            if let Err(reason) = rk4_step(f, tj, &mut self.x, hs) {
                 self.t = tj;
                 return Err(Stopped { time: tj, reason });
             }
+            tj = if n <= 1.0 { t_end } else { tj + hs };
         }
-        self.t = t0 + h;
-        match model.evaluate(self.t, &self.x, inputs) {
+        self.t = t_end;
+        match model.evaluate(self.t, &self.x, end_inputs) {
             Ok(ev) => Ok(ev),
             Err(reason) => {
                 self.x = previous.0;

@@ -101,8 +101,13 @@ impl Layout {
     pub fn speed_integral(&self) -> usize {
         24 + 10 * self.axles + 3
     }
+    /// Interleaf friction state (N) of the spring on side s of axle i, `k = 2 i + s` (s 0 left,
+    /// 1 right; an equalised tandem uses its front axle's).
+    pub fn friction(&self, k: usize) -> usize {
+        24 + 10 * self.axles + 4 + k
+    }
     pub fn len(&self) -> usize {
-        24 + 10 * self.axles + 4
+        24 + 12 * self.axles + 4
     }
 }
 
@@ -272,17 +277,13 @@ impl<T: TireForceModel> VehicleModel<T> {
             dx[o + 4] = er[1];
             dx[o + 5] = er[2];
         }
-        // heading frame -> body frame rotation: R^T Rz(yaw) = (Ry Rx)^T
-        let heading_to_body = |b: usize, f: V3| -> V3 {
-            let o = lay.body(b);
-            let rpy = rotation(x[o + 3], x[o + 4], 0.0);
-            mat_t_vec(&rpy, f)
-        };
-        let body_to_heading = |b: usize, v: V3| -> V3 {
-            let o = lay.body(b);
-            let rpy = rotation(x[o + 3], x[o + 4], 0.0);
-            mat_vec(&rpy, v)
-        };
+        // heading frame -> body frame rotation: R^T Rz(yaw) = (Ry Rx)^T (once per body)
+        let rp = [
+            rotation(x[lay.body(0) + 3], x[lay.body(0) + 4], 0.0),
+            rotation(x[lay.body(1) + 3], x[lay.body(1) + 4], 0.0),
+        ];
+        let heading_to_body = |b: usize, f: V3| -> V3 { mat_t_vec(&rp[b], f) };
+        let body_to_heading = |b: usize, v: V3| -> V3 { mat_vec(&rp[b], v) };
 
         // --- mass properties
         let cf = lay.cargo_filter();
@@ -345,20 +346,27 @@ impl<T: TireForceModel> VehicleModel<T> {
             match self.tandem_of[i] {
                 Some((front, sharing, 0)) => {
                     for s in 0..2 {
-                        let f = tandem_side_forces(
+                        let (kf, kr) = (lay.friction(2 * front + s), lay.friction(2 * (front + 1) + s));
+                        let (f, df) = tandem_side_forces(
                             &p.axles[front].spring,
                             sharing,
                             [comp[front][s], comp[front + 1][s]],
                             [comp_rate[front][s], comp_rate[front + 1][s]],
+                            [x[kf], x[kr]],
                         );
                         spring_force[front][s] = f[0];
                         spring_force[front + 1][s] = f[1];
+                        dx[kf] = df[0];
+                        dx[kr] = df[1];
                     }
                 }
                 Some(_) => {}
                 None => {
                     for s in 0..2 {
-                        spring_force[i][s] = p.axles[i].spring.force(comp[i][s], comp_rate[i][s]);
+                        let kf = lay.friction(2 * i + s);
+                        let sp = &p.axles[i].spring;
+                        spring_force[i][s] = sp.force(comp[i][s], comp_rate[i][s], x[kf]);
+                        dx[kf] = sp.friction_rate(comp[i][s], comp_rate[i][s], x[kf]);
                     }
                 }
             }

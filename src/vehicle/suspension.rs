@@ -3,8 +3,13 @@
 //!
 //! Structure after the UMTRI yaw/roll model (Gillespie & MacAdam 1982) and the static roll
 //! model of Kang (2001) sec. 3.2: the spring carries no load through its lash, then follows the
-//! tabulated force-deflection curve; interleaf friction acts as a Coulomb force smoothed with
-//! `tanh(v / v_smooth)` so the right-hand side stays Lipschitz (no stick-slip event handling).
+//! tabulated force-deflection curve. Interleaf friction is a hysteresis state per spring side
+//! (Dahl's model, the exponential approach to the friction envelope that Fancher et al. 1980
+//! measured on leaf springs and that the static roll model of src/rollover uses):
+//! `dF/dt = (F_c v - |v| F) / beta`, so after a reversal F approaches `+-F_c` over a deflection of
+//! about `beta`. It is continuous in the deflection rate v (no stick-slip events) and, unlike a
+//! `tanh(v / v_s)` regularisation, not stiff: its rate sensitivity is `F_c / beta`, a spring in
+//! series, not a large viscous damper (which limited the explicit step to < 2 ms).
 //! Deflection is compression, positive when the sprung mass approaches the axle, measured
 //! from the free (unloaded, top-of-lash) position. Forces are positive in compression
 //! (pushing the sprung mass up and the axle down).
@@ -21,12 +26,18 @@ pub struct SpringParams {
     /// Force-deflection table: (compression beyond the lash in m, force in N), strictly
     /// increasing in compression, first point (0, 0). Linear extrapolation beyond the last point.
     pub table: Vec<(f64, f64)>,
-    /// Coulomb (interleaf) friction force amplitude, N.
+    /// Coulomb (interleaf) friction force amplitude (half-width of the hysteresis band), N.
     pub coulomb_friction: f64,
-    /// Velocity scale of the tanh-smoothed Coulomb friction, m/s.
-    pub friction_smoothing_velocity: f64,
+    /// Deflection over which the friction force approaches its envelope after a reversal, m:
+    /// 6 mm (the static roll model's spring_decay_m, data/vehicle_static.toml [unverified]).
+    #[serde(default = "default_friction_decay")]
+    pub friction_decay: f64,
     /// Viscous damping, N s/m (compression rate positive).
     pub damping: f64,
+}
+
+fn default_friction_decay() -> f64 {
+    0.006
 }
 
 /// Typed suspension parameter error naming the value.
@@ -48,7 +59,7 @@ impl SpringParams {
             lash,
             table: vec![(0.0, 0.0), (bump_travel, f_bump), (bump_travel + 0.05, f_bump + 3.0 * k * 0.05)],
             coulomb_friction: coulomb,
-            friction_smoothing_velocity: 0.02,
+            friction_decay: default_friction_decay(),
             damping,
         }
     }
@@ -71,12 +82,8 @@ impl SpringParams {
                 return Err(SuspensionError::Invalid { what, value: v, reason: "must be finite and >= 0" });
             }
         }
-        if !(self.friction_smoothing_velocity > 0.0) {
-            return Err(SuspensionError::Invalid {
-                what: "friction_smoothing_velocity",
-                value: self.friction_smoothing_velocity,
-                reason: "must be > 0",
-            });
+        if !(self.friction_decay > 0.0 && self.friction_decay.is_finite()) {
+            return Err(SuspensionError::Invalid { what: "friction_decay", value: self.friction_decay, reason: "must be finite and > 0" });
         }
         Ok(())
     }
@@ -113,16 +120,24 @@ impl SpringParams {
         self.lash + x1 + (f - f1) * (x1 - x0) / (f1 - f0)
     }
 
-    /// Total force (N, compression positive) at compression `c` and compression rate `c_dot`.
-    /// Friction and damping only act while the spring is engaged (outside the lash), and the
-    /// total never pulls (a leaf spring on its seat cannot carry tension).
-    pub fn force(&self, compression: f64, compression_rate: f64) -> f64 {
+    /// Total force (N, compression positive) at compression `c`, compression rate `c_dot` and
+    /// friction state `friction` (N). Friction and damping only act while the spring is engaged
+    /// (outside the lash), and the total never pulls (a leaf spring on its seat cannot carry
+    /// tension).
+    pub fn force(&self, compression: f64, compression_rate: f64, friction: f64) -> f64 {
         if compression <= self.lash {
             return 0.0;
         }
-        let elastic = self.elastic_force(compression);
-        let friction = self.coulomb_friction * (compression_rate / self.friction_smoothing_velocity).tanh();
-        (elastic + friction + self.damping * compression_rate).max(0.0)
+        (self.elastic_force(compression) + friction + self.damping * compression_rate).max(0.0)
+    }
+
+    /// Rate of the friction state (N/s): Dahl's model while engaged; through the lash the state
+    /// relaxes to 0 as the spring moves. `|friction| <= coulomb_friction` is invariant.
+    pub fn friction_rate(&self, compression: f64, compression_rate: f64, friction: f64) -> f64 {
+        if compression <= self.lash {
+            return -compression_rate.abs() * friction / self.friction_decay;
+        }
+        (self.coulomb_friction * compression_rate - compression_rate.abs() * friction) / self.friction_decay
     }
 }
 
@@ -139,24 +154,32 @@ pub enum TandemSharing {
     Equalized { front_share: f64 },
 }
 
-/// Forces (front, rear) of one side of a tandem group, with the spring `params` describing
-/// ONE axle's spring on that side.
+/// Forces (front, rear) of one side of a tandem group and the rates of the friction states
+/// (front, rear), with the spring `params` describing ONE axle's spring on that side. The
+/// equaliser's friction is one state (the front axle's; the rear one stays at rest).
 pub fn tandem_side_forces(
     params: &SpringParams,
     sharing: TandemSharing,
     compression: [f64; 2],
     compression_rate: [f64; 2],
-) -> [f64; 2] {
+    friction: [f64; 2],
+) -> ([f64; 2], [f64; 2]) {
     match sharing {
-        TandemSharing::Independent => [
-            params.force(compression[0], compression_rate[0]),
-            params.force(compression[1], compression_rate[1]),
-        ],
+        TandemSharing::Independent => (
+            [
+                params.force(compression[0], compression_rate[0], friction[0]),
+                params.force(compression[1], compression_rate[1], friction[1]),
+            ],
+            [
+                params.friction_rate(compression[0], compression_rate[0], friction[0]),
+                params.friction_rate(compression[1], compression_rate[1], friction[1]),
+            ],
+        ),
         TandemSharing::Equalized { front_share } => {
             let c = 0.5 * (compression[0] + compression[1]);
             let r = 0.5 * (compression_rate[0] + compression_rate[1]);
-            let total = 2.0 * params.force(c, r);
-            [front_share * total, (1.0 - front_share) * total]
+            let total = 2.0 * params.force(c, r, friction[0]);
+            ([front_share * total, (1.0 - front_share) * total], [params.friction_rate(c, r, friction[0]), 0.0])
         }
     }
 }
@@ -182,20 +205,31 @@ mod tests {
         }
     }
     #[test]
-    fn friction_is_odd_and_bounded_and_no_tension() {
+    fn friction_state_approaches_the_envelope_and_no_tension() {
         let s = spring();
-        let c = 0.05;
-        let e = s.elastic_force(c);
-        let up = s.force(c, 1.0) - e - 1e4;
-        let down = s.force(c, -1.0) - e + 1e4;
-        assert!((up - 2000.0).abs() < 1e-6 && (down + 2000.0).abs() < 1e-6);
-        assert_eq!(s.force(0.011, -10.0), 0.0);
+        // integrate the friction state along a monotonic compression: exponential approach to
+        // +F_c over the decay length (closed form F = F_c (1 - exp(-dx / beta)) from 0)
+        let (mut c, mut f) = (0.05, 0.0);
+        let (v, dt) = (0.01, 1e-3);
+        for _ in 0..1000 {
+            f += dt * s.friction_rate(c, v, f);
+            c += v * dt;
+        }
+        let expected = 2000.0 * (1.0 - (-(0.01f64) / s.friction_decay).exp());
+        assert!((f - expected).abs() < 5.0, "{f} vs {expected}");
+        assert!(f < 2000.0);
+        // reversal: the force leaves the upper envelope towards the lower one
+        assert!(s.friction_rate(c, -v, f) < 0.0);
+        let e = s.elastic_force(0.05);
+        assert!((s.force(0.05, 0.0, 1500.0) - e - 1500.0).abs() < 1e-9);
+        assert_eq!(s.force(0.011, -10.0, 0.0), 0.0);
+        assert_eq!(s.force(0.005, 1.0, 1000.0), 0.0);
     }
     #[test]
     fn equalizer_shares_load() {
         let s = spring();
-        let f = tandem_side_forces(&s, TandemSharing::Equalized { front_share: 0.5 }, [0.03, 0.07], [0.0, 0.0]);
+        let (f, _) = tandem_side_forces(&s, TandemSharing::Equalized { front_share: 0.5 }, [0.03, 0.07], [0.0, 0.0], [0.0, 0.0]);
         assert!((f[0] - f[1]).abs() < 1e-9);
-        assert!((f[0] + f[1] - 2.0 * s.force(0.05, 0.0)).abs() < 1e-9);
+        assert!((f[0] + f[1] - 2.0 * s.force(0.05, 0.0, 0.0)).abs() < 1e-9);
     }
 }
