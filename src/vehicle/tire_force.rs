@@ -144,7 +144,9 @@ mod tests {
         let mf = MagicFormula::default_tire();
         let (fx, fy, _) = TireForceModel::forces(&mf, 20e3, 0.01, 0.01, 1.0);
         assert!(fy > 0.0 && fx > 0.0, "fx {fx} fy {fy}");
-        let c = TireForceModel::forces(&mf, 20e3, 0.0, 1e-4, 1.0).1 / 1e-4;
+        // central difference: the .tir's ply-steer / conicity shifts give Fy != 0 at zero slip
+        // angle, so Fy(a) / a is not the cornering stiffness
+        let c = (TireForceModel::forces(&mf, 20e3, 0.0, 1e-4, 1.0).1 - TireForceModel::forces(&mf, 20e3, 0.0, -1e-4, 1.0).1) / 2e-4;
         // vehicle.md: about 2530 N/deg at 20 kN
         assert!((c / (2530.0 * 180.0 / std::f64::consts::PI) - 1.0).abs() < 0.05, "{c}");
     }
