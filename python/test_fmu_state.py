@@ -63,6 +63,13 @@ def abs_inputs(t):
     return values
 
 
+def vehicle_inputs(t):
+    """Braking in a turn with the ABS interface toggling on one wheel end."""
+    values = {"steer": 0.014 * min(t, 1.0), "brake.treadle_pressure": 6e5 if t > 1.0 else 0.0,
+              "brake.pressure_cmd[6]": 2e5}
+    return values
+
+
 MODELS = {
     "TankSlosh": {
         "inputs": slosh_inputs,
@@ -76,7 +83,22 @@ MODELS = {
         "booleans": [f"brake.override[{k}]" for k in range(N_WHEELS)],
         "h": 0.002,
     },
+    "TankVehicle": {
+        "inputs": vehicle_inputs,
+        "outputs": ["tractor.speed", "tractor.yaw_rate", "tractor.roll", "cargo.cg.y"] + [f"wheel.omega[{k}]" for k in range(N_WHEELS)],
+        "booleans": [],
+        "h": 0.01,
+    },
 }
+
+
+def stateful_models():
+    """TankSlosh, AbsController, and TankVehicle once it declares canSerializeFMUstate."""
+    names = ["TankSlosh", "AbsController"]
+    path = FMU_DIR / "TankVehicle.fmu"
+    if path.exists() and read_model_description(str(path)).coSimulation.canSerializeFMUstate:
+        names.append("TankVehicle")
+    return names
 
 
 def run(slave, vr, name, t0, t1):
@@ -109,7 +131,7 @@ def worker(name, state_file, out_file):
     pathlib.Path(out_file).write_text(json.dumps(rows))
 
 
-@pytest.mark.parametrize("name", ["TankSlosh", "AbsController"])
+@pytest.mark.parametrize("name", stateful_models())
 def test_state_saved_here_continues_identically_in_a_new_interpreter(name, tmp_path):
     slave, vr, _ = open_slave(name)
     start(slave)
@@ -165,7 +187,7 @@ def test_bad_state_bytes_are_refused(name):
     other.freeInstance()
 
 
-@pytest.mark.parametrize("name", ["TankSlosh", "AbsController"])
+@pytest.mark.parametrize("name", stateful_models())
 def test_reset_reruns_identically(name):
     slave, vr, _ = open_slave(name)
     start(slave)
