@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="TankVehicle" guid="{3c8f1d52-7b9e-4a06-b2d4-58e1f0a7c913}" description="5-axle tractor-tank-semitrailer with 3-D quasi-static liquid load shift, Magic Formula tires, pneumatic brakes with per-wheel-end ABS interface (Kang 2001 ch. 4-6)" generationTool="tankdyn 0.1.0" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="TankVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <CoSimulation modelIdentifier="TankVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>

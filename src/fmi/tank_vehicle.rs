@@ -20,7 +20,8 @@
 //! front to rear), left k = 2 i, right k = 2 i + 1.
 #![forbid(unsafe_code)]
 
-use super::model::{DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
+use super::state::{StateBytesError, StateReader, StateWriter};
 use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
@@ -501,5 +502,76 @@ impl Model for TankVehicle {
                 Ok(StepOutcome::Discard { last_successful_time: t, reason: format!("at t = {t} s: {}", stopped.reason) })
             }
         }
+    }
+
+    /// FMU state (parameters, inputs, the integrator state and time, the static wheel loads
+    /// of the DLF); inputs interpolated per internal RK4 step. The vehicle model itself is
+    /// rebuilt from the parameters (`vehicle.file` is read again).
+    fn capabilities(&self) -> Capabilities {
+        Capabilities { fmu_state: true, interpolation_step: Some(INTERNAL_STEP), output_derivatives: false }
+    }
+
+    fn save_state(&self) -> Result<Vec<u8>, ModelError> {
+        let p = &self.parameters;
+        let mut w = StateWriter::new();
+        w.f64(p.speed_initial).f64(p.road_mu).str(&p.tank_shape).f64(p.cargo_fill).f64(p.cargo_density);
+        w.str(&p.cargo_model).str(&p.speed_mode).str(&p.vehicle_file);
+        w.f64(self.steer).f64(self.treadle).f64s(&self.pressure_cmd);
+        for &on in &self.override_on {
+            w.bool(on);
+        }
+        w.f64(self.start_time);
+        match &self.simulation {
+            None => {
+                w.bool(false);
+            }
+            Some(sim) => {
+                let s = &sim.stepper;
+                w.bool(true).f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
+            }
+        }
+        Ok(w.into_bytes())
+    }
+
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = StateReader::new(bytes);
+        let parameters = TankVehicleParameters {
+            speed_initial: r.finite("speed.initial")?,
+            road_mu: r.finite("road.mu")?,
+            tank_shape: r.string("tank.shape")?,
+            cargo_fill: r.finite("cargo.fill")?,
+            cargo_density: r.finite("cargo.density")?,
+            cargo_model: r.string("cargo.model")?,
+            speed_mode: r.string("speed.mode")?,
+            vehicle_file: r.string("vehicle.file")?,
+        };
+        let steer = r.finite("steer")?;
+        let treadle = r.finite("brake.treadle_pressure")?;
+        let cmd = r.f64s("brake.pressure_cmd")?;
+        let mut pressure_cmd = [0.0; WHEEL_ENDS];
+        if cmd.len() != WHEEL_ENDS || cmd.iter().any(|x| !x.is_finite()) {
+            return Err(StateBytesError::Invalid { what: "brake.pressure_cmd", value: format!("{cmd:?}") }.into());
+        }
+        pressure_cmd.copy_from_slice(&cmd);
+        let mut override_on = [false; WHEEL_ENDS];
+        for on in override_on.iter_mut() {
+            *on = r.bool("brake.override")?;
+        }
+        let start_time = r.finite("start time")?;
+        let mut m = TankVehicle { parameters, steer, treadle, pressure_cmd, override_on, start_time, simulation: None, outputs: None };
+        if r.bool("simulation built")? {
+            let x = r.f64s("vehicle state")?;
+            let t = r.finite("time")?;
+            let internal_step = r.finite("internal step")?;
+            let static_fz = r.f64s("static wheel loads")?;
+            let model = build_vehicle(&m.parameters)?;
+            if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
+                return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
+            }
+            m.simulation = Some(Simulation { model, stepper: Stepper { x, t, internal_step, static_fz } });
+        }
+        r.finish()?;
+        *self = m;
+        Ok(())
     }
 }

@@ -1,0 +1,88 @@
+use std::ffi::{c_char, CString};
+use tankdyn::fmi::ffi::*;
+use tankdyn::fmi::tank_vehicle::{vr, GUID};
+
+fn inst() -> Fmi2Component {
+    let g = CString::new(GUID).unwrap();
+    let c = unsafe { fmi2Instantiate(c"tv".as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0) };
+    assert!(!c.is_null());
+    c
+}
+
+fn run(c: Fmi2Component, t0: f64, t1: f64, h: f64) -> Vec<Vec<u64>> {
+    let n = ((t1 - t0) / h).round() as usize;
+    let mut rows = Vec::new();
+    for i in 0..n {
+        let t = t0 + i as f64 * h;
+        let steer = 0.014 * (t / 1.0).min(1.0);
+        let treadle = if t > 1.0 { 6e5 } else { 0.0 };
+        unsafe {
+            assert_eq!(fmi2SetReal(c, [vr::STEER, vr::TREADLE].as_ptr(), 2, [steer, treadle].as_ptr()), 0);
+            let on = [((t * 10.0) as i32 % 2)];
+            assert_eq!(fmi2SetBoolean(c, [vr::OVERRIDE + 6].as_ptr(), 1, on.as_ptr()), 0);
+            assert_eq!(fmi2SetReal(c, [vr::PRESSURE_CMD + 6].as_ptr(), 1, [2e5].as_ptr()), 0);
+            assert_eq!(fmi2DoStep(c, t, h, 1), 0, "t = {t}");
+            let vrs: Vec<u32> = (vr::TRACTOR_AY..=vr::CARGO_CG_Z).chain((0..12).map(|k| vr::WHEEL_OMEGA + k)).collect();
+            let mut y = vec![0.0; vrs.len()];
+            assert_eq!(fmi2GetReal(c, vrs.as_ptr(), vrs.len(), y.as_mut_ptr()), 0);
+            rows.push(y.iter().map(|x| x.to_bits()).collect());
+        }
+    }
+    rows
+}
+
+#[test]
+fn tank_vehicle_state_round_trip() {
+    let c = inst();
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2SetReal(c, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    }
+    let h = 0.01;
+    run(c, 0.0, 2.0, h);
+    let mut s: Fmi2FmuState = std::ptr::null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(c, &mut s), 0) };
+    let first = run(c, 2.0, 5.0, h);
+    unsafe { assert_eq!(fmi2SetFMUstate(c, s), 0) };
+    let again = run(c, 2.0, 5.0, h);
+    assert!(first == again, "restore rerun");
+    let mut n = 0usize;
+    let bytes = unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), 0);
+        let mut b = vec![0u8; n];
+        assert_eq!(fmi2SerializeFMUstate(c, s, b.as_mut_ptr() as *mut c_char, n), 0);
+        b
+    };
+    let fresh = inst();
+    let mut s2: Fmi2FmuState = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut s2), 0);
+        assert_eq!(fmi2SetFMUstate(fresh, s2), 0);
+    }
+    assert!(first == run(fresh, 2.0, 5.0, h), "new instance");
+    println!("TankVehicle state: {} bytes", bytes.len());
+    // reset rerun
+    unsafe {
+        assert_eq!(fmi2Reset(c), 0);
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2SetReal(c, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    }
+    let r1 = run(c, 0.0, 2.0, h);
+    let c3 = inst();
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c3, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2SetReal(c3, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
+        assert_eq!(fmi2EnterInitializationMode(c3), 0);
+        assert_eq!(fmi2ExitInitializationMode(c3), 0);
+    }
+    assert!(r1 == run(c3, 0.0, 2.0, h), "reset = fresh");
+    unsafe {
+        fmi2FreeInstance(c);
+        fmi2FreeInstance(fresh);
+        fmi2FreeInstance(c3);
+    }
+}
