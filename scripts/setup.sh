@@ -18,7 +18,7 @@ fi
 if [ ! -x python/.venv/bin/python ]; then
   python3 -m venv python/.venv
 fi
-if ! python/.venv/bin/python -c 'import fmpy, pytest, matplotlib' >/dev/null 2>&1 \
+if ! python/.venv/bin/python -c 'import fmpy, pytest, matplotlib, libcosimpy' >/dev/null 2>&1 \
    || [ "$(python/.venv/bin/python -c 'import fmpy; print(fmpy.__version__)')" != "0.3.32" ]; then
   python/.venv/bin/pip install -q --disable-pip-version-check -r python/requirements.txt
 fi
