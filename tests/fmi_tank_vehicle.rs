@@ -252,9 +252,8 @@ fn leaving_the_valid_roll_range_discards_without_nan() {
     assert_eq!(status, 2, "fmi2Discard expected");
     assert_eq!(m.1, "logStatusDiscard");
     assert!(m.2.contains("outside the model's valid range"), "{}", m.2);
-    // (with the default springs, which carry no tension, the trailer body tips over its
-    // outer springs before every inside trailer wheel has lifted off: rollover_seen is
-    // reported, not asserted)
+    // the inside trailer wheels lift off (rollover = true) before the roll leaves the range
+    assert!(rollover_seen);
     unsafe {
         let mut terminated = 0;
         assert_eq!(fmi2GetBooleanStatus(c, 3, &mut terminated), 0);

@@ -1,4 +1,4 @@
-//! Suspension spring per side: nonlinear force-deflection table with lash, smoothed Coulomb
+//! Suspension spring per side: nonlinear force-deflection table with lash, rebound (tension), Coulomb
 //! (interleaf) friction and viscous damping; tandem load sharing (issue 5 item 3).
 //!
 //! Structure after the UMTRI yaw/roll model (Gillespie & MacAdam 1982) and the static roll
@@ -34,6 +34,12 @@ pub struct SpringParams {
     pub friction_decay: f64,
     /// Viscous damping, N s/m (compression rate positive).
     pub damping: f64,
+    /// Rate in tension (extension beyond the free length), N/m: the leaf spring is U-bolted to
+    /// the axle and shackled to the frame, so a rising body lifts the axle (the static roll
+    /// model's springs carry tension, Kang 2001 sec. 3.2). 0 = no tension (the body leaves its
+    /// seat). Default: the spring's own rate (the static model's composite backbones).
+    #[serde(default)]
+    pub rebound_rate: f64,
 }
 
 fn default_friction_decay() -> f64 {
@@ -61,6 +67,7 @@ impl SpringParams {
             coulomb_friction: coulomb,
             friction_decay: default_friction_decay(),
             damping,
+            rebound_rate: k,
         }
     }
 
@@ -77,6 +84,7 @@ impl SpringParams {
             ("lash", self.lash),
             ("coulomb_friction", self.coulomb_friction),
             ("damping", self.damping),
+            ("rebound_rate", self.rebound_rate),
         ] {
             if !(v >= 0.0) || !v.is_finite() {
                 return Err(SuspensionError::Invalid { what, value: v, reason: "must be finite and >= 0" });
@@ -122,19 +130,26 @@ impl SpringParams {
 
     /// Total force (N, compression positive) at compression `c`, compression rate `c_dot` and
     /// friction state `friction` (N). Friction and damping only act while the spring is engaged
-    /// (outside the lash), and the total never pulls (a leaf spring on its seat cannot carry
-    /// tension).
+    /// (outside the lash); in compression the total never pulls.
+    /// In tension (compression < 0, with a rebound rate) the total only pulls.
     pub fn force(&self, compression: f64, compression_rate: f64, friction: f64) -> f64 {
+        if compression < 0.0 && self.rebound_rate > 0.0 {
+            return (self.rebound_rate * compression + friction + self.damping * compression_rate).min(0.0);
+        }
         if compression <= self.lash {
             return 0.0;
         }
         (self.elastic_force(compression) + friction + self.damping * compression_rate).max(0.0)
     }
 
+    fn engaged(&self, compression: f64) -> bool {
+        compression > self.lash || (compression < 0.0 && self.rebound_rate > 0.0)
+    }
+
     /// Rate of the friction state (N/s): Dahl's model while engaged; through the lash the state
     /// relaxes to 0 as the spring moves. `|friction| <= coulomb_friction` is invariant.
     pub fn friction_rate(&self, compression: f64, compression_rate: f64, friction: f64) -> f64 {
-        if compression <= self.lash {
+        if !self.engaged(compression) {
             return -compression_rate.abs() * friction / self.friction_decay;
         }
         (self.coulomb_friction * compression_rate - compression_rate.abs() * friction) / self.friction_decay
@@ -224,6 +239,12 @@ mod tests {
         assert!((s.force(0.05, 0.0, 1500.0) - e - 1500.0).abs() < 1e-9);
         assert_eq!(s.force(0.011, -10.0, 0.0), 0.0);
         assert_eq!(s.force(0.005, 1.0, 1000.0), 0.0);
+        // tension beyond the free length at the rebound rate, only pulling; none without it
+        assert!((s.force(-0.02, 0.0, 0.0) + 5e5 * 0.02).abs() < 1e-9);
+        assert_eq!(s.force(-0.001, 10.0, 0.0), 0.0);
+        let mut free = s.clone();
+        free.rebound_rate = 0.0;
+        assert_eq!(free.force(-0.02, 0.0, 0.0), 0.0);
     }
     #[test]
     fn equalizer_shares_load() {
