@@ -1,9 +1,9 @@
 //! Real-time factor of the 10 s braking-in-a-turn (issue 5 "Performance"), natively, with the
 //! FMU's own stepping (inputs held over 10 ms communication steps, RK4 sub-steps of at most
-//! 5 ms), and the cost breakdown tires / cargo / rest. Run by scripts/bench_vehicle.sh (pinned
+//! 10 ms), and the cost breakdown tires / cargo / rest. Run by scripts/bench_vehicle.sh (pinned
 //! to one core there): `cargo run --release --example bench_vehicle`.
 //!
-//! Times are this thread's CPU time (/proc/thread-self/schedstat), best of 7, so they mean
+//! Times are this thread's CPU time (/proc/thread-self/schedstat), best of 15, so they mean
 //! "one core" even when other processes share the machine; wall times are printed too.
 //! Breakdown, measured in the run itself: cargo = run with the quasi-static liquid - run with
 //! the equivalent rigid cargo (a constant); tires = run with the Magic Formula - run with a
@@ -39,19 +39,24 @@ impl TireForceModel for LinearTire {
 /// (best wall s, best CPU s, right-hand sides per run) of the 10 s run on `m`.
 fn time_run<T: TireForceModel>(m: &VehicleModel<T>, man: &tankdyn::simulation::maneuver::Maneuver) -> (f64, f64, usize) {
     let (mut wall, mut cpu) = (f64::INFINITY, f64::INFINITY);
-    for _ in 0..7 {
+    for _ in 0..15 {
         let (s, c) = (Instant::now(), thread_cpu());
         let tr = black_box(run_held(m, man, INTERNAL_STEP, 0.01).unwrap());
         wall = wall.min(s.elapsed().as_secs_f64());
         cpu = cpu.min(thread_cpu() - c);
         assert!(tr.stopped.is_none());
     }
-    // right-hand sides per run, counted
+    // right-hand sides per run, counted (without the first-stage reuse, then its hits removed)
     let mut st = Stepper::new(m, man.speed, 0.0, INTERNAL_STEP).unwrap();
     let mut count = 0usize;
+    let mut previous = None;
     for k in 0..(man.duration / 0.01).round() as usize {
         let (steer, treadle) = man.inputs(k as f64 * 0.01);
         let u = VehicleInputs::new(steer, treadle);
+        if previous.as_ref() == Some(&u) {
+            count -= 1; // the held inputs repeat: the end evaluation serves as the first stage
+        }
+        previous = Some(u.clone());
         let mut f = |t: f64, x: &[f64]| {
             count += 1;
             m.derivatives(t, x, &u)
@@ -66,7 +71,7 @@ fn time_run<T: TireForceModel>(m: &VehicleModel<T>, man: &tankdyn::simulation::m
 fn main() {
     let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
     println!("maneuver {}: {}", man.name, man.description);
-    println!("RK4 sub-step at most {} ms (x clamp(V / 12 m/s, 0.2, 1)), inputs held over 10 ms steps (the FMU's stepping)", INTERNAL_STEP * 1e3);
+    println!("RK4 sub-step at most {} ms (x clamp(V / 15 m/s, 0.1, 1)), inputs held over 10 ms steps (the FMU's stepping)", INTERNAL_STEP * 1e3);
     let qs = build_model(None, "circular", 0.5, 1000.0, CargoMode::QuasiStatic, man.mu, man.speed_mode).unwrap();
     let rigid = build_model(None, "circular", 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
     let tank = Tank::cleanbore(tankdyn::geometry::catalog::section("circular").unwrap(), 12.19, 0.5).unwrap();

@@ -211,7 +211,8 @@ fn per_wheel_override_follows_the_two_lag_response() {
     }
     let p = get(c, &chambers);
     println!("after 1 s: chambers {:?} kPa; max error to the closed form {max_err:e} (of 300 kPa)", p.iter().map(|x| (x / 1e3 * 10.0).round() / 10.0).collect::<Vec<_>>());
-    assert!(max_err < 1e-6);
+    // RK4 at the 10 ms sub-step on the 75 ms delay lag: about (h/T)^4 / 120 per step
+    assert!(max_err < 1e-5);
     assert!(p.iter().enumerate().all(|(k, x)| k == 7 || *x > 150e3));
     // the overridden wheel keeps spinning while the braked ones slow down
     let slip = get(c, &[vr::WHEEL_SLIP + 7, vr::WHEEL_SLIP + 6]);

@@ -337,14 +337,14 @@ fn halving_the_step_changes_key_outputs_less_than_half_a_percent() {
         });
         peak
     };
-    // 5 ms is the runner's and the FMU's largest internal step (used above 12 m/s; this
+    // 10 ms is the runner's and the FMU's largest internal step (used above 15 m/s; this
     // maneuver runs at 25 m/s)
     let coarse = outputs(tankdyn::simulation::runner::INTERNAL_STEP);
     let fine = outputs(0.5 * tankdyn::simulation::runner::INTERNAL_STEP);
     let names = ["tractor yaw rate", "trailer ay", "trailer roll", "articulation"];
     for k in 0..4 {
         let rel = (coarse[k] - fine[k]) / fine[k];
-        println!("{}: h 5 ms {:.6}, 2.5 ms {:.6}, rel {rel:.2e}", names[k], coarse[k], fine[k]);
+        println!("{}: h 10 ms {:.6}, 5 ms {:.6}, rel {rel:.2e}", names[k], coarse[k], fine[k]);
         assert!(rel.abs() < 0.005);
     }
 }

@@ -1,5 +1,5 @@
 //! `tankdyn simulate`: runs a built-in maneuver of issue 5 item 8 natively (static
-//! equilibrium, RK4 sub-steps of at most 5 ms, see `simulation::stepper`) and writes CSV, PNG
+//! equilibrium, RK4 sub-steps of at most 10 ms, see `simulation::stepper`) and writes CSV, PNG
 //! and the FMPy input CSV.
 #![forbid(unsafe_code)]
 

@@ -6,7 +6,7 @@
 //! value references to the model's named outputs. The physics is
 //! [`crate::vehicle::model::VehicleModel`] (built by [`crate::simulation::setup::build_model`]),
 //! stepped by [`crate::simulation::stepper::Stepper`]: internal RK4 sub-steps of at most
-//! [`INTERNAL_STEP`] (5 ms, shorter below 12 m/s; justified by the convergence tests in
+//! [`INTERNAL_STEP`] (10 ms, shorter below 15 m/s; justified by the convergence tests in
 //! tests/fmi_tank_vehicle.rs and tests/vehicle_dynamics.rs), independent of the communication
 //! step, with the inputs held over each communication step.
 //!
@@ -483,7 +483,7 @@ impl Model for TankVehicle {
     }
 
     /// Integrates `[time, time + step]` with the inputs held, by internal RK4 sub-steps of at
-    /// most 5 ms. Leaving the valid range (or any failure of the right-hand side): fmi2Discard
+    /// most 10 ms. Leaving the valid range (or any failure of the right-hand side): fmi2Discard
     /// at the last sub-step whose outputs are finite.
     fn do_step(&mut self, time: f64, step: f64) -> Result<StepOutcome, ModelError> {
         let inputs = self.inputs();

@@ -11,8 +11,16 @@ pub fn rk4_step<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64) -> Result<(), E>
 where
     F: FnMut(f64, &[f64]) -> Result<Vec<f64>, E>,
 {
-    let n = x.len();
     let k1 = f(t, x)?;
+    rk4_step_from(f, t, x, h, k1)
+}
+
+/// [`rk4_step`] with its first stage `k1 = f(t, x)` already known.
+pub fn rk4_step_from<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64, k1: Vec<f64>) -> Result<(), E>
+where
+    F: FnMut(f64, &[f64]) -> Result<Vec<f64>, E>,
+{
+    let n = x.len();
     let mut tmp = vec![0.0; n];
     for i in 0..n {
         tmp[i] = x[i] + 0.5 * h * k1[i];

@@ -9,11 +9,11 @@ use crate::vehicle::outputs::{output_names, output_values};
 use crate::vehicle::tire_force::TireForceModel;
 use crate::simulation::stepper::Stepper;
 
-/// Largest internal RK4 step, s (used at or above 12 m/s; shorter at lower speed, see
+/// Largest internal RK4 step, s (used at or above 15 m/s; shorter at lower speed, see
 /// [`crate::simulation::stepper::sub_step`]): justified by the convergence tests
 /// (tests/fmi_tank_vehicle.rs, tests/vehicle_dynamics.rs: halving it changes the key outputs
 /// by < 0.5 %).
-pub const INTERNAL_STEP: f64 = 0.005;
+pub const INTERNAL_STEP: f64 = 0.010;
 
 #[derive(Debug, Clone)]
 pub struct Trace {

@@ -4,10 +4,10 @@
 //! ([`crate::fmi::tank_vehicle`]) and the native held-input runner
 //! ([`crate::simulation::runner::run_held`]), so both do the same arithmetic.
 //!
-//! Sub-step: `internal_step * clamp(V / 12 m/s, 0.2, 1)` with V the tractor's forward speed at
+//! Sub-step: `internal_step * clamp(V / 15 m/s, 0.1, 1)` with V the tractor's forward speed at
 //! the start of the sub-step ([`sub_step`]). The stiffest element left (the wheel-spin slip
 //! dynamics, eigenvalue ~ C_kappa r^2 / (J max(V, 1 m/s))) grows as 1/V, so the sub-step shrinks
-//! with V: 5 ms at or above 12 m/s, 1 ms at or below 2.4 m/s with the default 5 ms
+//! with V: 10 ms at or above 15 m/s, 1 ms at or below 1.5 m/s with the default 10 ms
 //! ([`crate::simulation::runner::INTERNAL_STEP`]; justified by the convergence tests).
 //!
 //! When the model leaves its valid range (or any evaluation fails) inside a step, the state
@@ -15,17 +15,17 @@
 //! are finite, and [`Stopped`] says when and why.
 #![forbid(unsafe_code)]
 
-use crate::simulation::integrator::rk4_step;
+use crate::simulation::integrator::{rk4_step, rk4_step_from};
 use crate::vehicle::equilibrium::initial_state;
 use crate::vehicle::model::{Evaluation, ModelError, VehicleInputs, VehicleModel};
 use crate::vehicle::tire_force::TireForceModel;
 
 /// Forward speed at or above which the full internal step is used, m/s.
-pub const FULL_STEP_SPEED: f64 = 12.0;
-/// Smallest fraction of the internal step (at or below 0.2 x 12 = 2.4 m/s).
-pub const MIN_STEP_FRACTION: f64 = 0.2;
+pub const FULL_STEP_SPEED: f64 = 15.0;
+/// Smallest fraction of the internal step (at or below 0.1 x 15 = 1.5 m/s).
+pub const MIN_STEP_FRACTION: f64 = 0.1;
 
-/// The RK4 sub-step at state `x`: `internal_step * clamp(V / 12 m/s, 0.2, 1)`, V the tractor's
+/// The RK4 sub-step at state `x`: `internal_step * clamp(V / 15 m/s, 0.1, 1)`, V the tractor's
 /// forward (body x) speed.
 pub fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_step: f64) -> f64 {
     let v = x[model.layout.body(0) + 6].abs();
@@ -49,6 +49,10 @@ pub struct Stepper {
     pub internal_step: f64,
     /// Wheel loads of the static equilibrium at t = 0, N.
     pub static_fz: Vec<f64>,
+    /// The derivative at the current state for these held inputs (the end-of-step
+    /// evaluation), reused as the first RK4 stage of the next step when the inputs are the
+    /// same (exact: the right-hand side does not depend on t). Cleared by [`Self::invalidate`].
+    cache: Option<(VehicleInputs, Vec<f64>)>,
 }
 
 impl Stepper {
@@ -59,7 +63,12 @@ impl Stepper {
         }
         let x = initial_state(model, speed)?;
         let ev = model.evaluate(t0, &x, &VehicleInputs::new(0.0, 0.0))?;
-        Ok(Self { x, t: t0, internal_step, static_fz: ev.wheel_fz })
+        Ok(Self { x, t: t0, internal_step, static_fz: ev.wheel_fz, cache: None })
+    }
+
+    /// Call after changing `x` from outside.
+    pub fn invalidate(&mut self) {
+        self.cache = None;
     }
 
     /// Evaluation at the current state and `inputs`.
@@ -70,12 +79,23 @@ impl Stepper {
     /// Advances by `h` with `inputs` held; returns the evaluation at the new state.
     pub fn advance<T: TireForceModel>(&mut self, model: &VehicleModel<T>, inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped> {
         let mut f = |t: f64, s: &[f64]| model.derivatives(t, s, inputs);
-        self.advance_with(model, &mut f, inputs, h)
+        let k1 = self.cache.take().filter(|(u, _)| u == inputs).map(|(_, d)| d);
+        let ev = self.advance_inner(model, &mut f, inputs, h, k1)?;
+        self.cache = Some((inputs.clone(), ev.state_dot.clone()));
+        Ok(ev)
     }
 
     /// Advances by `h` with the right-hand side `f` (inputs may vary inside the step);
     /// `end_inputs` are the inputs at the end, for the returned evaluation.
     pub fn advance_with<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped>
+    where
+        F: FnMut(f64, &[f64]) -> Result<Vec<f64>, ModelError>,
+    {
+        self.cache = None;
+        self.advance_inner(model, f, end_inputs, h, None)
+    }
+
+    fn advance_inner<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64, mut k1: Option<Vec<f64>>) -> Result<Evaluation, Stopped>
     where
         F: FnMut(f64, &[f64]) -> Result<Vec<f64>, ModelError>,
     {
@@ -93,7 +113,11 @@ impl Stepper {
             previous.1 = tj;
             // rk4_step leaves the state untouched when a stage fails; the state at tj passed
             // its own evaluation (stage 1 of this step, or the end check of the last step).
-            if let Err(reason) = rk4_step(f, tj, &mut self.x, hs) {
+            let stepped = match k1.take() {
+                Some(k) => rk4_step_from(f, tj, &mut self.x, hs, k),
+                None => rk4_step(f, tj, &mut self.x, hs),
+            };
+            if let Err(reason) = stepped {
                 self.t = tj;
                 return Err(Stopped { time: tj, reason });
             }
@@ -107,6 +131,31 @@ impl Stepper {
                 self.t = previous.1;
                 Err(Stopped { time: self.t, reason })
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simulation::maneuver::by_name;
+    use crate::simulation::setup::build_model;
+    use crate::slosh::loads::CargoMode;
+
+    #[test]
+    fn reusing_the_end_evaluation_as_first_stage_is_exact() {
+        let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
+        let m = build_model(None, "circular", 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
+        let mut cached = Stepper::new(&m, man.speed, 0.0, 0.01).unwrap();
+        let mut fresh = cached.clone();
+        for k in 0..300 {
+            let (s, p) = man.inputs(k as f64 * 0.01);
+            let u = VehicleInputs::new(s, p);
+            let h = (k + 1) as f64 * 0.01 - cached.t;
+            cached.advance(&m, &u, h).unwrap();
+            let mut f = |t: f64, x: &[f64]| m.derivatives(t, x, &u);
+            fresh.advance_with(&m, &mut f, &u, h).unwrap();
+            assert_eq!(cached.x, fresh.x, "step {k}");
         }
     }
 }
