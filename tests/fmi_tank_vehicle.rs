@@ -211,7 +211,8 @@ fn per_wheel_override_follows_the_two_lag_response() {
     }
     let p = get(c, &chambers);
     println!("after 1 s: chambers {:?} kPa; max error to the closed form {max_err:e} (of 300 kPa)", p.iter().map(|x| (x / 1e3 * 10.0).round() / 10.0).collect::<Vec<_>>());
-    assert!(max_err < 1e-6);
+    // RK4 at the 10 ms sub-step on the 75 ms delay lag: about (h/T)^4 / 120 per step
+    assert!(max_err < 1e-5);
     assert!(p.iter().enumerate().all(|(k, x)| k == 7 || *x > 150e3));
     // the overridden wheel keeps spinning while the braked ones slow down
     let slip = get(c, &[vr::WHEEL_SLIP + 7, vr::WHEEL_SLIP + 6]);
@@ -252,9 +253,8 @@ fn leaving_the_valid_roll_range_discards_without_nan() {
     assert_eq!(status, 2, "fmi2Discard expected");
     assert_eq!(m.1, "logStatusDiscard");
     assert!(m.2.contains("outside the model's valid range"), "{}", m.2);
-    // (with the default springs, which carry no tension, the trailer body tips over its
-    // outer springs before every inside trailer wheel has lifted off: rollover_seen is
-    // reported, not asserted)
+    // the inside trailer wheels lift off (rollover = true) before the roll leaves the range
+    assert!(rollover_seen);
     unsafe {
         let mut terminated = 0;
         assert_eq!(fmi2GetBooleanStatus(c, 3, &mut terminated), 0);
