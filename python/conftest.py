@@ -20,6 +20,6 @@ def tank_slosh_fmu():
 @pytest.fixture(scope="session")
 def library_reference():
     """The cargo library's outputs for the bench inputs, written by tests/fmi_reference.rs."""
-    subprocess.run(["cargo", "test", "--test", "fmi_reference"], cwd=REPO, check=True,
+    subprocess.run(["cargo", "test", "--release", "--test", "fmi_reference"], cwd=REPO, check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return json.loads(REFERENCE.read_text())

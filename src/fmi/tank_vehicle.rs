@@ -568,7 +568,7 @@ impl Model for TankVehicle {
             if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
                 return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
             }
-            m.simulation = Some(Simulation { model, stepper: Stepper { x, t, internal_step, static_fz } });
+            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz) });
         }
         r.finish()?;
         *self = m;

@@ -66,6 +66,13 @@ impl Stepper {
         Ok(Self { x, t: t0, internal_step, static_fz: ev.wheel_fz, cache: None })
     }
 
+    /// A stepper at a saved state (FMU state restore). The first-stage cache starts empty:
+    /// the right-hand side is a deterministic function of (x, inputs), so recomputing it gives
+    /// the same bits as the cached value would.
+    pub fn from_parts(x: Vec<f64>, t: f64, internal_step: f64, static_fz: Vec<f64>) -> Self {
+        Self { x, t, internal_step, static_fz, cache: None }
+    }
+
     /// Call after changing `x` from outside.
     pub fn invalidate(&mut self) {
         self.cache = None;
