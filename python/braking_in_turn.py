@@ -19,7 +19,7 @@ G = 9.80665
 ROLL_GAIN = np.radians(6.0)  # rad per g of lateral acceleration (assumed, see above)
 OUTPUTS = ["cargo.cg.x", "cargo.cg.y", "cargo.cg.z", "cargo.mass", "cargo.Ixx", "cargo.Iyy", "cargo.Izz",
            "cargo.force.x", "cargo.force.y", "cargo.force.z", "cargo.moment.x", "cargo.moment.y", "cargo.moment.z"]
-INPUTS = ["accel.x", "accel.y", "accel.z", "tank.roll"]
+INPUTS = ["accel.x", "accel.y", "accel.z", "tank.roll", "tank.pitch"]
 
 
 def ramp(t, t0, t1):
@@ -38,6 +38,7 @@ def maneuver(stop_time=10.0, dt=0.05):
     table["accel.y"] = a_lat * np.cos(roll)
     table["accel.z"] = -a_lat * np.sin(roll)
     table["tank.roll"] = roll
+    table["tank.pitch"] = 0.0  # level road; the braking pitch of the tank is neglected here
     return table
 
 
