@@ -74,32 +74,13 @@ pub mod vr {
     pub const CHAMBER_ESTIMATE: u32 = 700;
 }
 
+/// Parameters of the controller: non-negative, optional unit.
 const fn real_param(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, start: f64, description: &'static str) -> Variable {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::Real { start: Some(start), unit, display_unit: None, min: Some(0.0), max: None },
-    }
+    Variable::real_parameter_in(name, value_reference, unit, start, Some(0.0), None, description)
 }
 
 const fn real_out(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, description: &'static str) -> Variable {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        kind: Kind::Real { start: None, unit, display_unit: None, min: None, max: None },
-    }
-}
-
-const fn discrete_out(name: &'static str, value_reference: u32, kind: Kind, description: &'static str) -> Variable {
-    Variable { name, value_reference, description, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), kind }
+    Variable::real_output_in(name, value_reference, unit, None, description)
 }
 
 const D: AbsDefaults = AbsDefaults::get();
@@ -171,13 +152,13 @@ macro_rules! abs_variables {
             real_param("abs.exit_time", vr::EXIT_TIME, Some(&SECOND), D.exit, "time at the treadle demand after which a channel leaves ABS control (engineering choice)"),
             Variable::real_input("vehicle.speed", vr::VEHICLE_SPEED, &METRE_PER_SECOND, Some("km/h"), 0.0, "reference speed for the slip (connect TankVehicle tractor.speed), >= 0"),
             Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0, "treadle (foot-valve) pressure, gauge; the same signal TankVehicle receives"),
-            discrete_out("abs.active", vr::ACTIVE, Kind::Boolean { start: None }, "true while any channel overrides the treadle"),
+            Variable::discrete_output("abs.active", vr::ACTIVE, Kind::Boolean { start: None }, "true while any channel overrides the treadle"),
             $(Variable::real_input(concat!("wheel.omega[", $k, "]"), vr::OMEGA + $k, &RADIAN_PER_SECOND, None, 0.0, concat!("spin of wheel end ", $k, " (TankVehicle wheel.omega[", $k, "]), positive rolling forward")),)*
             $(real_out(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, Some(&PASCAL), concat!("chamber pressure command of wheel end ", $k, " (to TankVehicle brake.pressure_cmd[", $k, "]); the treadle when not overriding")),)*
-            $(discrete_out(concat!("brake.override[", $k, "]"), vr::OVERRIDE + $k, Kind::Boolean { start: None }, concat!("ABS controls wheel end ", $k, " (to TankVehicle brake.override[", $k, "])")),)*
+            $(Variable::discrete_output(concat!("brake.override[", $k, "]"), vr::OVERRIDE + $k, Kind::Boolean { start: None }, concat!("ABS controls wheel end ", $k, " (to TankVehicle brake.override[", $k, "])")),)*
             $(real_out(concat!("abs.slip[", $k, "]"), vr::SLIP + $k, None, concat!("longitudinal slip of wheel end ", $k, " seen by the ABS, (omega r - v) / v, negative braking")),)*
             $(real_out(concat!("abs.wheel_accel[", $k, "]"), vr::WHEEL_ACCEL + $k, Some(&METRE_PER_SECOND_SQUARED), concat!("filtered peripheral acceleration of wheel end ", $k, ", positive speeding up")),)*
-            $(discrete_out(concat!("abs.phase[", $k, "]"), vr::PHASE + $k, Kind::Integer { start: None, min: Some(0), max: Some(5) }, concat!("control phase of wheel end ", $k, ": 0 inactive, 1 hold, 2 release, 3 hold (recovering), 4 fast apply, 5 stepped re-apply")),)*
+            $(Variable::discrete_output(concat!("abs.phase[", $k, "]"), vr::PHASE + $k, Kind::Integer { start: None, min: Some(0), max: Some(5) }, concat!("control phase of wheel end ", $k, ": 0 inactive, 1 hold, 2 release, 3 hold (recovering), 4 fast apply, 5 stepped re-apply")),)*
             $(real_out(concat!("abs.chamber_estimate[", $k, "]"), vr::CHAMBER_ESTIMATE + $k, Some(&PASCAL), concat!("observer estimate of the chamber pressure of wheel end ", $k)),)*
         ]
     };

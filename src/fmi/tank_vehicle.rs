@@ -94,40 +94,12 @@ pub mod vr {
     pub const CHAMBER_PRESSURE: u32 = 400;
 }
 
-const fn string_parameter(name: &'static str, value_reference: u32, start: &'static str, description: &'static str) -> Variable {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::String { start: Some(start) },
-    }
-}
-
 const fn ratio_parameter(name: &'static str, value_reference: u32, start: f64, min: Option<f64>, max: Option<f64>, description: &'static str) -> Variable {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::Real { start: Some(start), unit: Some(&RATIO), display_unit: None, min, max },
-    }
+    Variable::real_parameter(name, value_reference, &RATIO, start, min, max, description)
 }
 
 const fn ratio_output(name: &'static str, value_reference: u32, description: &'static str) -> Variable {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        kind: Kind::Real { start: None, unit: Some(&RATIO), display_unit: None, min: None, max: None },
-    }
+    Variable::real_output(name, value_reference, &RATIO, None, description)
 }
 
 macro_rules! variables_table {
@@ -137,17 +109,17 @@ macro_rules! variables_table {
                 "initial forward speed of the straight-running vehicle in static equilibrium (t = start time); with speed.mode = constant also the speed the drive controller holds"),
             ratio_parameter("road.mu", vr::ROAD_MU, 1.0, Some(0.0), None,
                 "road friction scale of the Magic Formula tire forces (1 = dry, the .tir's own surface; the wet-road maneuvers use 0.5); must be > 0"),
-            string_parameter("tank.shape", vr::TANK_SHAPE, DEFAULT_SHAPE,
+            Variable::string_parameter("tank.shape", vr::TANK_SHAPE, DEFAULT_SHAPE,
                 "tank cross-section: a name of data/tank_catalog.csv (circular, modified_oval, elliptic, modified_square, OPT1, ...) or the path of a custom section file; cleanbore tank, 12.19 m long"),
             ratio_parameter("cargo.fill", vr::CARGO_FILL, DEFAULT_FILL, Some(0.0), Some(1.0),
                 "volume fill ratio of the tank (liquid volume / tank volume), in (0, 1]"),
             Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None,
                 "liquid density (water 1000)"),
-            string_parameter("cargo.model", vr::CARGO_MODEL, "quasi_static",
+            Variable::string_parameter("cargo.model", vr::CARGO_MODEL, "quasi_static",
                 "\"quasi_static\": the free surface follows the tank's specific force (3-D quasi-static load shift); \"rigid\": the equivalent rigid cargo (c.g. and inertia frozen at the static, level position)"),
-            string_parameter("speed.mode", vr::SPEED_MODE, "free",
+            Variable::string_parameter("speed.mode", vr::SPEED_MODE, "free",
                 "\"free\": no drive torque (rolling and braking); \"constant\": a PI drive controller on the drive axles holds speed.initial (thesis ch. 4 constant-speed model)"),
-            string_parameter("vehicle.file", vr::VEHICLE_FILE, "",
+            Variable::string_parameter("vehicle.file", vr::VEHICLE_FILE, "",
                 "optional TOML file with a complete vehicle parameter set (format of data/vehicle_dynamic.toml, 6 axles); empty = the built-in defaults; a relative path is taken from the importer's working directory"),
             Variable::real_input("steer", vr::STEER, &RADIAN, Some("deg"), 0.0,
                 "road-wheel steer angle of the steer axle (both wheels), positive = steering left (rotation about +z)"),

@@ -208,6 +208,19 @@ impl Variable {
         max: Option<f64>,
         description: &'static str,
     ) -> Variable {
+        Variable::real_parameter_in(name, value_reference, Some(unit), start, min, max, description)
+    }
+
+    /// [`Variable::real_parameter`] with an optional unit (None: dimensionless, no unit declared).
+    pub const fn real_parameter_in(
+        name: &'static str,
+        value_reference: u32,
+        unit: Option<&'static Unit>,
+        start: f64,
+        min: Option<f64>,
+        max: Option<f64>,
+        description: &'static str,
+    ) -> Variable {
         Variable {
             name,
             value_reference,
@@ -215,8 +228,26 @@ impl Variable {
             causality: Causality::Parameter,
             variability: Variability::Fixed,
             initial: Some(Initial::Exact),
-            kind: Kind::Real { start: Some(start), unit: Some(unit), display_unit: None, min, max },
+            kind: Kind::Real { start: Some(start), unit, display_unit: None, min, max },
         }
+    }
+
+    /// A fixed String parameter with an exact start value.
+    pub const fn string_parameter(name: &'static str, value_reference: u32, start: &'static str, description: &'static str) -> Variable {
+        Variable {
+            name,
+            value_reference,
+            description,
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::String { start: Some(start) },
+        }
+    }
+
+    /// A discrete calculated output of any kind (Boolean, Integer).
+    pub const fn discrete_output(name: &'static str, value_reference: u32, kind: Kind, description: &'static str) -> Variable {
+        Variable { name, value_reference, description, causality: Causality::Output, variability: Variability::Discrete, initial: Some(Initial::Calculated), kind }
     }
 
     /// A continuous Real input with its start value and an optional display unit.
@@ -247,6 +278,17 @@ impl Variable {
         display_unit: Option<&'static str>,
         description: &'static str,
     ) -> Variable {
+        Variable::real_output_in(name, value_reference, Some(unit), display_unit, description)
+    }
+
+    /// [`Variable::real_output`] with an optional unit (None: dimensionless, no unit declared).
+    pub const fn real_output_in(
+        name: &'static str,
+        value_reference: u32,
+        unit: Option<&'static Unit>,
+        display_unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Variable {
         Variable {
             name,
             value_reference,
@@ -254,7 +296,7 @@ impl Variable {
             causality: Causality::Output,
             variability: Variability::Continuous,
             initial: Some(Initial::Calculated),
-            kind: Kind::Real { start: None, unit: Some(unit), display_unit, min: None, max: None },
+            kind: Kind::Real { start: None, unit, display_unit, min: None, max: None },
         }
     }
 }
