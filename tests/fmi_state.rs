@@ -2,8 +2,7 @@
 //! (TankSlosh, AbsController) through the library's C API (the functions the .so exports),
 //! and AbsController's golden modelDescription.xml. AbsController is driven in closed loop
 //! by twelve one-wheel-end rigs (tankdyn::control::rig, independent of the controller).
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::Mutex;
+use std::ffi::{c_char, CStr};
 use tankdyn::control::rig::QuarterRig;
 use tankdyn::fmi::abs_controller::{self, WHEEL_ENDS};
 use tankdyn::fmi::ffi::*;
@@ -11,39 +10,10 @@ use tankdyn::fmi::tank_slosh;
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
 
-struct Log(Mutex<Vec<(i32, String, String)>>);
+#[path = "fmi_common/mod.rs"]
+mod fmi_common;
+use fmi_common::{get, instantiate, Log};
 
-/// Non-variadic logger with the x86-64 System V ABI of `logger(env, name, status, cat, "%s", text)`.
-unsafe extern "C" fn capture(env: *mut c_void, _n: *const c_char, status: i32, cat: *const c_char, fmt: *const c_char, text: *const c_char) {
-    let log = &*(env as *const Log);
-    assert_eq!(CStr::from_ptr(fmt).to_str().unwrap(), "%s");
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.0.lock().unwrap().push((status, s(cat), s(text)));
-}
-
-impl Log {
-    fn new() -> Log {
-        Log(Mutex::new(Vec::new()))
-    }
-    fn last(&self) -> String {
-        self.0.lock().unwrap().last().map(|m| m.2.clone()).unwrap_or_default()
-    }
-}
-
-fn instantiate(log: &Log, guid: &str) -> Fmi2Component {
-    type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
-    let cb = Fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Plain, Fmi2CallbackLogger>(capture) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    };
-    let guid = CString::new(guid).unwrap();
-    let c = unsafe { fmi2Instantiate(c"x".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
-    assert!(!c.is_null());
-    c
-}
 
 fn init(c: Fmi2Component) {
     unsafe {
@@ -55,12 +25,6 @@ fn init(c: Fmi2Component) {
 
 fn set(c: Fmi2Component, vrs: &[u32], values: &[f64]) {
     assert_eq!(unsafe { fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, 0);
-}
-
-fn get(c: Fmi2Component, vrs: &[u32]) -> Vec<f64> {
-    let mut out = vec![f64::NAN; vrs.len()];
-    assert_eq!(unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, 0);
-    out
 }
 
 fn get_bool(c: Fmi2Component, vrs: &[u32]) -> Vec<bool> {

@@ -1,55 +1,20 @@
 //! TankSlosh through the C API of the library (the same functions the .so exports): the
 //! state-machine probes, outputs in initialization mode, two instances in two threads,
 //! fmi2Discard and the status queries, the golden modelDescription.xml.
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::Mutex;
 use tankdyn::fmi::ffi::*;
 use tankdyn::fmi::tank_slosh::{vr, GUID, INFO};
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
 
-struct Log(Mutex<Vec<(i32, String, String)>>);
+#[path = "fmi_common/mod.rs"]
+mod fmi_common;
+use fmi_common::{get, instantiate_raw as instantiate, Log};
 
-/// Non-variadic logger with the x86-64 System V ABI of `logger(env, name, status, cat, "%s", text)`.
-unsafe extern "C" fn capture(env: *mut c_void, _n: *const c_char, status: i32, cat: *const c_char, fmt: *const c_char, text: *const c_char) {
-    let log = &*(env as *const Log);
-    assert_eq!(CStr::from_ptr(fmt).to_str().unwrap(), "%s", "the FMU must log through \"%s\"");
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.0.lock().unwrap().push((status, s(cat), s(text)));
-}
-
-impl Log {
-    fn new() -> Log {
-        Log(Mutex::new(Vec::new()))
-    }
-    fn last(&self) -> String {
-        self.0.lock().unwrap().last().map(|m| m.2.clone()).unwrap_or_default()
-    }
-}
-
-fn instantiate(log: &Log, guid: &str) -> Fmi2Component {
-    type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
-    let cb = Fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Plain, Fmi2CallbackLogger>(capture) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    };
-    let guid = CString::new(guid).unwrap();
-    unsafe { fmi2Instantiate(c"tank".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) }
-}
 
 const OUTPUTS: [u32; 13] = [
     vr::CG_X, vr::CG_Y, vr::CG_Z, vr::MASS, vr::IXX, vr::IYY, vr::IZZ,
     vr::FORCE_X, vr::FORCE_Y, vr::FORCE_Z, vr::MOMENT_X, vr::MOMENT_Y, vr::MOMENT_Z,
 ];
-
-fn get(c: Fmi2Component, vrs: &[u32]) -> Vec<f64> {
-    let mut out = vec![f64::NAN; vrs.len()];
-    assert_eq!(unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, 0);
-    out
-}
 
 fn set(c: Fmi2Component, vrs: &[u32], values: &[f64]) -> i32 {
     unsafe { fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }

@@ -3,8 +3,7 @@
 //! equilibrium), the FMU run equal to the native held-input run, the per-wheel-end brake
 //! override (ABS interface) against the closed-form two-lag response, and fmi2Discard when the
 //! roll leaves the valid range (never NaN).
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::sync::Mutex;
+use std::ffi::CString;
 use tankdyn::fmi::ffi::*;
 use tankdyn::fmi::tank_vehicle::{build_vehicle, output_index, vr, TankVehicleParameters, GUID, INFO, INTERNAL_STEP, WHEEL_ENDS};
 use tankdyn::fmi::variables::Kind;
@@ -13,41 +12,14 @@ use tankdyn::simulation::runner::run_held;
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
 
-struct Log(Mutex<Vec<(i32, String, String)>>);
-
-impl Log {
-    fn new() -> Log {
-        Log(Mutex::new(Vec::new()))
-    }
-}
-
-unsafe extern "C" fn capture(env: *mut c_void, _n: *const c_char, status: i32, cat: *const c_char, fmt: *const c_char, text: *const c_char) {
-    let log = &*(env as *const Log);
-    assert_eq!(CStr::from_ptr(fmt).to_str().unwrap(), "%s");
-    let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    log.0.lock().unwrap().push((status, s(cat), s(text)));
-}
+#[path = "fmi_common/mod.rs"]
+mod fmi_common;
+use fmi_common::{get, Log};
 
 fn instantiate(log: &Log) -> Fmi2Component {
-    type Plain = unsafe extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
-    let cb = Fmi2CallbackFunctions {
-        logger: Some(unsafe { std::mem::transmute::<Plain, Fmi2CallbackLogger>(capture) }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: log as *const Log as *mut c_void,
-    };
-    let guid = CString::new(GUID).unwrap();
-    let c = unsafe { fmi2Instantiate(c"vehicle".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
-    assert!(!c.is_null());
-    c
+    fmi_common::instantiate(log, GUID)
 }
 
-fn get(c: Fmi2Component, vrs: &[u32]) -> Vec<f64> {
-    let mut out = vec![f64::NAN; vrs.len()];
-    assert_eq!(unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, 0);
-    out
-}
 
 fn set(c: Fmi2Component, vrs: &[u32], values: &[f64]) {
     assert_eq!(unsafe { fmi2SetReal(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }, 0);
