@@ -25,7 +25,8 @@ OUTPUTS = ["cargo.cg.x", "cargo.cg.y", "cargo.cg.z", "cargo.mass", "cargo.Ixx", 
 
 def test_every_fmu_validates_without_problems():
     fmus = sorted(FMU_DIR.glob("*.fmu"))
-    assert fmus, "no FMU in fmu/"
+    missing = {"TankSlosh.fmu", "TankVehicle.fmu", "AbsController.fmu"} - {f.name for f in fmus}
+    assert not missing, f"not packaged: {sorted(missing)}"
     for fmu in fmus:
         problems = validate_fmu(str(fmu))
         assert problems == [], f"{fmu.name}: {problems}"
