@@ -17,6 +17,7 @@
 //! | simulation | [`simulation`] | integrators, maneuvers |
 //! | fmi | [`fmi`] | FMI 2.0 CS: variables tables, models, state machine, C API (the only `unsafe`) |
 //! | packaging | [`packaging`] | modelDescription.xml and `.fmu` archives |
+//! | reference | [`reference`] | cross-check reference results shipped in `reference/<Model>/` and in the FMUs |
 //!
 //! Axes follow ISO 8855 everywhere: x forward, y left, z up; roll positive right side down
 //! (a positive rotation about +x). Units are SI.
@@ -31,6 +32,7 @@ pub mod control;
 pub mod simulation;
 pub mod fmi;
 pub mod packaging;
+pub mod reference;
 pub mod plot;
 
 /// Standard gravity, m/s^2 (ISO 80000-3).

@@ -3,7 +3,9 @@
 //! An FMU is a zip archive with `modelDescription.xml` (generated from the model's variables
 //! table), `binaries/linux64/<modelIdentifier>.so` (this crate's cdylib, which serves every
 //! model and picks one by GUID), `documentation/index.html` (variables table, conventions,
-//! an example) and `model.png` (a drawing of the model).
+//! an example), `model.png` (a drawing of the model) and, for the models of
+//! [`crate::reference::MODELS`], the cross-check reference results under
+//! `extra/reference/` (the shipped copies of `reference/<Model>/`, byte for byte).
 #![forbid(unsafe_code)]
 
 use crate::fmi::model::ModelInfo;
@@ -24,6 +26,8 @@ pub enum PackagingError {
     Zip { path: PathBuf, source: zip::result::ZipError },
     #[error("drawing of {model}: {reason}")]
     Drawing { model: &'static str, reason: String },
+    #[error(transparent)]
+    Reference(#[from] crate::reference::ReferenceError),
     #[error("golden copy {path} differs from the generated modelDescription.xml of {model}; regenerate with `cargo run --release -- package --update-golden`")]
     GoldenMismatch { path: PathBuf, model: &'static str },
 }
@@ -216,8 +220,24 @@ pub fn default_library_path() -> PathBuf {
     dir.join("libtankdyn.so")
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` and return its path.
+/// Write `<out_dir>/<modelIdentifier>.fmu` and return its path (no `extra/` files).
 pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<PathBuf, PackagingError> {
+    write_fmu_with_extra(info, library, out_dir, &[])
+}
+
+/// The `extra/` entries of a model's FMU: `extra/reference/<file>` for each shipped reference
+/// file in `<reference_dir>/<Model>/` (an error if one is missing), none for other models.
+pub fn reference_entries(reference_dir: &Path, info: &ModelInfo) -> Result<Vec<(String, Vec<u8>)>, PackagingError> {
+    if !crate::reference::MODELS.contains(&info.model_identifier) {
+        return Ok(Vec::new());
+    }
+    let files = crate::reference::read_shipped(reference_dir, info.model_identifier)?;
+    Ok(files.into_iter().map(|(name, bytes)| (format!("{}/{name}", crate::reference::FMU_FOLDER), bytes)).collect())
+}
+
+/// Write `<out_dir>/<modelIdentifier>.fmu` with the additional archive entries `extra`
+/// (path in the archive, bytes) and return its path.
+pub fn write_fmu_with_extra(info: &ModelInfo, library: &Path, out_dir: &Path, extra: &[(String, Vec<u8>)]) -> Result<PathBuf, PackagingError> {
     let binary = std::fs::read(library).map_err(|source| PackagingError::MissingLibrary { path: library.to_path_buf(), source })?;
     std::fs::create_dir_all(out_dir).map_err(|source| PackagingError::Write { path: out_dir.to_path_buf(), source })?;
     let png_path = out_dir.join(format!(".{}.model.png", info.model_identifier));
@@ -234,6 +254,7 @@ pub fn write_fmu(info: &ModelInfo, library: &Path, out_dir: &Path) -> Result<Pat
         ("documentation/index.html".into(), documentation_html(info).into_bytes()),
         ("model.png".into(), png),
     ];
+    let entries = entries.into_iter().chain(extra.iter().cloned());
     let zerr = |source| PackagingError::Zip { path: fmu_path.clone(), source };
     for (name, bytes) in entries {
         zip.start_file(name, options).map_err(zerr)?;

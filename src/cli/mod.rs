@@ -7,6 +7,7 @@ mod section;
 mod simulate;
 mod slosh;
 mod optimize;
+mod reference;
 use package::PackageArgs;
 
 #[derive(Parser)]
@@ -30,6 +31,8 @@ enum Command {
     Rollover(rollover::RolloverArgs),
     /// Run a maneuver of the dynamic vehicle model natively (CSV + PNG + FMPy input CSV)
     Simulate(simulate::SimulateArgs),
+    /// Write the cross-check reference results (<Model>_in.csv, _ref.csv, _ref.opt) to reference/
+    Reference(reference::ReferenceArgs),
 }
 
 
@@ -42,5 +45,6 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Optimize(a) => optimize::run(a),
         Command::Rollover(a) => rollover::run(a),
         Command::Simulate(a) => simulate::run(a),
+        Command::Reference(a) => reference::run(a),
     }
 }

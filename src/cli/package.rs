@@ -29,7 +29,8 @@ pub fn run(args: PackageArgs) -> Result<(), Box<dyn std::error::Error>> {
             Some(path) => path.clone(),
             None => build_cdylib()?,
         };
-        let path = tankdyn::packaging::write_fmu(info, &library, &args.out)?;
+        let extra = tankdyn::packaging::reference_entries(&root.join("reference"), info)?;
+        let path = tankdyn::packaging::write_fmu_with_extra(info, &library, &args.out, &extra)?;
         println!("wrote {} ({} {})", path.display(), info.model_identifier, info.guid);
     }
     if !args.update_golden {
