@@ -35,10 +35,17 @@
 //! * lateral/vertical first moments: `H(D) = D Q(D) - S(D) n` likewise;
 //! * longitudinal first moment: `G1(D) = (D² A - n·S·n)/2` (antiderivative of `d A(d)`).
 //!
+//! * second moments (inertia): the same construction one order up, with the third area
+//!   moments of the clip ([`Section::clip_with_third`]): `∫ (x - x_m)^j F_f dx` from
+//!   `Φ_j(D) = (t^(j+1) F_f - ∫ f w^(j+1) dA)/(j+1)`, `t = D - d_m`, `w = n·p - d_m`
+//!   (`Tank::closed_form_moments`), so a whole evaluation costs a few clips.
+//!
 //! Those closed forms hold for every pattern where the surface meets a head, the top or the
 //! bottom (the clip returns the empty or full section beyond the support), and are used
-//! whenever they are well conditioned (the span of `d` over the compartment is not tiny).
-//! The second moments (inertia) need third moments of the clip; they are integrated along `x`
+//! whenever they are well conditioned: the volume and lateral/vertical moments when the span
+//! of `d` over the compartment exceeds 1e-3 of the section's extent, everything when it
+//! exceeds 5 % (the inertia's cancellation grows like (extent/span)^3). Below that span the
+//! second moments are integrated along `x`
 //! with Gauss-Legendre on the pieces between the stations where `A(d(x))` changes analytic
 //! form: where the surface line passes a junction of boundary segments, and where it
 //! reaches the support extremes of the section (meets the bottom or the top). Pieces where a
