@@ -123,26 +123,13 @@ pub struct Instance {
     instance_name: String,
     info: &'static ModelInfo,
     model: Box<dyn Model>,
-    state: State,
     logger: Option<LogSink>,
     /// Debug logging on, per category (index into the model's log categories).
     category_on: Vec<bool>,
     resource_path: Option<PathBuf>,
-    tolerance: Option<f64>,
-    start_time: f64,
-    stop_time: Option<f64>,
-    time: f64,
-    last_successful_time: f64,
-    model_terminated: bool,
-    /// Status the last fmi2DoStep returned (for fmi2GetStatus(fmi2DoStepStatus)).
-    last_step_status: Status,
-    /// First derivatives of Real inputs set by fmi2SetRealInputDerivatives, (vr, du/dt).
-    /// They stay in force until set again (or fmi2Reset); the base value is the input's
-    /// current value, which after each step is the extrapolated end value.
-    input_derivatives: Vec<(u32, f64)>,
-    /// d(output)/dt over the last communication step, (vr, value), for
-    /// fmi2GetRealOutputDerivatives.
-    output_derivatives: Vec<(u32, f64)>,
+    /// Mode, time keeping, last step status and input/output derivatives: what an FMU state
+    /// saves besides the model's own bytes.
+    glue: GlueState,
     capabilities: Capabilities,
 }
 
@@ -165,8 +152,14 @@ struct GlueState {
     time: f64,
     last_successful_time: f64,
     model_terminated: bool,
+    /// Status the last fmi2DoStep returned (for fmi2GetStatus(fmi2DoStepStatus)).
     last_step_status: Status,
+    /// First derivatives of Real inputs set by fmi2SetRealInputDerivatives, (vr, du/dt).
+    /// They stay in force until set again (or fmi2Reset); the base value is the input's
+    /// current value, which after each step is the extrapolated end value.
     input_derivatives: Vec<(u32, f64)>,
+    /// d(output)/dt over the last communication step, (vr, value), for
+    /// fmi2GetRealOutputDerivatives.
     output_derivatives: Vec<(u32, f64)>,
 }
 
@@ -222,6 +215,22 @@ fn read_pairs(r: &mut StateReader<'_>, what: &'static str) -> Result<Vec<(u32, f
 }
 
 impl GlueState {
+    /// Just instantiated (fmi2Instantiate, fmi2Reset).
+    fn instantiated() -> GlueState {
+        GlueState {
+            state: State::Instantiated,
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+            time: 0.0,
+            last_successful_time: 0.0,
+            model_terminated: false,
+            last_step_status: Status::Ok,
+            input_derivatives: Vec::new(),
+            output_derivatives: Vec::new(),
+        }
+    }
+
     fn write(&self, w: &mut StateWriter) {
         w.u8(state_code(self.state))
             .opt_f64(self.tolerance)
@@ -304,19 +313,10 @@ impl Instance {
             instance_name: name,
             info,
             model,
-            state: State::Instantiated,
             logger,
             category_on: vec![logging_on; info.log_categories.len()],
             resource_path: resource_location.and_then(resource_path),
-            tolerance: None,
-            start_time: 0.0,
-            stop_time: None,
-            time: 0.0,
-            last_successful_time: 0.0,
-            model_terminated: false,
-            last_step_status: Status::Ok,
-            input_derivatives: Vec::new(),
-            output_derivatives: Vec::new(),
+            glue: GlueState::instantiated(),
             capabilities,
         };
         instance.trace(&format!(
@@ -333,10 +333,10 @@ impl Instance {
         self.info
     }
     pub fn state(&self) -> State {
-        self.state
+        self.glue.state
     }
     pub fn time(&self) -> f64 {
-        self.time
+        self.glue.time
     }
     pub fn resource_path(&self) -> Option<&std::path::Path> {
         self.resource_path.as_deref()
@@ -362,8 +362,8 @@ impl Instance {
 
     /// Log a refusal and return its status; sequence errors also move to the error state.
     fn fail(&mut self, error: GlueError) -> Status {
-        if matches!(error, GlueError::IllegalCallSequence { .. }) && self.state != State::Fatal {
-            self.state = State::Error;
+        if matches!(error, GlueError::IllegalCallSequence { .. }) && self.glue.state != State::Fatal {
+            self.glue.state = State::Error;
         }
         self.log(Status::Error, "logStatusError", &error.to_string());
         Status::Error
@@ -371,14 +371,14 @@ impl Instance {
 
     /// Log a panic caught at the FFI boundary and end the instance.
     pub fn fatal(&mut self, function: &str, message: &str) -> Status {
-        self.state = State::Fatal;
+        self.glue.state = State::Fatal;
         self.log(Status::Fatal, "logStatusError", &format!("{function}: internal error (panic): {message}"));
         Status::Fatal
     }
 
     /// Reject (without changing the state) a call to a function this FMU does not support.
     pub fn unsupported(&mut self, function: &'static str, reason: &'static str) -> Status {
-        if self.state == State::Fatal {
+        if self.glue.state == State::Fatal {
             return Status::Fatal;
         }
         self.log(Status::Error, "logStatusError", &GlueError::Unsupported { function, reason }.to_string());
@@ -396,20 +396,20 @@ impl Instance {
     }
 
     fn expect_state(&mut self, function: &'static str, allowed: &[State]) -> Result<(), Status> {
-        if self.state == State::Fatal {
+        if self.glue.state == State::Fatal {
             return Err(Status::Fatal);
         }
-        if allowed.contains(&self.state) {
+        if allowed.contains(&self.glue.state) {
             self.trace(function);
             Ok(())
         } else {
-            let state = self.state;
+            let state = self.glue.state;
             Err(self.fail(GlueError::IllegalCallSequence { function, state }))
         }
     }
 
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
-        if self.state == State::Fatal {
+        if self.glue.state == State::Fatal {
             return Status::Fatal;
         }
         if categories.is_empty() {
@@ -442,11 +442,11 @@ impl Instance {
                 return self.fail(GlueError::InvalidArgument { function: f, argument: "stopTime", value: stop.to_string(), reason: "not finite or before startTime" });
             }
         }
-        self.tolerance = tolerance;
-        self.start_time = start_time;
-        self.stop_time = stop_time;
-        self.time = start_time;
-        self.last_successful_time = start_time;
+        self.glue.tolerance = tolerance;
+        self.glue.start_time = start_time;
+        self.glue.stop_time = stop_time;
+        self.glue.time = start_time;
+        self.glue.last_successful_time = start_time;
         Status::Ok
     }
 
@@ -454,10 +454,10 @@ impl Instance {
         if let Err(s) = self.expect_state("fmi2EnterInitializationMode", &[State::Instantiated]) {
             return s;
         }
-        match self.model.enter_initialization(self.start_time) {
+        match self.model.enter_initialization(self.glue.start_time) {
             Ok(()) => {
-                self.state = State::InitializationMode;
-                self.time = self.start_time;
+                self.glue.state = State::InitializationMode;
+                self.glue.time = self.glue.start_time;
                 Status::Ok
             }
             Err(source) => self.fail(GlueError::Model { function: "fmi2EnterInitializationMode", source }),
@@ -470,7 +470,7 @@ impl Instance {
         }
         match self.model.exit_initialization() {
             Ok(()) => {
-                self.state = State::StepComplete;
+                self.glue.state = State::StepComplete;
                 Status::Ok
             }
             Err(source) => self.fail(GlueError::Model { function: "fmi2ExitInitializationMode", source }),
@@ -481,7 +481,7 @@ impl Instance {
         if let Err(s) = self.expect_state("fmi2Terminate", &[State::StepComplete, State::StepFailed, State::Error]) {
             return s;
         }
-        self.state = State::Terminated;
+        self.glue.state = State::Terminated;
         Status::Ok
     }
 
@@ -489,52 +489,13 @@ impl Instance {
     /// fmi2Instantiate (time, experiment, input and output derivatives cleared), back in
     /// the instantiated state. Logging settings and saved FMU states are kept.
     pub fn reset(&mut self) -> Status {
-        if self.state == State::Fatal {
+        if self.glue.state == State::Fatal {
             return Status::Fatal;
         }
         self.trace("fmi2Reset");
         self.model = (self.info.create)();
-        self.restore_glue(&GlueState {
-            state: State::Instantiated,
-            tolerance: None,
-            start_time: 0.0,
-            stop_time: None,
-            time: 0.0,
-            last_successful_time: 0.0,
-            model_terminated: false,
-            last_step_status: Status::Ok,
-            input_derivatives: Vec::new(),
-            output_derivatives: Vec::new(),
-        });
+        self.glue = GlueState::instantiated();
         Status::Ok
-    }
-
-    fn glue_state(&self) -> GlueState {
-        GlueState {
-            state: self.state,
-            tolerance: self.tolerance,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            time: self.time,
-            last_successful_time: self.last_successful_time,
-            model_terminated: self.model_terminated,
-            last_step_status: self.last_step_status,
-            input_derivatives: self.input_derivatives.clone(),
-            output_derivatives: self.output_derivatives.clone(),
-        }
-    }
-
-    fn restore_glue(&mut self, g: &GlueState) {
-        self.state = g.state;
-        self.tolerance = g.tolerance;
-        self.start_time = g.start_time;
-        self.stop_time = g.stop_time;
-        self.time = g.time;
-        self.last_successful_time = g.last_successful_time;
-        self.model_terminated = g.model_terminated;
-        self.last_step_status = g.last_step_status;
-        self.input_derivatives = g.input_derivatives.clone();
-        self.output_derivatives = g.output_derivatives.clone();
     }
 
     /// The model's optional capabilities (as declared in the XML).
@@ -568,7 +529,7 @@ impl Instance {
         const F: &str = "fmi2GetFMUstate";
         self.check_fmu_state_call(F)?;
         match self.model.save_state() {
-            Ok(model) => Ok(FmuState { guid: self.info.guid, glue: self.glue_state(), model }),
+            Ok(model) => Ok(FmuState { guid: self.info.guid, glue: self.glue.clone(), model }),
             Err(source) => Err(self.fail(GlueError::Model { function: F, source })),
         }
     }
@@ -593,7 +554,7 @@ impl Instance {
         match self.restored_model(&saved.model) {
             Ok(model) => {
                 self.model = model;
-                self.restore_glue(&saved.glue);
+                self.glue = saved.glue.clone();
                 Status::Ok
             }
             Err(source) => self.fail(GlueError::Model { function: F, source }),
@@ -718,16 +679,16 @@ impl Instance {
     fn settable_now(&self, var: &Variable) -> bool {
         use State::*;
         match (var.causality, var.variability) {
-            (Causality::Input, _) => matches!(self.state, Instantiated | InitializationMode | StepComplete),
-            (Causality::Parameter, Variability::Fixed) => matches!(self.state, Instantiated | InitializationMode),
-            (Causality::Parameter, Variability::Tunable) => matches!(self.state, Instantiated | InitializationMode | StepComplete),
+            (Causality::Input, _) => matches!(self.glue.state, Instantiated | InitializationMode | StepComplete),
+            (Causality::Parameter, Variability::Fixed) => matches!(self.glue.state, Instantiated | InitializationMode),
+            (Causality::Parameter, Variability::Tunable) => matches!(self.glue.state, Instantiated | InitializationMode | StepComplete),
             _ => false,
         }
     }
 
     fn check_value(&self, function: &'static str, var: &'static Variable, value: &Value) -> Result<(), GlueError> {
         if !self.settable_now(var) {
-            return Err(GlueError::NotSettable { function, name: var.name, causality: var.causality, variability: var.variability, state: self.state });
+            return Err(GlueError::NotSettable { function, name: var.name, causality: var.causality, variability: var.variability, state: self.glue.state });
         }
         match (var.kind, value) {
             (Kind::Real { min, max, .. }, Value::Real(x)) => {
@@ -796,7 +757,7 @@ impl Instance {
     /// Tolerance of the communication-point check: masters accumulate `t += h` and drift by
     /// a few ulps (FMPy sends 0.8999999999999999 for 0.9).
     pub fn time_tolerance(&self) -> f64 {
-        1e-9 * (1.0 + self.time.abs())
+        1e-9 * (1.0 + self.glue.time.abs())
     }
 
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
@@ -808,11 +769,11 @@ impl Instance {
             return self.fail(GlueError::InvalidArgument { function: f, argument: "communicationStepSize", value: step_size.to_string(), reason: "must be finite and > 0" });
         }
         let tolerance = self.time_tolerance();
-        if !current_communication_point.is_finite() || (current_communication_point - self.time).abs() > tolerance {
-            return self.fail(GlueError::WrongCommunicationPoint { requested: current_communication_point, time: self.time, tolerance });
+        if !current_communication_point.is_finite() || (current_communication_point - self.glue.time).abs() > tolerance {
+            return self.fail(GlueError::WrongCommunicationPoint { requested: current_communication_point, time: self.glue.time, tolerance });
         }
         let end = current_communication_point + step_size;
-        if let Some(stop_time) = self.stop_time {
+        if let Some(stop_time) = self.glue.stop_time {
             if end > stop_time + tolerance {
                 return self.fail(GlueError::PastStopTime { end, stop_time });
             }
@@ -828,33 +789,33 @@ impl Instance {
         };
         let status = match outcome {
             Ok(StepOutcome::Completed) => {
-                self.time = end;
-                self.last_successful_time = end;
+                self.glue.time = end;
+                self.glue.last_successful_time = end;
                 for &(vr, u0, du) in &interpolated {
                     let _ = self.set_interpolated(vr, u0 + du * step_size);
                 }
-                self.output_derivatives = match (outputs_before, self.real_outputs()) {
+                self.glue.output_derivatives = match (outputs_before, self.real_outputs()) {
                     (Some(y0), Some(y1)) => y0.iter().zip(&y1).map(|(&(vr, a), &(_, b))| (vr, (b - a) / step_size)).collect(),
                     _ => Vec::new(),
                 };
                 Status::Ok
             }
             Ok(StepOutcome::Discard { last_successful_time, reason }) => {
-                self.time = last_successful_time;
-                self.last_successful_time = last_successful_time;
-                self.model_terminated = true;
-                self.state = State::StepFailed;
-                self.output_derivatives.clear();
+                self.glue.time = last_successful_time;
+                self.glue.last_successful_time = last_successful_time;
+                self.glue.model_terminated = true;
+                self.glue.state = State::StepFailed;
+                self.glue.output_derivatives.clear();
                 self.log(Status::Discard, "logStatusDiscard", &format!("fmi2DoStep: step from {current_communication_point} by {step_size} discarded at t = {last_successful_time}: {reason}"));
                 Status::Discard
             }
             Err(source) => {
-                self.state = State::Error;
+                self.glue.state = State::Error;
                 self.log(Status::Error, "logStatusError", &GlueError::Model { function: f, source }.to_string());
                 Status::Error
             }
         };
-        self.last_step_status = status;
+        self.glue.last_step_status = status;
         status
     }
 
@@ -874,7 +835,7 @@ impl Instance {
 
     /// (vr, value at the step start, derivative) of the inputs with a non-zero derivative.
     fn interpolated_inputs(&mut self) -> Vec<(u32, f64, f64)> {
-        let derivatives: Vec<(u32, f64)> = self.input_derivatives.iter().copied().filter(|&(_, d)| d != 0.0).collect();
+        let derivatives: Vec<(u32, f64)> = self.glue.input_derivatives.iter().copied().filter(|&(_, d)| d != 0.0).collect();
         let mut out = Vec::with_capacity(derivatives.len());
         for (vr, d) in derivatives {
             if let Ok(Value::Real(u0)) = self.model.get(vr) {
@@ -942,9 +903,9 @@ impl Instance {
             }
         }
         for (&vr, &value) in value_references.iter().zip(values) {
-            match self.input_derivatives.iter_mut().find(|(v, _)| *v == vr) {
+            match self.glue.input_derivatives.iter_mut().find(|(v, _)| *v == vr) {
                 Some(entry) => entry.1 = value,
-                None => self.input_derivatives.push((vr, value)),
+                None => self.glue.input_derivatives.push((vr, value)),
             }
         }
         Status::Ok
@@ -972,7 +933,7 @@ impl Instance {
             if order != 1 {
                 return self.fail(GlueError::InvalidArgument { function: F, argument: "order", value: format!("{order} (for {})", var.name), reason: "maxOutputDerivativeOrder=1" });
             }
-            values[i] = self.output_derivatives.iter().find(|(v, _)| *v == vr).map(|&(_, d)| d).unwrap_or(0.0);
+            values[i] = self.glue.output_derivatives.iter().find(|(v, _)| *v == vr).map(|&(_, d)| d).unwrap_or(0.0);
         }
         Status::Ok
     }
@@ -985,7 +946,7 @@ impl Instance {
         const F: &str = "fmi2GetStatus";
         self.expect_state(F, Self::STATUS_STATES)?;
         match kind {
-            StatusKind::DoStepStatus => Ok(self.last_step_status),
+            StatusKind::DoStepStatus => Ok(self.glue.last_step_status),
             other => Err(self.fail(GlueError::InvalidArgument { function: F, argument: "s", value: format!("{other:?}"), reason: "only fmi2DoStepStatus is defined for fmi2GetStatus" })),
         }
     }
@@ -1005,7 +966,7 @@ impl Instance {
         match kind {
             StatusKind::PendingStatus => Ok(format!(
                 "no asynchronous step is running (canRunAsynchronuously=false); the last fmi2DoStep returned {:?}, t = {}",
-                self.last_step_status, self.time
+                self.glue.last_step_status, self.glue.time
             )),
             other => Err(self.fail(GlueError::InvalidArgument { function: F, argument: "s", value: format!("{other:?}"), reason: "only fmi2PendingStatus is defined for fmi2GetStringStatus" })),
         }
@@ -1015,7 +976,7 @@ impl Instance {
     pub fn get_real_status(&mut self, kind: StatusKind) -> Result<f64, Status> {
         self.expect_state("fmi2GetRealStatus", Self::STATUS_STATES)?;
         match kind {
-            StatusKind::LastSuccessfulTime => Ok(self.last_successful_time),
+            StatusKind::LastSuccessfulTime => Ok(self.glue.last_successful_time),
             other => Err(self.fail(GlueError::InvalidArgument { function: "fmi2GetRealStatus", argument: "s", value: format!("{other:?}"), reason: "only fmi2LastSuccessfulTime is defined for Real" })),
         }
     }
@@ -1024,7 +985,7 @@ impl Instance {
     pub fn get_boolean_status(&mut self, kind: StatusKind) -> Result<bool, Status> {
         self.expect_state("fmi2GetBooleanStatus", Self::STATUS_STATES)?;
         match kind {
-            StatusKind::Terminated => Ok(self.model_terminated),
+            StatusKind::Terminated => Ok(self.glue.model_terminated),
             other => Err(self.fail(GlueError::InvalidArgument { function: "fmi2GetBooleanStatus", argument: "s", value: format!("{other:?}"), reason: "only fmi2Terminated is defined for Boolean" })),
         }
     }
