@@ -631,76 +631,50 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     })
 }
 
-/// # Safety
-/// `c` is NULL or a live component; `value` NULL or writable.
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, value: *mut Fmi2Status) -> Fmi2Status {
-    with_component(c, "fmi2GetStatus", |comp| {
+/// A status query (fmi2Get*Status): refuse a NULL `value`, else write the instance's answer
+/// through it, or return the instance's error status.
+fn status_query<T, A>(c: Fmi2Component, function: &'static str, value: *mut T, query: impl FnOnce(&mut Instance) -> Result<A, Status>, convert: impl FnOnce(A) -> T) -> Fmi2Status {
+    with_component(c, function, |comp| {
         if value.is_null() {
-            return comp.instance.null_argument("fmi2GetStatus", "value");
+            return comp.instance.null_argument(function, "value");
         }
-        match comp.instance.get_status(StatusKind::from_raw(s)) {
-            Ok(status) => {
-                *value = status as Fmi2Status;
+        match query(&mut comp.instance) {
+            Ok(answer) => {
+                // SAFETY: `value` is non-NULL and writable (FMI 2.0 contract of the caller).
+                unsafe { *value = convert(answer) };
                 Status::Ok
             }
             Err(status) => status,
         }
     })
+}
+
+/// # Safety
+/// `c` is NULL or a live component; `value` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, value: *mut Fmi2Status) -> Fmi2Status {
+    status_query(c, "fmi2GetStatus", value, |i| i.get_status(StatusKind::from_raw(s)), |status| status as Fmi2Status)
 }
 
 /// # Safety
 /// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, s: c_int, value: *mut f64) -> Fmi2Status {
-    with_component(c, "fmi2GetRealStatus", |comp| {
-        if value.is_null() {
-            return comp.instance.null_argument("fmi2GetRealStatus", "value");
-        }
-        match comp.instance.get_real_status(StatusKind::from_raw(s)) {
-            Ok(t) => {
-                *value = t;
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    })
+    status_query(c, "fmi2GetRealStatus", value, |i| i.get_real_status(StatusKind::from_raw(s)), |x| x)
 }
 
 /// # Safety
 /// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, s: c_int, value: *mut c_int) -> Fmi2Status {
-    with_component(c, "fmi2GetIntegerStatus", |comp| {
-        if value.is_null() {
-            return comp.instance.null_argument("fmi2GetIntegerStatus", "value");
-        }
-        match comp.instance.get_integer_status(StatusKind::from_raw(s)) {
-            Ok(x) => {
-                *value = x;
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    })
+    status_query(c, "fmi2GetIntegerStatus", value, |i| i.get_integer_status(StatusKind::from_raw(s)), |x| x)
 }
 
 /// # Safety
 /// `c` is NULL or a live component; `value` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, s: c_int, value: *mut Fmi2Boolean) -> Fmi2Status {
-    with_component(c, "fmi2GetBooleanStatus", |comp| {
-        if value.is_null() {
-            return comp.instance.null_argument("fmi2GetBooleanStatus", "value");
-        }
-        match comp.instance.get_boolean_status(StatusKind::from_raw(s)) {
-            Ok(b) => {
-                *value = b as Fmi2Boolean;
-                Status::Ok
-            }
-            Err(status) => status,
-        }
-    })
+    status_query(c, "fmi2GetBooleanStatus", value, |i| i.get_boolean_status(StatusKind::from_raw(s)), |b| b as Fmi2Boolean)
 }
 
 /// # Safety
