@@ -24,6 +24,8 @@ const G: f64 = tankdyn::STANDARD_GRAVITY;
 const SPEED: f64 = 25.0;
 const DENSITY: f64 = 1000.0;
 const TANK_LENGTH: f64 = 12.19;
+/// Road-wheel steer rate of the quasi-steady runs, deg/s.
+const STEER_RATE_DEG_S: f64 = 0.1;
 
 /// The dynamic parameters of these tests: the defaults with the suspension's Coulomb friction
 /// off (the static model is then run without its hysteresis band: same springs in both).
@@ -64,14 +66,18 @@ struct Threshold {
 }
 
 fn quasi_steady_threshold(m: &VehicleModel<MagicFormula>) -> Threshold {
-    let rate = 0.25f64.to_radians();
+    quasi_steady_threshold_at(m, STEER_RATE_DEG_S)
+}
+
+fn quasi_steady_threshold_at(m: &VehicleModel<MagicFormula>, rate_deg_s: f64) -> Threshold {
+    let rate = rate_deg_s.to_radians();
     let mut s = Stepper::new(m, SPEED, 0.0, 0.001).unwrap();
     let names = output_names(s.static_fz.len());
     let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
-    let (i_r2, i_roll, i_ltr, i_ro, i_v) = (idx("trailer.yaw_rate"), idx("trailer.roll"), idx("trailer.ltr"), idx("rollover"), idx("tractor.speed"));
+    let (i_roll, i_ltr, i_ro) = (idx("trailer.roll"), idx("trailer.ltr"), idx("rollover"));
     let mut best = Threshold { accel: 0.0, roll: 0.0, ltr: 0.0, flagged: false, time: 0.0, peak: 0.0 };
     let dt = 0.02;
-    for k in 0..3000 {
+    for k in 0..((5.0 / rate_deg_s + 1.0) / dt) as usize {
         let t = k as f64 * dt;
         let u = VehicleInputs::new(rate * (t - 0.5).max(0.0), 0.0);
         let ev = match s.advance(m, &u, dt) {
@@ -82,7 +88,9 @@ fn quasi_steady_threshold(m: &VehicleModel<MagicFormula>) -> Threshold {
             }
         };
         let v = output_values(m, &s.x, &ev, &s.static_fz);
-        let a = v[i_v] * v[i_r2] / G;
+        // horizontal (heading-frame) lateral acceleration of the trailer's sprung c.g.
+        let roll = s.x[m.layout.body(1) + 3];
+        let a = (roll.cos() * ev.body_accel[1][1] - roll.sin() * ev.body_accel[1][2]) / G;
         best.peak = best.peak.max(a);
         if !best.flagged && a > best.accel {
             best = Threshold { accel: a, roll: v[i_roll], ltr: v[i_ltr], flagged: false, time: s.t, peak: best.peak };
@@ -142,9 +150,14 @@ fn static_params(m: &VehicleModel<MagicFormula>) -> rollover::VehicleParams {
         let sa = &mut s.axles[c];
         sa.axle_count = group.len() as u32;
         sa.unsprung_weight_n = group.iter().map(|&i| p.axles[i].unsprung_mass * G).sum();
-        sa.unsprung_cg_height_m = axle_height;
         sa.tire_radius_m = axle_height;
         sa.roll_centre_height_m = a0.roll_centre_height + unit_sag;
+        // the static model's springs act at the unsprung c.g. height (zu below the roll
+        // centre); the dynamic model's spring lines pass through body points at the
+        // free-geometry axle-centre height, roll_centre_height - free_radius below the roll
+        // centre: the static unsprung c.g. goes there (lash + static compression, about 5 cm,
+        // below the dynamic axle centre)
+        sa.unsprung_cg_height_m = sa.roll_centre_height_m - (a0.roll_centre_height - p.tire.free_radius);
         sa.spring_half_spread_m = 0.5 * a0.spring_spread;
         sa.inner_half_track_m = 0.5 * a0.track;
         sa.dual_spacing_m = 0.0;
@@ -168,11 +181,10 @@ fn static_threshold(m: &VehicleModel<MagicFormula>, fill: f64, model: CargoModel
     rollover::threshold(&static_params(m), &circular(), fill, LoadMode::VariableLoad, model, Loading::SteadyTurn).unwrap()
 }
 
-fn compare_with_static(mode: CargoMode, smodel: CargoModel, label: &str) -> f64 {
-    let sec = circular();
-    let m = model_with(Box::new(cargo(&sec, 0.5, mode)));
+fn compare_with_static(fill: f64, dynamic_cargo: Box<dyn CargoSource>, smodel: CargoModel, label: &str) -> f64 {
+    let m = model_with(dynamic_cargo);
     let d = quasi_steady_threshold(&m);
-    let st = static_threshold(&m, 0.5, smodel);
+    let st = static_threshold(&m, fill, smodel);
     // static: highest a up to the lift-off of the trailer axle's (index 2) inside tire (0)
     let lift = st.lift_offs.iter().find(|l| l.0 == 2 && l.1 == 0).copied();
     let (a_lift, roll_lift) = match lift {
@@ -181,25 +193,37 @@ fn compare_with_static(mode: CargoMode, smodel: CargoModel, label: &str) -> f64 
     };
     let rel = (d.accel - a_lift) / a_lift;
     println!(
-        "circular fill 0.5 {label}: trailer rollover threshold dynamic {:.4} g (trailer roll {:.4} rad, LTR {:.3}, rollover flag {}, t {:.1} s) vs static {:.4} g (trailer inside tire lift-off at roll {:.4} rad): rel {rel:+.4}; peaks of the whole runs: dynamic {:.4} g, static {:.4} g ({:?} at roll {:.4} rad)",
+        "circular fill {fill} {label}: trailer rollover threshold dynamic {:.4} g (trailer roll {:.4} rad, LTR {:.3}, rollover flag {}, t {:.1} s) vs static {:.4} g (trailer inside tire lift-off at roll {:.4} rad): rel {rel:+.4}; peaks of the whole runs: dynamic {:.4} g, static {:.4} g ({:?} at roll {:.4} rad)",
         d.accel, d.roll, d.ltr, d.flagged, d.time, a_lift, roll_lift, d.peak, st.threshold_g, st.termination, st.threshold_trailer_roll
     );
     assert!(d.flagged && lift.is_some(), "both runs must reach the trailer lift-off");
     rel
 }
 
+/// The like-for-like comparison: the static model's liquid is a roll-plane one (lateral
+/// acceleration and roll only), so the dynamic run's liquid gets the tank's lateral and vertical
+/// accelerations only ([`RollPlaneLiquid`]). The full 3-D liquid of the dynamic model also
+/// feels the longitudinal component of the trailer's centripetal acceleration (-v r in the body
+/// frame: the trailer side-slips in the turn), moves rearward onto the trailer axles and raises
+/// the threshold a little more; that run is compared too, and it must lie above the roll-plane
+/// one (the 3-D effect has the expected sign).
 #[test]
-#[ignore = "FAILS (measured, cause not found): quasi-static liquid, fill 0.5, trailer lift-off threshold dynamic 0.3271 g vs static 0.3394 g (-3.6 %) at nearly the same trailer roll (0.0834 vs 0.0813 rad)"]
 fn quasi_steady_threshold_matches_the_static_roll_model_liquid() {
-    let rel = compare_with_static(CargoMode::QuasiStatic, CargoModel::Liquid, "liquid");
-    assert!(rel.abs() < 0.03, "rel {rel}");
+    let sec = circular();
+    for fill in [0.3, 0.5, 0.7, 0.9] {
+        let rel = compare_with_static(fill, Box::new(RollPlaneLiquid(cargo(&sec, fill, CargoMode::QuasiStatic))), CargoModel::Liquid, "roll-plane liquid");
+        let rel_3d = compare_with_static(fill, Box::new(cargo(&sec, fill, CargoMode::QuasiStatic)), CargoModel::Liquid, "3-D liquid");
+        assert!(rel.abs() < 0.03, "fill {fill}: rel {rel}");
+        assert!(rel_3d >= rel - 1e-3, "fill {fill}: 3-D {rel_3d} vs roll-plane {rel}");
+    }
 }
 
 #[test]
-#[ignore = "FAILS (measured, cause not found): equivalent rigid cargo, fill 0.5, trailer lift-off threshold dynamic 0.3884 g vs static 0.4127 g (-5.9 %) at nearly the same trailer roll (0.0782 vs 0.0776 rad); independent of the steer rate"]
 fn quasi_steady_threshold_matches_the_static_roll_model_rigid() {
-    let rel = compare_with_static(CargoMode::Rigid, CargoModel::EquivalentRigid, "rigid");
-    assert!(rel.abs() < 0.03, "rel {rel}");
+    for fill in [0.3, 0.5, 0.7, 0.9] {
+        let rel = compare_with_static(fill, Box::new(cargo(&circular(), fill, CargoMode::Rigid)), CargoModel::EquivalentRigid, "rigid");
+        assert!(rel.abs() < 0.03, "fill {fill}: rel {rel}");
+    }
 }
 
 #[test]
@@ -284,3 +308,99 @@ fn sec_radius(sec: &Section) -> f64 {
     0.5 * (hi - lo)
 }
 
+
+/// Steady turn at `steer` (rad): trailer horizontal lateral acceleration (g), trailer LTR,
+/// trailer and tractor roll (rad).
+fn steady_roll_response(m: &VehicleModel<MagicFormula>, steer: f64) -> (f64, f64, f64, f64) {
+    let mut s = Stepper::new(m, SPEED, 0.0, 0.001).unwrap();
+    let lay = m.layout;
+    let mut ev = None;
+    for k in 0..600 {
+        let t = k as f64 * 0.02;
+        let u = VehicleInputs::new(steer * ((t - 0.5) / 1.0).clamp(0.0, 1.0), 0.0);
+        ev = Some(s.advance(m, &u, 0.02).unwrap());
+    }
+    let ev = ev.unwrap();
+    let o1 = lay.body(1);
+    let roll = s.x[o1 + 3];
+    let a = (roll.cos() * ev.body_accel[1][1] - roll.sin() * ev.body_accel[1][2]) / G;
+    let fz = &ev.wheel_fz;
+    let l: f64 = (3..6).map(|i| fz[2 * i]).sum();
+    let r: f64 = (3..6).map(|i| fz[2 * i + 1]).sum();
+    (a, (r - l) / (r + l), s.x[o1 + 3], s.x[lay.body(0) + 3])
+}
+
+/// Linear range, steady turns (steer ramped to 0.6 and 1.6 deg, then held): the trailer LTR
+/// and the trailer and tractor rolls agree with the static model at the same lateral
+/// acceleration within 3 %, for the default parameters and for variations that move each
+/// roll-plane element far from its default (so the agreement is not one parameter set's luck).
+/// The liquid is the roll-plane one, as the static model's ([`RollPlaneLiquid`]).
+#[test]
+fn steady_roll_response_matches_the_static_model_under_parameter_variations() {
+    let sec = circular();
+    let variants: Vec<(&str, Box<dyn Fn(&mut VehicleParams)>)> = vec![
+        ("baseline", Box::new(|_p: &mut VehicleParams| {})),
+        ("unsprung x0.2", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.unsprung_mass *= 0.2; a.roll_inertia *= 0.2; })),
+        ("fifth wheel k x0.01", Box::new(|p: &mut VehicleParams| p.fifth_wheel.roll_stiffness *= 0.01)),
+        ("fifth wheel k x100", Box::new(|p: &mut VehicleParams| p.fifth_wheel.roll_stiffness *= 100.0)),
+        ("tire kz x100", Box::new(|p: &mut VehicleParams| p.tire.vertical_stiffness *= 100.0)),
+        ("rc = 0.5", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.roll_centre_height = 0.5; })),
+        ("rc = 1.2", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.roll_centre_height = 1.2; })),
+    ];
+    let mut worst = 0.0f64;
+    for (fill, steer) in [(0.5, 0.6), (0.3, 1.6)] {
+    for (mode, smode) in [(CargoMode::Rigid, CargoModel::EquivalentRigid), (CargoMode::QuasiStatic, CargoModel::Liquid)] {
+    for (name, f) in &variants {
+        let mut p = dynamic_params();
+        f(&mut p);
+        let load: Box<dyn CargoSource> = match mode {
+            CargoMode::Rigid => Box::new(cargo(&sec, fill, mode)),
+            _ => Box::new(RollPlaneLiquid(cargo(&sec, fill, mode))),
+        };
+        let m = VehicleModel::new(p, MagicFormula::default_tire(), load, 1.0, SpeedMode::Constant { target: SPEED }).unwrap();
+        let st = static_threshold(&m, fill, smode);
+        let (a, ltr, r3, r2) = steady_roll_response(&m, f64::to_radians(steer));
+        // static at the same a (linear interpolation in the history)
+        let h = &st.history;
+        let j = h.iter().position(|q| q.lateral_accel_g > a).unwrap();
+        let (q0, q1) = (&h[j - 1], &h[j]);
+        let w = (a - q0.lateral_accel_g) / (q1.lateral_accel_g - q0.lateral_accel_g);
+        let sl = q0.load_transfer_ratio[2] + w * (q1.load_transfer_ratio[2] - q0.load_transfer_ratio[2]);
+        let sr3 = q0.trailer_roll + w * (q1.trailer_roll - q0.trailer_roll);
+        let sr2 = q0.sprung_roll[1] + w * (q1.sprung_roll[1] - q0.sprung_roll[1]);
+        let rel = [ltr / sl - 1.0, r3 / sr3 - 1.0, r2 / sr2 - 1.0];
+        println!("fill {fill} {mode:?} {name:<20} a {a:.4} g: trailer LTR dynamic {ltr:.4} static {sl:.4} ({:+.2} %), trailer roll {r3:.5} vs {sr3:.5} rad ({:+.2} %), tractor roll {r2:.5} vs {sr2:.5} rad ({:+.2} %)", 100.0 * rel[0], 100.0 * rel[1], 100.0 * rel[2]);
+        worst = rel.iter().fold(worst, |w, r| w.max(r.abs()));
+    }
+    }
+    }
+    println!("largest relative difference {:.2} %", 100.0 * worst);
+    assert!(worst < 0.03, "largest relative difference {worst}");
+}
+
+/// The ramp is slow enough to be quasi-steady: halving the steer rate moves the threshold by
+/// less than 0.2 %.
+#[test]
+fn quasi_steady_threshold_is_independent_of_the_steer_rate() {
+    let sec = circular();
+    for mode in [CargoMode::Rigid, CargoMode::QuasiStatic] {
+        let m = model_with(Box::new(cargo(&sec, 0.5, mode)));
+        let a = quasi_steady_threshold_at(&m, STEER_RATE_DEG_S);
+        let b = quasi_steady_threshold_at(&m, 0.5 * STEER_RATE_DEG_S);
+        let rel = b.accel / a.accel - 1.0;
+        println!("{mode:?} fill 0.5: threshold {:.5} g at {STEER_RATE_DEG_S} deg/s, {:.5} g at half the rate ({rel:+.2e})", a.accel, b.accel);
+        assert!(a.flagged && b.flagged && rel.abs() < 2e-3, "{rel}");
+    }
+}
+
+/// The liquid with the tank's longitudinal acceleration removed: a roll-plane liquid.
+struct RollPlaneLiquid(Cargo);
+
+impl CargoSource for RollPlaneLiquid {
+    fn state(&self, accel: [f64; 3], roll: f64, pitch: f64) -> Result<CargoState, tankdyn::slosh::SloshError> {
+        self.0.state([0.0, accel[1], accel[2]], roll, pitch)
+    }
+    fn mass(&self) -> f64 {
+        CargoSource::mass(&self.0)
+    }
+}

@@ -392,6 +392,9 @@ impl<T: TireForceModel> VehicleModel<T> {
         let mut wheel_alpha = vec![0.0; nw];
         let mut wheel_r_eff = vec![0.0; nw];
         let mut wheel_force = vec![[0.0; 2]; nw];
+        // per axle: roll-centre height above the axle centre (m), roll moment without the
+        // axle's own lateral inertia (N m)
+        let mut axle_link = vec![(0.0, 0.0); na];
         let kt = p.tire.vertical_stiffness;
         let ct = p.tire.vertical_damping;
         for (i, a) in p.axles.iter().enumerate() {
@@ -414,7 +417,10 @@ impl<T: TireForceModel> VehicleModel<T> {
                 let fz = if defl > 0.0 { (nt * (kt * defl - ct * zw_rate)).max(0.0) } else { 0.0 };
                 wheel_fz[k] = fz;
                 fz_sum += fz;
-                roll_m += yw * phia.cos() * fz;
+                // the contact lies under the cambered wheel's lowest point: the wheel centre
+                // plus its height times sin(roll) (rigid-disc kinematics, Kang 2001 eq. 3.6's
+                // R_i theta_ui term)
+                roll_m += (yw * phia.cos() + zw * phia.sin()) * fz;
                 // wheel-centre velocity over ground in the heading frame
                 let pw = [gm.x_rel, yw, gm.z_centre_rel];
                 let vh = body_to_heading(b, add(vel[b], cross(omg[b], pw)));
@@ -442,9 +448,9 @@ impl<T: TireForceModel> VehicleModel<T> {
                 let fyh = sd * fx + cd * fy;
                 wheel_force[k] = [fxh, fyh];
                 fy_sum += fyh;
-                // forces on the body: Fx at the ground point, Fy at the roll centre, Mz
+                // forces on the body: Fx at the ground point, Mz; Fy reaches it through the
+                // roll-centre link below
                 add6(&mut gen[b], wrench(heading_to_body(b, [fxh, 0.0, 0.0]), [gm.x_rel, yw, gm.z_ground_rel]));
-                add6(&mut gen[b], wrench(heading_to_body(b, [0.0, fyh, 0.0]), [gm.x_rel, yw, gm.z_rc_rel]));
                 let mzb = heading_to_body(b, [0.0, 0.0, mz]);
                 add6(&mut gen[b], [0.0, 0.0, 0.0, mzb[0], mzb[1], mzb[2]]);
                 // wheel spin
@@ -460,21 +466,39 @@ impl<T: TireForceModel> VehicleModel<T> {
                 dx[ob] = (cmd - x[ob]) / a.brake_delay;
                 dx[ob + 1] = (x[ob] - x[ob + 1]) / a.brake_time_constant;
             }
-            // suspension forces on the body (earth vertical at the spring tops) and the axle
-            let mut fs_sum = 0.0;
+            // Suspension forces in the axle frame, as the static roll model (Kang 2001 eqs.
+            // 3.1, 3.6-3.7): each spring pushes along the axle normal n = (0, -sin, cos)
+            // (heading frame) on the line through its body-fixed point; the roll-centre link
+            // (a body-fixed point the axle follows horizontally) carries the rest of the
+            // lateral force along the axle t = (0, cos, sin). The same lines act on body and
+            // axle (action = reaction), so the suspension puts no net roll moment on the
+            // vehicle. Moments on the axle are about its centre, lever arms from the body
+            // points' heading-frame positions relative to the roll centre.
+            let (sa, ca) = phia.sin_cos();
+            let rc_pt = [gm.x_rel, 0.0, gm.z_rc_rel];
+            let rc_h = body_to_heading(b, rc_pt);
+            let rc_above_axle = x[lay.body(b) + 2] + mat_vec(&rot[b], rc_pt)[2] - za;
+            let mut spring_lateral = 0.0;
+            let mut spring_vertical = 0.0;
             for s in 0..2 {
-                let ys = if s == 0 { 0.5 * a.spring_spread } else { -0.5 * a.spring_spread };
                 let f = spring_force[i][s];
-                fs_sum += f;
-                roll_m -= ys * phia.cos() * f;
-                let fb = mat_t_vec(&rot[b], [0.0, 0.0, f]);
-                add6(&mut gen[b], wrench(fb, top_pts[i][s]));
+                spring_lateral -= f * sa;
+                spring_vertical += f * ca;
+                add6(&mut gen[b], wrench(heading_to_body(b, [0.0, -f * sa, f * ca]), top_pts[i][s]));
+                let pt = body_to_heading(b, top_pts[i][s]);
+                let (y_rel, z_rel) = (pt[1] - rc_h[1], rc_above_axle + pt[2] - rc_h[2]);
+                roll_m -= f * (y_rel * ca + z_rel * sa);
             }
-            roll_m += fy_sum * a.roll_centre_height;
+            // roll-centre link force along the axle: the axle's lateral balance (its lateral
+            // inertia is in the body's mass matrix; its moment is added once the body
+            // accelerations are known, below)
+            let link = (fy_sum - spring_lateral) / ca;
+            add6(&mut gen[b], wrench(heading_to_body(b, [0.0, link * ca, link * sa]), rc_pt));
+            roll_m += za * fy_sum + rc_above_axle * link * ca;
+            axle_link[i] = (rc_above_axle, roll_m);
             dx[oa] = zad;
             dx[oa + 1] = phiad;
-            dx[oa + 2] = (fz_sum - fs_sum) / a.unsprung_mass - G;
-            dx[oa + 3] = roll_m / a.roll_inertia;
+            dx[oa + 2] = (fz_sum - spring_vertical - link * sa) / a.unsprung_mass - G;
         }
 
         // --- aerodynamic drag on the tractor at its c.g.
@@ -554,6 +578,20 @@ impl<T: TireForceModel> VehicleModel<T> {
                 dx[o + 6 + k] = nudot[b][k];
             }
             body_accel[b] = add([nudot[b][0], nudot[b][1], nudot[b][2]], cross(omg[b], vel[b]));
+        }
+
+        // --- axle roll: the axle's lateral inertia acts at its centre, `rc_above_axle` below
+        // the roll-centre link that accelerates it (heading-frame lateral acceleration of the
+        // roll-centre point)
+        for (i, a) in p.axles.iter().enumerate() {
+            let gm = &self.geom[i];
+            let b = gm.body;
+            let r = [gm.x_rel, 0.0, gm.z_rc_rel];
+            let nd = nudot[b];
+            let acc = add(add([nd[0], nd[1], nd[2]], cross([nd[3], nd[4], nd[5]], r)), add(cross(omg[b], vel[b]), cross(omg[b], cross(omg[b], r))));
+            let ay = body_to_heading(b, acc)[1];
+            let (rc_above_axle, roll_m) = axle_link[i];
+            dx[lay.axle(i) + 3] = (roll_m - rc_above_axle * a.unsprung_mass * ay) / a.roll_inertia;
         }
 
         // --- cargo loop filter: actual tank-origin kinematic acceleration (tank frame)
