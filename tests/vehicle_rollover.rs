@@ -215,6 +215,10 @@ fn quasi_steady_threshold_matches_the_static_roll_model_liquid() {
         let rel_3d = compare_with_static(fill, Box::new(cargo(&sec, fill, CargoMode::QuasiStatic)), CargoModel::Liquid, "3-D liquid");
         assert!(rel.abs() < 0.03, "fill {fill}: rel {rel}");
         assert!(rel_3d >= rel - 1e-3, "fill {fill}: 3-D {rel_3d} vs roll-plane {rel}");
+        // the 3-D liquid too, where its rearward shift is small (measured at fill 0.3: +3.2 %)
+        if fill >= 0.5 {
+            assert!(rel_3d.abs() < 0.03, "fill {fill}: 3-D liquid rel {rel_3d}");
+        }
     }
 }
 
