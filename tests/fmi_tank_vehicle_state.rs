@@ -86,3 +86,68 @@ fn tank_vehicle_state_round_trip() {
         fmi2FreeInstance(c3);
     }
 }
+
+/// An FMU state carries the data files the model was built from: after `vehicle.file` and a
+/// custom `tank.shape` file are deleted, the state still restores (same instance and a fresh
+/// one) and the run goes on bit-identically; the restored model is the file's, not the
+/// defaults.
+#[test]
+fn tank_vehicle_state_does_not_need_the_data_files_again() {
+    let dir = std::env::temp_dir().join(format!("tankdyn-state-files-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let vehicle_path = dir.join("vehicle.toml");
+    let mut params = tankdyn::vehicle::params::VehicleParams::default();
+    params.trailer.mass += 1500.0;
+    std::fs::write(&vehicle_path, params.to_toml_string().unwrap()).unwrap();
+    let shape_path = dir.join("hexagon.toml");
+    std::fs::write(&shape_path, "polygon = [[0.6, 0.0], [1.2, 0.9], [0.6, 1.8], [-0.6, 1.8], [-1.2, 0.9], [-0.6, 0.0]]\n").unwrap();
+    let set_files = |c: Fmi2Component| unsafe {
+        let v = CString::new(vehicle_path.to_str().unwrap()).unwrap();
+        let s = CString::new(shape_path.to_str().unwrap()).unwrap();
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2SetString(c, [vr::VEHICLE_FILE, vr::TANK_SHAPE].as_ptr(), 2, [v.as_ptr(), s.as_ptr()].as_ptr()), 0);
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    };
+    let c = inst();
+    set_files(c);
+    let h = 0.01;
+    run(c, 0.0, 1.5, h);
+    let mut s: Fmi2FmuState = std::ptr::null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(c, &mut s), 0) };
+    let first = run(c, 1.5, 3.0, h);
+    // the defaults' continuation differs (the file's trailer is 1.5 t heavier, the tank a hexagon)
+    let d = inst();
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(d, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(fmi2EnterInitializationMode(d), 0);
+        assert_eq!(fmi2ExitInitializationMode(d), 0);
+    }
+    run(d, 0.0, 1.5, h);
+    assert!(run(d, 1.5, 3.0, h) != first, "the file's vehicle must differ from the defaults");
+    std::fs::remove_dir_all(&dir).unwrap();
+    unsafe { assert_eq!(fmi2SetFMUstate(c, s), 0) };
+    assert!(first == run(c, 1.5, 3.0, h), "restore after the files were deleted");
+    let mut n = 0usize;
+    let bytes = unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), 0);
+        let mut b = vec![0u8; n];
+        assert_eq!(fmi2SerializeFMUstate(c, s, b.as_mut_ptr() as *mut c_char, n), 0);
+        b
+    };
+    let fresh = inst();
+    let mut s2: Fmi2FmuState = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut s2), 0);
+        assert_eq!(fmi2SetFMUstate(fresh, s2), 0);
+    }
+    assert!(first == run(fresh, 1.5, 3.0, h), "fresh instance, files deleted");
+    println!("state with the vehicle file and section file inside: {} bytes", bytes.len());
+    unsafe {
+        fmi2FreeFMUstate(c, &mut s);
+        fmi2FreeFMUstate(fresh, &mut s2);
+        fmi2FreeInstance(c);
+        fmi2FreeInstance(d);
+        fmi2FreeInstance(fresh);
+    }
+}

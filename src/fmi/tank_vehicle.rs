@@ -26,10 +26,11 @@ use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
 };
-use crate::simulation::setup::{build_model, cargo_mode, section};
+use crate::simulation::setup::{build_model_with, cargo_mode, section, ModelSources, ShapeSource};
 use crate::simulation::stepper::Stepper;
 use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
 use crate::vehicle::outputs::output_values;
+use crate::vehicle::params::VehicleParams;
 use crate::vehicle::tire::magic_formula::MagicFormula;
 use std::path::Path;
 
@@ -246,13 +247,23 @@ fn speed_mode(name: &str, speed: f64) -> Result<SpeedMode, ModelError> {
     }
 }
 
+/// Reads the data files the parameters name (`vehicle.file`, a custom `tank.shape`), once.
+pub fn read_sources(p: &TankVehicleParameters) -> Result<ModelSources, ModelError> {
+    let file = if p.vehicle_file.is_empty() { None } else { Some(Path::new(&p.vehicle_file)) };
+    ModelSources::read(file, &p.tank_shape).map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })
+}
+
 /// The library call the FMU makes: the vehicle model of these parameters (tests use the same
 /// path for their references).
 pub fn build_vehicle(p: &TankVehicleParameters) -> Result<VehicleModel<MagicFormula>, ModelError> {
+    build_vehicle_from(p, read_sources(p)?)
+}
+
+/// [`build_vehicle`] from data already read (an FMU state carries it).
+pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<VehicleModel<MagicFormula>, ModelError> {
     let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
     let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
-    let file = if p.vehicle_file.is_empty() { None } else { Some(Path::new(&p.vehicle_file)) };
-    let model = build_model(file, &p.tank_shape, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
+    let model = build_model_with(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
         .map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })?;
     let n = 2 * model.params.axles.len();
     if n != WHEEL_ENDS {
@@ -282,6 +293,8 @@ pub fn output_index(value_reference: u32) -> Option<usize> {
 struct Simulation {
     model: VehicleModel<MagicFormula>,
     stepper: Stepper,
+    /// The data files' contents the model was built from (kept for FMU states).
+    sources: ModelSources,
 }
 
 struct TankVehicle {
@@ -322,10 +335,11 @@ impl TankVehicle {
 
     fn simulation(&mut self) -> Result<&mut Simulation, ModelError> {
         if self.simulation.is_none() {
-            let model = build_vehicle(&self.parameters)?;
+            let sources = read_sources(&self.parameters)?;
+            let model = build_vehicle_from(&self.parameters, sources.clone())?;
             let stepper = Stepper::new(&model, self.parameters.speed_initial, self.start_time, INTERNAL_STEP)
                 .map_err(|e| ModelError::Physics { context: "static equilibrium", reason: e.to_string() })?;
-            self.simulation = Some(Simulation { model, stepper });
+            self.simulation = Some(Simulation { model, stepper, sources });
         }
         self.simulation.as_mut().ok_or(ModelError::Physics { context: "vehicle", reason: "not built".into() })
     }
@@ -478,7 +492,8 @@ impl Model for TankVehicle {
 
     /// FMU state (parameters, inputs, the integrator state and time, the static wheel loads
     /// of the DLF); inputs interpolated per internal RK4 step. The vehicle model itself is
-    /// rebuilt from the parameters (`vehicle.file` is read again).
+    /// rebuilt from the parameters and the data it was built from, which the state carries
+    /// (the vehicle parameter set and a custom section file's text): no file is read again.
     fn capabilities(&self) -> Capabilities {
         Capabilities { fmu_state: true, interpolation_step: Some(INTERNAL_STEP), output_derivatives: false }
     }
@@ -500,6 +515,12 @@ impl Model for TankVehicle {
             Some(sim) => {
                 let s = &sim.stepper;
                 w.bool(true).f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
+                // the data files as read when the model was built: a restore needs no file
+                w.str(&sim.sources.vehicle.to_toml_string().map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?);
+                match &sim.sources.shape {
+                    ShapeSource::Catalog(name) => w.u8(0).str(name),
+                    ShapeSource::File { path, ext, text } => w.u8(1).str(path).str(ext).str(text),
+                };
             }
         }
         Ok(w.into_bytes())
@@ -536,11 +557,19 @@ impl Model for TankVehicle {
             let t = r.finite("time")?;
             let internal_step = r.finite("internal step")?;
             let static_fz = r.f64s("static wheel loads")?;
-            let model = build_vehicle(&m.parameters)?;
+            let vehicle_toml = r.string("vehicle parameters")?;
+            let vehicle = VehicleParams::from_toml_str(&vehicle_toml, "FMU state").map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
+            let shape = match r.u8("tank shape source")? {
+                0 => ShapeSource::Catalog(r.string("tank shape name")?),
+                1 => ShapeSource::File { path: r.string("tank shape path")?, ext: r.string("tank shape extension")?, text: r.string("tank shape file")? },
+                k => return Err(StateBytesError::Invalid { what: "tank shape source", value: k.to_string() }.into()),
+            };
+            let sources = ModelSources { vehicle, shape };
+            let model = build_vehicle_from(&m.parameters, sources.clone())?;
             if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
                 return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
             }
-            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz) });
+            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz), sources });
         }
         r.finish()?;
         *self = m;

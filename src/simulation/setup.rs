@@ -29,9 +29,65 @@ pub enum SetupError {
 
 /// Catalogue name (data/tank_catalog.csv) or a custom section file.
 pub fn section(shape: &str) -> Result<Section, SetupError> {
-    match catalog::section(shape) {
-        Ok(s) => Ok(s),
-        Err(e1) => custom::load(Path::new(shape)).map_err(|e2| SetupError::Shape(shape.into(), e1.to_string(), e2.to_string())),
+    ShapeSource::read(shape)?.section()
+}
+
+/// Where a tank section comes from, as read: a catalogue name, or a custom section file's
+/// text, so the section can be built again without the file (FMU states).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShapeSource {
+    Catalog(String),
+    /// `path` as given (for messages), `ext` its lower-case extension (selects the format).
+    File { path: String, ext: String, text: String },
+}
+
+impl ShapeSource {
+    /// A catalogue name, else the file at `shape` read once.
+    pub fn read(shape: &str) -> Result<Self, SetupError> {
+        let e1 = match catalog::section(shape) {
+            Ok(_) => return Ok(Self::Catalog(shape.to_string())),
+            Err(e) => e.to_string(),
+        };
+        let path = Path::new(shape);
+        let text = std::fs::read_to_string(path).map_err(|e| SetupError::Shape(shape.into(), e1.clone(), format!("{}: {e}", path.display())))?;
+        let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+        let source = Self::File { path: shape.to_string(), ext, text };
+        source.section().map_err(|e| match e {
+            SetupError::Shape(_, _, e2) => SetupError::Shape(shape.into(), e1, e2),
+            other => other,
+        })?;
+        Ok(source)
+    }
+
+    pub fn section(&self) -> Result<Section, SetupError> {
+        match self {
+            Self::Catalog(name) => catalog::section(name).map_err(|e| SetupError::Shape(name.clone(), e.to_string(), "(not read)".into())),
+            Self::File { path, ext, text } => {
+                let p = Path::new(path);
+                custom::parse(text, ext, p)
+                    .and_then(|f| custom::build(&f, p))
+                    .map_err(|e| SetupError::Shape(path.clone(), "not a catalogue name".into(), e.to_string()))
+            }
+        }
+    }
+}
+
+/// The external data a vehicle model is built from, read once: the vehicle parameter set and
+/// the tank section's source.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelSources {
+    pub vehicle: VehicleParams,
+    pub shape: ShapeSource,
+}
+
+impl ModelSources {
+    /// Reads `vehicle_file` (None = the defaults) and the shape.
+    pub fn read(vehicle_file: Option<&Path>, shape: &str) -> Result<Self, SetupError> {
+        let vehicle = match vehicle_file {
+            Some(p) => VehicleParams::from_toml_file(p)?,
+            None => VehicleParams::default(),
+        };
+        Ok(Self { vehicle, shape: ShapeSource::read(shape)? })
     }
 }
 
@@ -53,11 +109,20 @@ pub fn build_model(
     mu: f64,
     speed_mode: SpeedMode,
 ) -> Result<VehicleModel<MagicFormula>, SetupError> {
-    let params = match vehicle_file {
-        Some(p) => VehicleParams::from_toml_file(p)?,
-        None => VehicleParams::default(),
-    };
-    let tank = Tank::cleanbore(section(shape)?, TANK_LENGTH, fill)?;
+    build_model_with(ModelSources::read(vehicle_file, shape)?, fill, density, mode, mu, speed_mode)
+}
+
+/// [`build_model`] from sources already read (e.g. restored from an FMU state).
+pub fn build_model_with(
+    sources: ModelSources,
+    fill: f64,
+    density: f64,
+    mode: CargoMode,
+    mu: f64,
+    speed_mode: SpeedMode,
+) -> Result<VehicleModel<MagicFormula>, SetupError> {
+    let params = sources.vehicle;
+    let tank = Tank::cleanbore(sources.shape.section()?, TANK_LENGTH, fill)?;
     let cargo = Cargo::new(tank, density, mode)?;
     Ok(VehicleModel::new(params, MagicFormula::default_tire(), Box::new(cargo), mu, speed_mode)?)
 }

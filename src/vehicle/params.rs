@@ -297,10 +297,20 @@ impl VehicleParams {
     pub fn from_toml_file(path: &Path) -> Result<Self, ParamsError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| ParamsError::Io { path: path.display().to_string(), reason: e.to_string() })?;
-        let p: Self = toml::from_str(&text)
-            .map_err(|e| ParamsError::Parse { path: path.display().to_string(), reason: e.to_string() })?;
+        Self::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Parses and validates a complete parameter set from TOML text; `origin` names it in errors.
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ParamsError> {
+        let p: Self = toml::from_str(text).map_err(|e| ParamsError::Parse { path: origin.to_string(), reason: e.to_string() })?;
         p.validate()?;
         Ok(p)
+    }
+
+    /// The parameter set as TOML text that [`Self::from_toml_str`] reads back exactly (every
+    /// f64 in its shortest round-trip form).
+    pub fn to_toml_string(&self) -> Result<String, ParamsError> {
+        toml::to_string(self).map_err(|e| ParamsError::Parse { path: "(serialising the vehicle parameters)".to_string(), reason: e.to_string() })
     }
 
     pub fn validate(&self) -> Result<(), ParamsError> {
