@@ -31,6 +31,28 @@ fn run(c: Fmi2Component, t0: f64, t1: f64, h: f64) -> Vec<Vec<u64>> {
     rows
 }
 
+/// The serialized bytes of FMU state `s` of instance `c`.
+fn serialize(c: Fmi2Component, s: Fmi2FmuState) -> Vec<u8> {
+    let mut n = 0usize;
+    unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), 0);
+        let mut b = vec![0u8; n];
+        assert_eq!(fmi2SerializeFMUstate(c, s, b.as_mut_ptr() as *mut c_char, n), 0);
+        b
+    }
+}
+
+/// A new instance with the deserialized state set, and that state's handle.
+fn restore_in_new_instance(bytes: &[u8]) -> (Fmi2Component, Fmi2FmuState) {
+    let fresh = inst();
+    let mut s: Fmi2FmuState = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut s), 0);
+        assert_eq!(fmi2SetFMUstate(fresh, s), 0);
+    }
+    (fresh, s)
+}
+
 #[test]
 fn tank_vehicle_state_round_trip() {
     let c = inst();
@@ -48,19 +70,8 @@ fn tank_vehicle_state_round_trip() {
     unsafe { assert_eq!(fmi2SetFMUstate(c, s), 0) };
     let again = run(c, 2.0, 5.0, h);
     assert!(first == again, "restore rerun");
-    let mut n = 0usize;
-    let bytes = unsafe {
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), 0);
-        let mut b = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c, s, b.as_mut_ptr() as *mut c_char, n), 0);
-        b
-    };
-    let fresh = inst();
-    let mut s2: Fmi2FmuState = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut s2), 0);
-        assert_eq!(fmi2SetFMUstate(fresh, s2), 0);
-    }
+    let bytes = serialize(c, s);
+    let (fresh, _state) = restore_in_new_instance(&bytes);
     assert!(first == run(fresh, 2.0, 5.0, h), "new instance");
     println!("TankVehicle state: {} bytes", bytes.len());
     // reset rerun
@@ -128,19 +139,8 @@ fn tank_vehicle_state_does_not_need_the_data_files_again() {
     std::fs::remove_dir_all(&dir).unwrap();
     unsafe { assert_eq!(fmi2SetFMUstate(c, s), 0) };
     assert!(first == run(c, 1.5, 3.0, h), "restore after the files were deleted");
-    let mut n = 0usize;
-    let bytes = unsafe {
-        assert_eq!(fmi2SerializedFMUstateSize(c, s, &mut n), 0);
-        let mut b = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c, s, b.as_mut_ptr() as *mut c_char, n), 0);
-        b
-    };
-    let fresh = inst();
-    let mut s2: Fmi2FmuState = std::ptr::null_mut();
-    unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(fresh, bytes.as_ptr() as *const c_char, bytes.len(), &mut s2), 0);
-        assert_eq!(fmi2SetFMUstate(fresh, s2), 0);
-    }
+    let bytes = serialize(c, s);
+    let (fresh, mut s2) = restore_in_new_instance(&bytes);
     assert!(first == run(fresh, 1.5, 3.0, h), "fresh instance, files deleted");
     println!("state with the vehicle file and section file inside: {} bytes", bytes.len());
     unsafe {

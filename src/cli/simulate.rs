@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use tankdyn::plot::{panels, Panel, Series};
 use tankdyn::simulation::maneuver::{by_name, names};
 use tankdyn::simulation::runner::{run as run_maneuver, run_held, Trace, INTERNAL_STEP};
-use tankdyn::simulation::setup::{build_model, cargo_mode};
+use tankdyn::simulation::setup::{build_model, cargo_mode, ModelSources};
 
 #[derive(clap::Args)]
 pub struct SimulateArgs {
@@ -53,7 +53,7 @@ pub fn run(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
     for shape in &a.shape {
         for c in &a.cargo {
             let mode = cargo_mode(c)?;
-            let model = build_model(a.vehicle.as_deref(), shape, a.fill, a.density, mode, a.mu.unwrap_or(man.mu), man.speed_mode)?;
+            let model = build_model(ModelSources::read(a.vehicle.as_deref(), shape)?, a.fill, a.density, mode, a.mu.unwrap_or(man.mu), man.speed_mode)?;
             let trace = match a.hold_inputs {
                 Some(h) => run_held(&model, &man, INTERNAL_STEP, h)?,
                 None => run_maneuver(&model, &man, INTERNAL_STEP, a.output_step)?,

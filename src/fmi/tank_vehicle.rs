@@ -26,7 +26,7 @@ use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
 };
-use crate::simulation::setup::{build_model_with, cargo_mode, section, ModelSources, ShapeSource};
+use crate::simulation::setup::{build_model, cargo_mode, section, ModelSources, ShapeSource};
 use crate::simulation::stepper::Stepper;
 use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
 use crate::vehicle::outputs::output_values;
@@ -263,7 +263,7 @@ pub fn build_vehicle(p: &TankVehicleParameters) -> Result<VehicleModel<MagicForm
 pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<VehicleModel<MagicFormula>, ModelError> {
     let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
     let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
-    let model = build_model_with(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
+    let model = build_model(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
         .map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })?;
     let n = 2 * model.params.axles.len();
     if n != WHEEL_ENDS {

@@ -99,21 +99,9 @@ pub fn cargo_mode(name: &str) -> Result<CargoMode, SetupError> {
     }
 }
 
-/// The model with a cleanbore tank of `shape`, `fill`, `density` (kg/m3).
+/// The model with a cleanbore tank of the `sources` shape, `fill`, `density` (kg/m3)
+/// (`ModelSources::read` reads the files; an FMU state restores them).
 pub fn build_model(
-    vehicle_file: Option<&Path>,
-    shape: &str,
-    fill: f64,
-    density: f64,
-    mode: CargoMode,
-    mu: f64,
-    speed_mode: SpeedMode,
-) -> Result<VehicleModel<MagicFormula>, SetupError> {
-    build_model_with(ModelSources::read(vehicle_file, shape)?, fill, density, mode, mu, speed_mode)
-}
-
-/// [`build_model`] from sources already read (e.g. restored from an FMU state).
-pub fn build_model_with(
     sources: ModelSources,
     fill: f64,
     density: f64,

@@ -146,13 +146,13 @@ impl Stepper {
 mod tests {
     use super::*;
     use crate::simulation::maneuver::by_name;
-    use crate::simulation::setup::build_model;
+    use crate::simulation::setup::{build_model, ModelSources};
     use crate::slosh::loads::CargoMode;
 
     #[test]
     fn reusing_the_end_evaluation_as_first_stage_is_exact() {
         let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
-        let m = build_model(None, "circular", 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
+        let m = build_model(ModelSources::read(None, "circular").unwrap(), 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
         let mut cached = Stepper::new(&m, man.speed, 0.0, 0.01).unwrap();
         let mut fresh = cached.clone();
         for k in 0..300 {
