@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tankdyn::simulation::maneuver::by_name;
 use tankdyn::simulation::runner::{run, INTERNAL_STEP};
-use tankdyn::simulation::setup::build_model;
+use tankdyn::simulation::setup::{build_model, ModelSources};
 use tankdyn::slosh::loads::CargoMode;
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::VehicleInputs;
@@ -14,7 +14,7 @@ use tankdyn::vehicle::tire_force::TireForceModel;
 fn benches(c: &mut Criterion) {
     let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
     for (label, mode) in [("quasi_static", CargoMode::QuasiStatic), ("rigid", CargoMode::Rigid)] {
-        let m = build_model(None, "circular", 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
+        let m = build_model(ModelSources::read(None, "circular").unwrap(), 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
         let mut x = initial_state(&m, man.speed).unwrap();
         x[m.layout.body(0) + 11] = 0.05; // some yaw rate so nothing is trivially zero
         let u = VehicleInputs::new(0.01, 68.95e3);
@@ -38,7 +38,7 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("real_time_factor");
     g.sample_size(10);
     for (label, mode) in [("quasi_static", CargoMode::QuasiStatic), ("rigid", CargoMode::Rigid)] {
-        let m = build_model(None, "circular", 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
+        let m = build_model(ModelSources::read(None, "circular").unwrap(), 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
         g.bench_function(&format!("braking_in_turn_10s_{label}"), |b| b.iter(|| black_box(run(&m, &man, INTERNAL_STEP, 0.01).unwrap())));
     }
     g.finish();
