@@ -239,6 +239,158 @@ fn quasi_steady_threshold_matches_the_static_roll_model_rigid() {
     }
 }
 
+#[test]
+fn partial_fill_liquid_is_below_rigid_and_identical_at_fill_one() {
+    let sec = circular();
+    for fill in [0.5, 0.7, 1.0] {
+        let liquid = quasi_steady_threshold(&model_with(Box::new(cargo(&sec, fill, CargoMode::QuasiStatic))));
+        let rigid = quasi_steady_threshold(&model_with(Box::new(cargo(&sec, fill, CargoMode::Rigid))));
+        let rel = (liquid.accel - rigid.accel) / rigid.accel;
+        println!("fill {fill}: liquid {:.5} g, rigid {:.5} g, rel {rel:+.3e}", liquid.accel, rigid.accel);
+        if fill < 1.0 {
+            assert!(liquid.accel < rigid.accel * 0.995, "fill {fill}: liquid {} not below rigid {}", liquid.accel, rigid.accel);
+        } else {
+            assert!(rel.abs() < 1e-9, "fill 1: liquid {} vs rigid {}", liquid.accel, rigid.accel);
+        }
+    }
+}
+
+/// The liquid with its roll-plane c.g. (y, z) moved to the tank centre; x and the inertia kept.
+struct CentredLiquid {
+    liquid: Cargo,
+    centre_z: f64,
+}
+
+impl CargoSource for CentredLiquid {
+    fn state(&self, accel: [f64; 3], roll: f64, pitch: f64) -> Result<CargoState, tankdyn::slosh::SloshError> {
+        let mut s = self.liquid.state(accel, roll, pitch)?;
+        s.cg[1] = 0.0;
+        s.cg[2] = self.centre_z;
+        Ok(s)
+    }
+    fn mass(&self) -> f64 {
+        CargoSource::mass(&self.liquid)
+    }
+}
+
+#[test]
+fn circular_tank_liquid_equals_a_point_mass_at_the_tank_centre_in_the_roll_plane() {
+    let sec = circular();
+    let fill = 0.6;
+    let liquid = model_with(Box::new(cargo(&sec, fill, CargoMode::QuasiStatic)));
+    let centred = model_with(Box::new(CentredLiquid { liquid: cargo(&sec, fill, CargoMode::QuasiStatic), centre_z: sec_radius(&sec) }));
+    // a steady turn (steer ramp to 1 deg over 0.5-1.0 s, held; about 0.2 g), sampled until 8 s
+    let run = |m: &VehicleModel<MagicFormula>| {
+        let mut s = Stepper::new(m, SPEED, 0.0, 0.001).unwrap();
+        let mut max_collinearity = 0.0f64;
+        let mut last = None;
+        for k in 0..400 {
+            let t = k as f64 * 0.02;
+            let u = VehicleInputs::new(1.0f64.to_radians() * ((t - 0.5) / 0.5).clamp(0.0, 1.0), 0.0);
+            let ev = s.advance(m, &u, 0.02).unwrap_or_else(|e| panic!("t {t}: {e:?}"));
+            // the liquid's (y, z) c.g. lies on the line through the tank centre along the
+            // specific force f = g_tank - a (tank frame, filtered acceleration used by the model)
+            let o2 = m.layout.body(1);
+            let (roll, pitch) = (s.x[o2 + 3], s.x[o2 + 4]);
+            let cf = m.layout.cargo_filter();
+            let a = [s.x[cf], s.x[cf + 1], s.x[cf + 2]];
+            let f = [G * pitch.sin() - a[0], -G * roll.sin() * pitch.cos() - a[1], -G * roll.cos() * pitch.cos() - a[2]];
+            let (dy, dz) = (ev.cargo.cg[1], ev.cargo.cg[2] - sec_radius(&sec));
+            let cross = (dy * f[2] - dz * f[1]) / ((dy * dy + dz * dz).sqrt() * (f[1] * f[1] + f[2] * f[2]).sqrt()).max(1e-300);
+            if ev.cargo.cg[1].abs() > 1e-6 {
+                max_collinearity = max_collinearity.max(cross.abs());
+            }
+            last = Some((s.x[o2 + 3], ev.wheel_fz.clone(), ev.cargo.cg));
+        }
+        (last.unwrap(), max_collinearity)
+    };
+    let ((roll_l, fz_l, cg_l), col_l) = run(&liquid);
+    let ((roll_c, fz_c, _), _) = run(&centred);
+    let rel_roll = (roll_l - roll_c) / roll_c;
+    let weight: f64 = fz_c.iter().sum();
+    let dfz = fz_l.iter().zip(&fz_c).fold(0.0f64, |m, (a, b)| m.max((a - b).abs())) / weight;
+    println!("circular fill {fill}: liquid c.g. {cg_l:?}; |sin| of the c.g.-centre line to the specific force <= {col_l:.2e}; steady trailer roll liquid {roll_l:.6} vs point mass at the centre {roll_c:.6} rad ({rel_roll:+.2e}); max wheel-load difference {dfz:.2e} of the weight");
+    assert!(cg_l[1] < -0.05, "the liquid must have moved outward");
+    assert!(col_l < 1e-6);
+    assert!(rel_roll.abs() < 1e-3 && dfz < 1e-4);
+}
+
+/// Radius of a circular catalogue section (half its height).
+fn sec_radius(sec: &Section) -> f64 {
+    let (lo, hi) = sec.z_range();
+    0.5 * (hi - lo)
+}
+
+
+/// Steady turn at `steer` (rad): trailer horizontal lateral acceleration (g), trailer LTR,
+/// trailer and tractor roll (rad).
+fn steady_roll_response(m: &VehicleModel<MagicFormula>, steer: f64) -> (f64, f64, f64, f64) {
+    let mut s = Stepper::new(m, SPEED, 0.0, 0.001).unwrap();
+    let lay = m.layout;
+    let mut ev = None;
+    for k in 0..600 {
+        let t = k as f64 * 0.02;
+        let u = VehicleInputs::new(steer * ((t - 0.5) / 1.0).clamp(0.0, 1.0), 0.0);
+        ev = Some(s.advance(m, &u, 0.02).unwrap());
+    }
+    let ev = ev.unwrap();
+    let o1 = lay.body(1);
+    let roll = s.x[o1 + 3];
+    let a = (roll.cos() * ev.body_accel[1][1] - roll.sin() * ev.body_accel[1][2]) / G;
+    let fz = &ev.wheel_fz;
+    let l: f64 = (3..6).map(|i| fz[2 * i]).sum();
+    let r: f64 = (3..6).map(|i| fz[2 * i + 1]).sum();
+    (a, (r - l) / (r + l), s.x[o1 + 3], s.x[lay.body(0) + 3])
+}
+
+/// Linear range, steady turns (steer ramped to 0.6 and 1.6 deg, then held): the trailer LTR
+/// and the trailer and tractor rolls agree with the static model at the same lateral
+/// acceleration within 3 %, for the default parameters and for variations that move each
+/// roll-plane element far from its default (so the agreement is not one parameter set's luck).
+/// The liquid is the roll-plane one, as the static model's ([`RollPlaneLiquid`]).
+#[test]
+fn steady_roll_response_matches_the_static_model_under_parameter_variations() {
+    let sec = circular();
+    let variants: Vec<(&str, Box<dyn Fn(&mut VehicleParams)>)> = vec![
+        ("baseline", Box::new(|_p: &mut VehicleParams| {})),
+        ("unsprung x0.2", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.unsprung_mass *= 0.2; a.roll_inertia *= 0.2; })),
+        ("fifth wheel k x0.01", Box::new(|p: &mut VehicleParams| p.fifth_wheel.roll_stiffness *= 0.01)),
+        ("fifth wheel k x100", Box::new(|p: &mut VehicleParams| p.fifth_wheel.roll_stiffness *= 100.0)),
+        ("tire kz x100", Box::new(|p: &mut VehicleParams| p.tire.vertical_stiffness *= 100.0)),
+        ("rc = 0.5", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.roll_centre_height = 0.5; })),
+        ("rc = 1.2", Box::new(|p: &mut VehicleParams| for a in &mut p.axles { a.roll_centre_height = 1.2; })),
+    ];
+    let mut worst = 0.0f64;
+    for (fill, steer) in [(0.5, 0.6), (0.3, 1.6)] {
+    for (mode, smode) in [(CargoMode::Rigid, CargoModel::EquivalentRigid), (CargoMode::QuasiStatic, CargoModel::Liquid)] {
+    for (name, f) in &variants {
+        let mut p = dynamic_params();
+        f(&mut p);
+        let load: Box<dyn CargoSource> = match mode {
+            CargoMode::Rigid => Box::new(cargo(&sec, fill, mode)),
+            _ => Box::new(RollPlaneLiquid(cargo(&sec, fill, mode))),
+        };
+        let m = VehicleModel::new(p, MagicFormula::default_tire(), load, 1.0, SpeedMode::Constant { target: SPEED }).unwrap();
+        let st = static_threshold(&m, fill, smode);
+        let (a, ltr, r3, r2) = steady_roll_response(&m, f64::to_radians(steer));
+        // static at the same a (linear interpolation in the history)
+        let h = &st.history;
+        let j = h.iter().position(|q| q.lateral_accel_g > a).unwrap();
+        let (q0, q1) = (&h[j - 1], &h[j]);
+        let w = (a - q0.lateral_accel_g) / (q1.lateral_accel_g - q0.lateral_accel_g);
+        let sl = q0.load_transfer_ratio[2] + w * (q1.load_transfer_ratio[2] - q0.load_transfer_ratio[2]);
+        let sr3 = q0.trailer_roll + w * (q1.trailer_roll - q0.trailer_roll);
+        let sr2 = q0.sprung_roll[1] + w * (q1.sprung_roll[1] - q0.sprung_roll[1]);
+        let rel = [ltr / sl - 1.0, r3 / sr3 - 1.0, r2 / sr2 - 1.0];
+        println!("fill {fill} {mode:?} {name:<20} a {a:.4} g: trailer LTR dynamic {ltr:.4} static {sl:.4} ({:+.2} %), trailer roll {r3:.5} vs {sr3:.5} rad ({:+.2} %), tractor roll {r2:.5} vs {sr2:.5} rad ({:+.2} %)", 100.0 * rel[0], 100.0 * rel[1], 100.0 * rel[2]);
+        worst = rel.iter().fold(worst, |w, r| w.max(r.abs()));
+    }
+    }
+    }
+    println!("largest relative difference {:.2} %", 100.0 * worst);
+    assert!(worst < 0.03, "largest relative difference {worst}");
+}
+
 /// The ramp is slow enough to be quasi-steady: halving the steer rate moves the threshold by
 /// less than 0.2 %.
 #[test]
