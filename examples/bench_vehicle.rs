@@ -46,25 +46,15 @@ fn time_run<T: TireForceModel>(m: &VehicleModel<T>, man: &tankdyn::simulation::m
         cpu = cpu.min(thread_cpu() - c);
         assert!(tr.stopped.is_none());
     }
-    // right-hand sides per run, counted (without the first-stage reuse, then its hits removed)
+    // right-hand sides per run, as the stepper counts them (first-stage reuse included)
     let mut st = Stepper::new(m, man.speed, 0.0, INTERNAL_STEP).unwrap();
-    let mut count = 0usize;
-    let mut previous = None;
     for k in 0..(man.duration / 0.01).round() as usize {
         let (steer, treadle) = man.inputs(k as f64 * 0.01);
         let u = VehicleInputs::new(steer, treadle);
-        if previous.as_ref() == Some(&u) {
-            count -= 1; // the held inputs repeat: the end evaluation serves as the first stage
-        }
-        previous = Some(u.clone());
-        let mut f = |t: f64, x: &[f64]| {
-            count += 1;
-            m.derivatives(t, x, &u)
-        };
         let h = (k + 1) as f64 * 0.01 - st.t;
-        st.advance_with(m, &mut f, &u, h).unwrap();
-        count += 1; // the end-of-step evaluation for the outputs
+        st.advance(m, &u, h).unwrap();
     }
+    let count = st.evaluations as usize;
     (wall, cpu, count)
 }
 

@@ -13,7 +13,7 @@ fn integrate(sys: &BrakeSystem, state: &mut BrakeState, t0: f64, t1: f64, dt: f6
     };
     while t < t1 - 1e-12 {
         let mut h = dt.min(t1 - t);
-        if let Some(event) = sys.next_command_change(state, t) {
+        if let Some(event) = sys.next_command_change(&state.history, t) {
             if event < t + h {
                 h = event - t;
             }
@@ -47,8 +47,8 @@ fn step_response_matches_delay_plus_lag_closed_form() {
     let sys = BrakeSystem::new(BrakeParams::default()).unwrap();
     let mut state = sys.steady_state(0.0).unwrap();
     let t_step = 0.1;
-    sys.record_treadle(&mut state, 0.0, 0.0).unwrap();
-    sys.record_treadle(&mut state, t_step, P_TREADLE).unwrap();
+    sys.record_treadle(&mut state.history, 0.0, 0.0).unwrap();
+    sys.record_treadle(&mut state.history, t_step, P_TREADLE).unwrap();
     let none = vec![None; sys.wheel_ends()];
     let mut t = 0.0;
     for t_next in [0.05, 0.17, 0.2, 0.3, 0.349, 0.36, 0.5, 0.8, 1.5] {
@@ -79,7 +79,7 @@ fn pushout_threshold() {
     assert!(sys.torques(&steady).iter().all(|&t| t == 0.0));
     // The torque starts when p reaches push-out: t_s + T_d + tau ln(P / (P - p_po)).
     let mut state = sys.steady_state(0.0).unwrap();
-    sys.record_treadle(&mut state, 0.0, P_TREADLE).unwrap();
+    sys.record_treadle(&mut state.history, 0.0, P_TREADLE).unwrap();
     let none = vec![None; sys.wheel_ends()];
     let onset = a.transport_delay + a.time_constant * (P_TREADLE / (P_TREADLE - a.pushout_pressure)).ln();
     integrate(&sys, &mut state, 0.0, onset - 1e-3, 1e-4, &none);
@@ -115,28 +115,28 @@ fn delay_line_is_exact_and_bounded() {
     for i in 0..5000 {
         let t = i as f64 * dt;
         let p = 300e3 * (0.5 + 0.5 * (7.0 * t).sin()).max(0.0);
-        sys.record_treadle(&mut state, t, p).unwrap();
+        sys.record_treadle(&mut state.history, t, p).unwrap();
         full.push((t, p));
-        longest = longest.max(state.treadle_history.len());
+        longest = longest.max(state.history.records.len());
         // Every axle's delayed command equals the brute-force lookup in the full history.
         for axle in 0..sys.params().axles.len() {
             let td = sys.params().axles[axle].transport_delay;
             for probe in [t - td, t - td + 0.3 * dt] {
                 let brute = full.iter().rev().find(|r| r.0 <= probe).unwrap().1;
-                assert_eq!(sys.axle_command(&state, axle, probe + td), brute.min(sys.params().supply_pressure));
+                assert_eq!(sys.axle_command(&state.history, axle, probe + td), brute.min(sys.params().supply_pressure));
             }
         }
     }
     // Bounded by the number of changes within the longest delay (0.25 s at 1 ms) + 1.
     assert!(longest <= 252, "{longest}");
     // Times must not decrease; inputs must be finite and >= 0.
-    assert!(matches!(sys.record_treadle(&mut state, 1.0, 0.0), Err(BrakeError::TimeNotMonotonic { .. })));
-    assert!(matches!(sys.record_treadle(&mut state, 10.0, -1.0), Err(BrakeError::InvalidInput { name: "treadle_pressure", .. })));
-    assert!(matches!(sys.record_treadle(&mut state, 10.0, f64::NAN), Err(BrakeError::InvalidInput { .. })));
+    assert!(matches!(sys.record_treadle(&mut state.history, 1.0, 0.0), Err(BrakeError::TimeNotMonotonic { .. })));
+    assert!(matches!(sys.record_treadle(&mut state.history, 10.0, -1.0), Err(BrakeError::InvalidInput { name: "treadle_pressure", .. })));
+    assert!(matches!(sys.record_treadle(&mut state.history, 10.0, f64::NAN), Err(BrakeError::InvalidInput { .. })));
     // Re-recording at the same time replaces the value.
-    sys.record_treadle(&mut state, 10.0, 1e3).unwrap();
-    sys.record_treadle(&mut state, 10.0, 2e3).unwrap();
-    assert_eq!(sys.treadle_at(&state, 10.0), 2e3);
+    sys.record_treadle(&mut state.history, 10.0, 1e3).unwrap();
+    sys.record_treadle(&mut state.history, 10.0, 2e3).unwrap();
+    assert_eq!(sys.treadle_at(&state.history, 10.0), 2e3);
 }
 
 #[test]
@@ -155,7 +155,7 @@ fn parameter_errors_and_serde() {
     assert_eq!(toml::from_str::<BrakeParams>(&text).unwrap(), p);
     let sys = BrakeSystem::new(p).unwrap();
     let mut s = sys.steady_state(0.0).unwrap();
-    sys.record_treadle(&mut s, 0.5, 7e4).unwrap();
+    sys.record_treadle(&mut s.history, 0.5, 7e4).unwrap();
     let json = serde_json::to_string(&s).unwrap();
     assert_eq!(serde_json::from_str::<BrakeState>(&json).unwrap(), s);
 }

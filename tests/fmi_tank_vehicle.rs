@@ -150,8 +150,10 @@ fn fmu_run_equals_the_native_held_input_run() {
     unsafe { fmi2FreeInstance(c) };
 }
 
+/// Treadle wheel ends: an exact transport delay, then the chamber lag; an ABS override acts at
+/// the wheel end's modulator, downstream of the delay (only the chamber lag).
 #[test]
-fn per_wheel_override_follows_the_two_lag_response() {
+fn per_wheel_override_bypasses_the_transport_delay() {
     let log = Log::new();
     let c = instantiate(&log);
     enter_init(c);
@@ -164,26 +166,20 @@ fn per_wheel_override_follows_the_two_lag_response() {
     let chambers: Vec<u32> = (0..WHEEL_ENDS as u32).map(|k| vr::CHAMBER_PRESSURE + k).collect();
     let h = 0.01;
     let mut max_err = 0.0f64;
-    // closed form of delay lag (td) then chamber lag (tc) for a step command P at t = 0
-    let two_lag = |p: f64, td: f64, tc: f64, t: f64| p * (1.0 - (tc * (-t / tc).exp() - td * (-t / td).exp()) / (tc - td));
+    // closed form: a step command P at t = 0, delayed by td, through the lag tc
+    let delayed_lag = |p: f64, td: f64, tc: f64, t: f64| if t > td { p * (1.0 - (-(t - td) / tc).exp()) } else { 0.0 };
     for k in 0..100 {
         assert_eq!(unsafe { fmi2DoStep(c, k as f64 * h, h, 1) }, 0);
         let t = (k + 1) as f64 * h;
         let p = get(c, &chambers);
         assert_eq!(p[7], 0.0, "overridden wheel end 7 must stay at 0 Pa");
-        for (j, expected) in [(0usize, two_lag(200e3, 0.075, 0.125, t)), (1, two_lag(300e3, 0.075, 0.125, t)), (6, two_lag(300e3, 0.25, 0.25 + 1e-9, t))] {
-            if j == 6 {
-                // equal time constants: p (1 - (1 + t/tau) e^(-t/tau))
-                let e = 300e3 * (1.0 - (1.0 + t / 0.25) * (-t / 0.25).exp());
-                max_err = max_err.max((p[j] - e).abs() / 300e3);
-            } else {
-                max_err = max_err.max((p[j] - expected).abs() / 300e3);
-            }
+        for (j, expected) in [(0usize, delayed_lag(200e3, 0.0, 0.125, t)), (1, delayed_lag(300e3, 0.075, 0.125, t)), (6, delayed_lag(300e3, 0.25, 0.25, t))] {
+            max_err = max_err.max((p[j] - expected).abs() / 300e3);
         }
     }
     let p = get(c, &chambers);
     println!("after 1 s: chambers {:?} kPa; max error to the closed form {max_err:e} (of 300 kPa)", p.iter().map(|x| (x / 1e3 * 10.0).round() / 10.0).collect::<Vec<_>>());
-    // RK4 at the 10 ms sub-step on the 75 ms delay lag: about (h/T)^4 / 120 per step
+    // RK4 at the 10 ms sub-step on the 125 ms lag, the steps cut at the delay's arrival times
     assert!(max_err < 1e-5);
     assert!(p.iter().enumerate().all(|(k, x)| k == 7 || *x > 150e3));
     // the overridden wheel keeps spinning while the braked ones slow down

@@ -253,7 +253,7 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
             let torque: f64 = (0..m.params.axles.len())
                 .flat_map(|i| {
                     let a = &m.params.axles[i];
-                    (0..2).map(move |k| a.brake_gain * (s[m.layout.brake(2 * i + k) + 1] - m.params.brake_pushout_pressure).max(0.0))
+                    (0..2).map(move |k| a.brake_gain * (s[m.layout.brake(2 * i + k)] - m.params.brake_pushout_pressure).max(0.0))
                 })
                 .sum();
             let fz: f64 = ev.wheel_fz.iter().sum();

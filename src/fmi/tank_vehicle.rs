@@ -29,6 +29,7 @@ use super::variables::{
 use crate::simulation::setup::{build_model, cargo_mode, section, ModelSources, ShapeSource};
 use crate::simulation::stepper::Stepper;
 use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
+use crate::vehicle::brake::TreadleHistory;
 use crate::vehicle::outputs::output_values;
 use crate::vehicle::params::VehicleParams;
 use crate::vehicle::tire::magic_formula::MagicFormula;
@@ -290,6 +291,22 @@ pub fn output_index(value_reference: u32) -> Option<usize> {
     }
 }
 
+/// The treadle history of an FMU state: finite, non-negative pressures at increasing times.
+fn read_treadle_history(r: &mut StateReader) -> Result<TreadleHistory, StateBytesError> {
+    let before = r.finite("treadle before the history")?;
+    let flat = r.f64s("treadle history")?;
+    let bad = |why: &str| StateBytesError::Invalid { what: "treadle history", value: format!("{why}: {flat:?}") };
+    if flat.len() % 2 != 0 || before < 0.0 {
+        return Err(bad("odd length or negative pressure"));
+    }
+    let records: std::collections::VecDeque<(f64, f64)> = flat.chunks(2).map(|c| (c[0], c[1])).collect();
+    let ordered = records.iter().zip(records.iter().skip(1)).all(|(a, b)| a.0 < b.0);
+    if !ordered || records.iter().any(|&(t, p)| !t.is_finite() || !(p >= 0.0 && p.is_finite())) {
+        return Err(bad("times not increasing or a pressure not finite and >= 0"));
+    }
+    Ok(TreadleHistory { before, records })
+}
+
 struct Simulation {
     model: VehicleModel<MagicFormula>,
     stepper: Stepper,
@@ -330,6 +347,7 @@ impl TankVehicle {
             steer: self.steer,
             treadle_pressure: self.treadle,
             pressure_override: (0..WHEEL_ENDS).map(|k| self.override_on[k].then_some(self.pressure_cmd[k])).collect(),
+            delayed_treadle: Vec::new(),
         }
     }
 
@@ -515,6 +533,9 @@ impl Model for TankVehicle {
             Some(sim) => {
                 let s = &sim.stepper;
                 w.bool(true).f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
+                // the brakes' delay line: treadle before the records, then (time, pressure) pairs
+                let records: Vec<f64> = s.treadle.records.iter().flat_map(|&(t, p)| [t, p]).collect();
+                w.f64(s.treadle.before).f64s(&records);
                 // the data files as read when the model was built: a restore needs no file
                 w.str(&sim.sources.vehicle.to_toml_string().map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?);
                 match &sim.sources.shape {
@@ -557,6 +578,7 @@ impl Model for TankVehicle {
             let t = r.finite("time")?;
             let internal_step = r.finite("internal step")?;
             let static_fz = r.f64s("static wheel loads")?;
+            let treadle = read_treadle_history(&mut r)?;
             let vehicle_toml = r.string("vehicle parameters")?;
             let vehicle = VehicleParams::from_toml_str(&vehicle_toml, "FMU state").map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
             let shape = match r.u8("tank shape source")? {
@@ -569,7 +591,7 @@ impl Model for TankVehicle {
             if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
                 return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
             }
-            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz), sources });
+            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz, treadle), sources });
         }
         r.finish()?;
         *self = m;

@@ -46,9 +46,13 @@ impl Trace {
 /// [`Stepper`] rule, at most `internal_step`).
 pub fn run<T: TireForceModel>(model: &VehicleModel<T>, maneuver: &Maneuver, internal_step: f64, output_step: f64) -> Result<Trace, ModelError> {
     let mut stepper = Stepper::new(model, maneuver.speed, 0.0, internal_step)?;
+    // the maneuver is a function of time: each axle's treadle is read its transport delay
+    // earlier (the brakes' delay line, exact for a known input)
     let inputs = |t: f64| {
         let (s, p) = maneuver.inputs(t);
-        VehicleInputs::new(s, p)
+        let mut u = VehicleInputs::new(s, p);
+        u.delayed_treadle = model.params.axles.iter().map(|a| maneuver.inputs(t - a.brake_delay).1).collect();
+        u
     };
     let static_fz = stepper.static_fz.clone();
     let mut columns = vec!["time".to_string(), "steer".to_string(), "brake.treadle_pressure".to_string()];

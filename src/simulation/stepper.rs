@@ -13,9 +13,16 @@
 //! When the model leaves its valid range (or any evaluation fails) inside a step, the state
 //! is kept at the last sub-step boundary whose own evaluation succeeded, so the outputs there
 //! are finite, and [`Stopped`] says when and why.
+//!
+//! Brakes: the stepper owns the treadle's history, the state of the pneumatic transport
+//! delay ([`crate::vehicle::brake`]). [`Stepper::advance`] records the held treadle at the
+//! start of the step, splits the step at the times the delayed axle commands jump (so no RK4
+//! sub-step straddles a discontinuity) and hands the model each axle's delayed command
+//! (`VehicleInputs::delayed_treadle`).
 #![forbid(unsafe_code)]
 
 use crate::simulation::integrator::{rk4_step, rk4_step_from};
+use crate::vehicle::brake::TreadleHistory;
 use crate::vehicle::equilibrium::initial_state;
 use crate::vehicle::model::{Evaluation, ModelError, VehicleInputs, VehicleModel};
 use crate::vehicle::tire_force::TireForceModel;
@@ -49,6 +56,10 @@ pub struct Stepper {
     pub internal_step: f64,
     /// Wheel loads of the static equilibrium at t = 0, N.
     pub static_fz: Vec<f64>,
+    /// The treadle pressure's recent past (the brakes' delay line); zero before the start.
+    pub treadle: TreadleHistory,
+    /// Right-hand-side evaluations made by [`Self::advance`] (benchmarks).
+    pub evaluations: u64,
     /// The derivative at the current state for these held inputs (the end-of-step
     /// evaluation), reused as the first RK4 stage of the next step when the inputs are the
     /// same (exact: the right-hand side does not depend on t). Cleared by [`Self::invalidate`].
@@ -63,14 +74,21 @@ impl Stepper {
         }
         let x = initial_state(model, speed)?;
         let ev = model.evaluate(t0, &x, &VehicleInputs::new(0.0, 0.0))?;
-        Ok(Self { x, t: t0, internal_step, static_fz: ev.wheel_fz, cache: None })
+        Ok(Self { x, t: t0, internal_step, static_fz: ev.wheel_fz, treadle: TreadleHistory::held(0.0), evaluations: 0, cache: None })
     }
 
     /// A stepper at a saved state (FMU state restore). The first-stage cache starts empty:
     /// the right-hand side is a deterministic function of (x, inputs), so recomputing it gives
     /// the same bits as the cached value would.
-    pub fn from_parts(x: Vec<f64>, t: f64, internal_step: f64, static_fz: Vec<f64>) -> Self {
-        Self { x, t, internal_step, static_fz, cache: None }
+    pub fn from_parts(x: Vec<f64>, t: f64, internal_step: f64, static_fz: Vec<f64>, treadle: TreadleHistory) -> Self {
+        Self { x, t, internal_step, static_fz, treadle, evaluations: 0, cache: None }
+    }
+
+    /// `inputs` with each axle's delayed treadle command at time `t` from the history.
+    pub fn delayed_inputs<T: TireForceModel>(&self, model: &VehicleModel<T>, inputs: &VehicleInputs, t: f64) -> VehicleInputs {
+        let mut u = inputs.clone();
+        u.delayed_treadle = (0..model.params.axles.len()).map(|i| model.brakes.axle_command(&self.treadle, i, t)).collect();
+        u
     }
 
     /// Call after changing `x` from outside.
@@ -78,21 +96,43 @@ impl Stepper {
         self.cache = None;
     }
 
-    /// Evaluation at the current state and `inputs`.
+    /// Evaluation at the current state and `inputs` (the brake commands delayed from the
+    /// recorded history).
     pub fn evaluate<T: TireForceModel>(&self, model: &VehicleModel<T>, inputs: &VehicleInputs) -> Result<Evaluation, ModelError> {
-        model.evaluate(self.t, &self.x, inputs)
+        model.evaluate(self.t, &self.x, &self.delayed_inputs(model, inputs, self.t))
     }
 
-    /// Advances by `h` with `inputs` held; returns the evaluation at the new state.
+    /// Advances by `h` with `inputs` held (zero-order hold, the treadle recorded at the
+    /// start); returns the evaluation at the new state.
     pub fn advance<T: TireForceModel>(&mut self, model: &VehicleModel<T>, inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped> {
-        let mut f = |t: f64, s: &[f64]| model.derivatives(t, s, inputs);
-        let k1 = self.cache.take().filter(|(u, _)| u == inputs).map(|(_, d)| d);
-        let ev = self.advance_inner(model, &mut f, inputs, h, k1)?;
-        self.cache = Some((inputs.clone(), ev.state_dot.clone()));
-        Ok(ev)
+        let t_end = self.t + h;
+        model.brakes.record_treadle(&mut self.treadle, self.t, inputs.treadle_pressure).map_err(|e| Stopped { time: self.t, reason: e.into() })?;
+        loop {
+            // up to the next jump of a delayed axle command (constant in between)
+            let segment_end = match model.brakes.next_command_change(&self.treadle, self.t) {
+                Some(te) if te < t_end - 1e-12 * (1.0 + t_end.abs()) => te,
+                _ => t_end,
+            };
+            let u = self.delayed_inputs(model, inputs, 0.5 * (self.t + segment_end));
+            let u_end = self.delayed_inputs(model, inputs, segment_end);
+            let mut count = 0u64;
+            let mut f = |t: f64, s: &[f64]| {
+                count += 1;
+                model.derivatives(t, s, &u)
+            };
+            let k1 = self.cache.take().filter(|(c, _)| c == &u).map(|(_, d)| d);
+            let result = self.advance_inner(model, &mut f, &u_end, segment_end - self.t, k1);
+            self.evaluations += count + 1;
+            let ev = result?;
+            self.cache = Some((u_end, ev.state_dot.clone()));
+            if segment_end >= t_end {
+                return Ok(ev);
+            }
+        }
     }
 
-    /// Advances by `h` with the right-hand side `f` (inputs may vary inside the step);
+    /// Advances by `h` with the right-hand side `f` (inputs may vary inside the step; `f`
+    /// supplies the delayed brake commands itself, the recorded history is not used);
     /// `end_inputs` are the inputs at the end, for the returned evaluation.
     pub fn advance_with<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped>
     where
@@ -160,9 +200,35 @@ mod tests {
             let u = VehicleInputs::new(s, p);
             let h = (k + 1) as f64 * 0.01 - cached.t;
             cached.advance(&m, &u, h).unwrap();
-            let mut f = |t: f64, x: &[f64]| m.derivatives(t, x, &u);
-            fresh.advance_with(&m, &mut f, &u, h).unwrap();
+            fresh.invalidate();
+            fresh.advance(&m, &u, h).unwrap();
             assert_eq!(cached.x, fresh.x, "step {k}");
         }
+        assert!(cached.evaluations < fresh.evaluations);
+    }
+
+    /// The transport delay is exact: a treadle step at 1 s reaches an axle's chamber command
+    /// exactly its delay later (the chamber pressure stays 0 until then and rises as the
+    /// first-order lag's closed form after), through the stepper's history.
+    #[test]
+    fn treadle_step_reaches_each_axle_after_its_transport_delay() {
+        let man = by_name("braking_in_turn_0.8deg_dry").unwrap();
+        let m = build_model(ModelSources::read(None, "circular").unwrap(), 0.5, 1000.0, CargoMode::Rigid, man.mu, man.speed_mode).unwrap();
+        let mut st = Stepper::new(&m, man.speed, 0.0, 0.01).unwrap();
+        let p = 2e5;
+        let mut worst = 0.0f64;
+        for k in 0..150 {
+            let t0 = k as f64 * 0.01;
+            let u = VehicleInputs::new(0.0, if t0 >= 1.0 { p } else { 0.0 });
+            st.advance(&m, &u, (k + 1) as f64 * 0.01 - st.t).unwrap();
+            for (i, a) in m.params.axles.iter().enumerate() {
+                let since = st.t - 1.0 - a.brake_delay;
+                let exact = if since > 0.0 { p * (1.0 - (-since / a.brake_time_constant).exp()) } else { 0.0 };
+                for side in 0..2 {
+                    worst = worst.max((st.x[m.layout.brake(2 * i + side)] - exact).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-3 * p, "largest chamber-pressure error {worst} Pa");
     }
 }

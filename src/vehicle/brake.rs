@@ -20,11 +20,18 @@
 //! wheel end) but upstream of the chamber lag.
 //!
 //! The transport delay is an exact delay line over a bounded FIFO of treadle change points
-//! (a ring buffer of `(time, pressure)` records, [`BrakeState::treadle_history`]): inputs are
+//! (a ring buffer of `(time, pressure)` records, [`TreadleHistory::records`]): inputs are
 //! held constant between records (zero-order hold, the FMI 2.0 co-simulation input
-//! semantics), so `p_treadle(t - T_d)` is exact - no Pade approximation. The history is part
-//! of the serde-able [`BrakeState`], so it can be saved in an FMU state. Records older than
-//! the longest delay are folded into [`BrakeState::treadle_before_history`].
+//! semantics), so `p_treadle(t - T_d)` is exact - no Pade approximation. The history is
+//! serde-able (part of [`BrakeState`], and of the vehicle stepper's state, so it is saved in
+//! an FMU state). Records older than the longest delay are folded into
+//! [`TreadleHistory::before`].
+//!
+//! The dynamic vehicle (`vehicle::model`) keeps the chamber pressures in its state vector
+//! and takes the delayed axle commands as inputs; the stepper (`simulation::stepper`) owns
+//! the history and stops its RK4 sub-steps at the command jumps. Both use this module's
+//! [`BrakeSystem::wheel_end_command`], [`BrakeSystem::chamber_rate`] and
+//! [`BrakeSystem::torque`].
 //!
 //! The torque is the magnitude of the brake's torque capacity; the wheel-spin model applies
 //! it against the spin direction (and handles the stick at standstill).
@@ -123,15 +130,29 @@ impl Default for BrakeParams {
     }
 }
 
+/// The treadle pressure's recent past: the delay line's state.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct TreadleHistory {
+    /// Treadle pressure in force before the first record, Pa.
+    pub before: f64,
+    /// Treadle change points `(time s, pressure Pa)`, time increasing.
+    pub records: VecDeque<(f64, f64)>,
+}
+
+impl TreadleHistory {
+    /// A treadle held at `treadle` since t = -infinity.
+    pub fn held(treadle: f64) -> Self {
+        Self { before: treadle, records: VecDeque::new() }
+    }
+}
+
 /// Saveable state of the brake system.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BrakeState {
     /// Chamber pressure per wheel end, Pa (gauge).
     pub chamber_pressure: Vec<f64>,
-    /// Treadle pressure in force before the first record of the history, Pa.
-    pub treadle_before_history: f64,
-    /// Treadle change points `(time s, pressure Pa)`, time increasing: the delay-line state.
-    pub treadle_history: VecDeque<(f64, f64)>,
+    /// The delay line.
+    pub history: TreadleHistory,
 }
 
 /// The brake system model (parameters; the state is owned by the caller).
@@ -203,68 +224,65 @@ impl BrakeSystem {
     /// Equilibrium state for a treadle pressure held since t = -infinity.
     pub fn steady_state(&self, treadle: f64) -> Result<BrakeState, BrakeError> {
         let treadle = check_input("treadle_pressure", treadle)?.min(self.params.supply_pressure);
-        Ok(BrakeState {
-            chamber_pressure: vec![treadle; self.wheel_ends()],
-            treadle_before_history: treadle,
-            treadle_history: VecDeque::new(),
-        })
+        Ok(BrakeState { chamber_pressure: vec![treadle; self.wheel_ends()], history: TreadleHistory::held(treadle) })
     }
 
     /// Record the treadle pressure in force from time `t` on (call at every communication
     /// point or accepted step; times must not decrease). Only changes are stored; records
-    /// no longer reachable by any delay are folded into `treadle_before_history`.
-    pub fn record_treadle(&self, state: &mut BrakeState, t: f64, treadle: f64) -> Result<(), BrakeError> {
+    /// no longer reachable by any delay are folded into `history.before`.
+    pub fn record_treadle(&self, history: &mut TreadleHistory, t: f64, treadle: f64) -> Result<(), BrakeError> {
         if !t.is_finite() {
             return Err(BrakeError::InvalidInput { name: "time", value: t, reason: "must be finite" });
         }
         let treadle = check_input("treadle_pressure", treadle)?;
-        if let Some(&(last_t, last_p)) = state.treadle_history.back() {
+        let records = &mut history.records;
+        if let Some(&(last_t, last_p)) = records.back() {
             if t < last_t {
                 return Err(BrakeError::TimeNotMonotonic { time: t, last: last_t });
             }
             if t == last_t {
-                state.treadle_history.pop_back();
-                let previous = state.treadle_history.back().map_or(state.treadle_before_history, |r| r.1);
+                records.pop_back();
+                let previous = records.back().map_or(history.before, |r| r.1);
                 if previous != treadle {
-                    state.treadle_history.push_back((t, treadle));
+                    records.push_back((t, treadle));
                 }
             } else if last_p != treadle {
-                state.treadle_history.push_back((t, treadle));
+                records.push_back((t, treadle));
             }
-        } else if treadle != state.treadle_before_history {
-            state.treadle_history.push_back((t, treadle));
+        } else if treadle != history.before {
+            records.push_back((t, treadle));
         }
         // Prune: a record is needed while some axle can still read the time span before the
         // next record, i.e. while next.time > t - max_delay.
         let horizon = t - self.max_delay();
-        while state.treadle_history.len() >= 2 && state.treadle_history[1].0 <= horizon {
-            let (_, p) = state.treadle_history.pop_front().expect("len >= 2");
-            state.treadle_before_history = p;
+        while records.len() >= 2 && records[1].0 <= horizon {
+            let (_, p) = records.pop_front().expect("len >= 2");
+            history.before = p;
         }
-        if state.treadle_history.len() == 1 && state.treadle_history[0].0 <= horizon {
-            let (_, p) = state.treadle_history.pop_front().expect("len == 1");
-            state.treadle_before_history = p;
+        if records.len() == 1 && records[0].0 <= horizon {
+            let (_, p) = records.pop_front().expect("len == 1");
+            history.before = p;
         }
         Ok(())
     }
 
     /// Treadle pressure at time `t` as recorded (zero-order hold), Pa.
-    pub fn treadle_at(&self, state: &BrakeState, t: f64) -> f64 {
-        state.treadle_history.iter().rev().find(|r| r.0 <= t).map_or(state.treadle_before_history, |r| r.1)
+    pub fn treadle_at(&self, history: &TreadleHistory, t: f64) -> f64 {
+        history.records.iter().rev().find(|r| r.0 <= t).map_or(history.before, |r| r.1)
     }
 
     /// Delayed, supply-limited command of an axle at time `t`, Pa.
-    pub fn axle_command(&self, state: &BrakeState, axle: usize, t: f64) -> f64 {
+    pub fn axle_command(&self, history: &TreadleHistory, axle: usize, t: f64) -> f64 {
         let delay = self.params.axles.get(axle).map_or(0.0, |a| a.transport_delay);
-        self.treadle_at(state, t - delay).min(self.params.supply_pressure)
+        self.treadle_at(history, t - delay).min(self.params.supply_pressure)
     }
 
     /// The first time after `t` at which a delayed axle command jumps (an integrator with a
     /// fixed step should stop there to keep its order).
-    pub fn next_command_change(&self, state: &BrakeState, t: f64) -> Option<f64> {
+    pub fn next_command_change(&self, history: &TreadleHistory, t: f64) -> Option<f64> {
         let mut next: Option<f64> = None;
         for a in &self.params.axles {
-            for &(time, _) in &state.treadle_history {
+            for &(time, _) in &history.records {
                 let arrival = time + a.transport_delay;
                 if arrival > t {
                     next = Some(next.map_or(arrival, |n: f64| n.min(arrival)));
@@ -273,6 +291,23 @@ impl BrakeSystem {
             }
         }
         next
+    }
+
+    /// The chamber command of wheel end `k`: the ABS override where given (it acts downstream
+    /// of the transport delay, at the wheel end's modulator), else the axle's delayed treadle
+    /// `axle_command`; limited to the supply pressure, Pa.
+    pub fn wheel_end_command(&self, axle_command: f64, pressure_override: Option<f64>) -> Result<f64, BrakeError> {
+        Ok(match pressure_override {
+            Some(p) => check_input("pressure override", p)?.min(self.params.supply_pressure),
+            None => axle_command.min(self.params.supply_pressure),
+        })
+    }
+
+    /// dp/dt of wheel end `k`'s chamber at pressure `p` under `command`, Pa/s (the
+    /// first-order fill / exhaust lag).
+    pub fn chamber_rate(&self, wheel_end: usize, command: f64, p: f64) -> f64 {
+        let axle = self.axle_of(wheel_end).unwrap_or(0);
+        (command - p) / self.params.axles[axle].time_constant
     }
 
     /// Chamber-pressure derivatives dp_k/dt (Pa/s) into `rates`, at time `t`.
@@ -289,15 +324,12 @@ impl BrakeSystem {
             return Err(BrakeError::WheelEndCount { what: "rate buffer", expected: n, got: rates.len() });
         }
         for (k, &axle) in self.axle_of_wheel_end.iter().enumerate() {
-            let command = match overrides[k] {
-                Some(p) => check_input("pressure override", p)?.min(self.params.supply_pressure),
-                None => self.axle_command(state, axle, t),
-            };
+            let command = self.wheel_end_command(self.axle_command(&state.history, axle, t), overrides[k])?;
             let p = state.chamber_pressure[k];
             if !p.is_finite() {
                 return Err(BrakeError::InvalidInput { name: "chamber pressure state", value: p, reason: "must be finite" });
             }
-            rates[k] = (command - p) / self.params.axles[axle].time_constant;
+            rates[k] = self.chamber_rate(k, command, p);
         }
         Ok(())
     }

@@ -15,6 +15,7 @@
 #![forbid(unsafe_code)]
 
 use crate::slosh::SloshError;
+use crate::vehicle::brake::BrakeSystem;
 use crate::vehicle::bodies::*;
 use crate::vehicle::cargo_link::{CargoSource, CargoState};
 use crate::vehicle::params::{Unit, VehicleParams};
@@ -39,14 +40,20 @@ pub struct VehicleInputs {
     pub steer: f64,
     /// Brake treadle (application) pressure, Pa (gauge).
     pub treadle_pressure: f64,
-    /// Per-wheel-end pressure commands (Pa) that replace the treadle where `Some` (ABS).
+    /// Per-wheel-end pressure commands (Pa) that replace the delayed treadle where `Some`
+    /// (ABS; they act at the wheel end's modulator, downstream of the transport delay).
     /// Wheel-end order: axle 0 left, axle 0 right, axle 1 left, ...
     pub pressure_override: Vec<Option<f64>>,
+    /// The treadle pressure as it reaches each axle, `p_treadle(t - T_d,axle)`, Pa: the
+    /// transport delay's output, which the caller computes from the treadle's history
+    /// (`simulation::stepper` does, with `vehicle::brake`). Empty: the treadle has been held
+    /// at `treadle_pressure` since t = -infinity (steady state; equilibrium, tests).
+    pub delayed_treadle: Vec<f64>,
 }
 
 impl VehicleInputs {
     pub fn new(steer: f64, treadle_pressure: f64) -> Self {
-        Self { steer, treadle_pressure, pressure_override: Vec::new() }
+        Self { steer, treadle_pressure, pressure_override: Vec::new(), delayed_treadle: Vec::new() }
     }
 }
 
@@ -67,6 +74,8 @@ pub enum ModelError {
     NoEquilibrium { residual: f64, iterations: usize },
     #[error("parameters: {0}")]
     Params(#[from] crate::vehicle::params::ParamsError),
+    #[error("brakes: {0}")]
+    Brake(#[from] crate::vehicle::brake::BrakeError),
 }
 
 /// Index layout of the state vector.
@@ -89,25 +98,25 @@ impl Layout {
     pub fn wheel(&self, k: usize) -> usize {
         24 + 4 * self.axles + k
     }
-    /// Brake states of wheel end `k`: delayed command pressure, chamber pressure (Pa).
+    /// Brake chamber pressure of wheel end `k`, Pa (gauge).
     pub fn brake(&self, k: usize) -> usize {
-        24 + 6 * self.axles + 2 * k
+        24 + 6 * self.axles + k
     }
     /// Filtered tank kinematic acceleration (tank frame, m/s2), 3 entries.
     pub fn cargo_filter(&self) -> usize {
-        24 + 10 * self.axles
+        24 + 8 * self.axles
     }
     /// Integral of the speed error (m), for the constant-speed controller.
     pub fn speed_integral(&self) -> usize {
-        24 + 10 * self.axles + 3
+        24 + 8 * self.axles + 3
     }
     /// Interleaf friction state (N) of the spring on side s of axle i, `k = 2 i + s` (s 0 left,
     /// 1 right; an equalised tandem uses its front axle's).
     pub fn friction(&self, k: usize) -> usize {
-        24 + 10 * self.axles + 4 + k
+        24 + 8 * self.axles + 4 + k
     }
     pub fn len(&self) -> usize {
-        24 + 12 * self.axles + 4
+        24 + 10 * self.axles + 4
     }
 }
 
@@ -157,6 +166,8 @@ pub struct VehicleModel<T: TireForceModel> {
     pub mu: f64,
     pub speed_mode: SpeedMode,
     pub layout: Layout,
+    /// The air brakes (delay, chamber lag, torque) of `params`.
+    pub brakes: BrakeSystem,
     geom: Vec<AxleGeom>,
     kingpin: [V3; 2],
     tank_origin: V3,
@@ -211,7 +222,8 @@ impl<T: TireForceModel> VehicleModel<T> {
             check_finite("speed.initial", target)?;
         }
         let layout = Layout { axles: params.axles.len() };
-        Ok(Self { params, tire, cargo, mu, speed_mode, layout, geom, kingpin, tank_origin, tandem_of })
+        let brakes = BrakeSystem::new(params.brake_params())?;
+        Ok(Self { params, tire, cargo, mu, speed_mode, layout, brakes, geom, kingpin, tank_origin, tandem_of })
     }
 
     /// Total mass including cargo, kg.
@@ -455,16 +467,16 @@ impl<T: TireForceModel> VehicleModel<T> {
                 add6(&mut gen[b], [0.0, 0.0, 0.0, mzb[0], mzb[1], mzb[2]]);
                 // wheel spin
                 let ob = lay.brake(k);
-                let p_ch = x[ob + 1];
-                let t_brake = a.brake_gain * (p_ch - p.brake_pushout_pressure).max(0.0);
+                let p_ch = x[ob];
+                let t_brake = self.brakes.torque(k, p_ch);
                 let spin_sign = (omega / 0.5).tanh();
                 let t_rr = p.tire.rolling_resistance * fz * r_eff;
                 let t_drive = if a.driven && n_driven > 0 { drive_torque / n_driven as f64 } else { 0.0 };
                 dx[lay.wheel(k)] = (t_drive - (t_brake + t_rr) * spin_sign - fx * r_eff) / a.spin_inertia;
-                // brake chamber: delay lag then chamber lag
-                let cmd = inputs.pressure_override.get(k).copied().flatten().unwrap_or(inputs.treadle_pressure).max(0.0);
-                dx[ob] = (cmd - x[ob]) / a.brake_delay;
-                dx[ob + 1] = (x[ob] - x[ob + 1]) / a.brake_time_constant;
+                // brake chamber: the delayed treadle (or the ABS override) through the lag
+                let axle_command = inputs.delayed_treadle.get(i).copied().unwrap_or(inputs.treadle_pressure);
+                let cmd = self.brakes.wheel_end_command(axle_command, inputs.pressure_override.get(k).copied().flatten())?;
+                dx[ob] = self.brakes.chamber_rate(k, cmd, p_ch);
             }
             // Suspension forces in the axle frame, as the static roll model (Kang 2001 eqs.
             // 3.1, 3.6-3.7): each spring pushes along the axle normal n = (0, -sin, cos)

@@ -98,7 +98,7 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
     }
     // Pa, brake chamber pressure (gauge)
     for k in 0..nw {
-        v.push(x[lay.brake(k) + 1]);
+        v.push(x[lay.brake(k)]);
     }
     v
 }

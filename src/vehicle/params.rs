@@ -13,6 +13,7 @@
 
 use crate::vehicle::suspension::{SpringParams, SuspensionError, TandemSharing};
 use crate::vehicle::tire_force::StandInTire;
+use crate::vehicle::brake::{AxleBrakeParams, BrakeParams};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -70,8 +71,8 @@ pub struct AxleParams {
     pub brake_gain: f64,
     /// First-order lag time constant of the chamber pressure, s.
     pub brake_time_constant: f64,
-    /// Transport delay of the pneumatic signal, s, approximated by a second first-order lag
-    /// of this time constant in series (an ODE stand-in for a pure delay).
+    /// Pneumatic transport delay of the treadle signal to this axle's chambers, s: an exact
+    /// delay line (`vehicle::brake`, the stepper holds the treadle history).
     pub brake_delay: f64,
 }
 
@@ -152,8 +153,16 @@ pub struct VehicleParams {
     pub speed_controller: SpeedControllerParams,
     /// Brake push-out pressure, Pa: 35 kPa (VD 5a [unverified]).
     pub brake_pushout_pressure: f64,
+    /// Supply (reservoir) pressure, the highest chamber command, Pa: 827 kPa (120 psi, top of
+    /// the 100-120 psi governor range, vehicle_defaults.md 5a; `vehicle::brake`).
+    #[serde(default = "default_brake_supply_pressure")]
+    pub brake_supply_pressure: f64,
     /// |roll| or |pitch| of a sprung body beyond this (rad) leaves the valid range.
     pub max_body_angle: f64,
+}
+
+fn default_brake_supply_pressure() -> f64 {
+    827e3
 }
 
 /// Typed parameter errors naming the value.
@@ -287,12 +296,33 @@ impl Default for VehicleParams {
             aero: AeroParams { drag_area: 6.25, air_density: 1.225 },
             speed_controller: SpeedControllerParams { kp: 2.0, ki: 0.5 },
             brake_pushout_pressure: 35e3,
+            brake_supply_pressure: default_brake_supply_pressure(),
             max_body_angle: 0.6,
         }
     }
 }
 
 impl VehicleParams {
+    /// The air-brake system of these axles (`vehicle::brake`): per axle its delay, chamber
+    /// lag and torque gain, two wheel ends, the common push-out and supply pressures.
+    pub fn brake_params(&self) -> BrakeParams {
+        BrakeParams {
+            axles: self
+                .axles
+                .iter()
+                .map(|a| AxleBrakeParams {
+                    name: a.name.clone(),
+                    wheel_ends: 2,
+                    transport_delay: a.brake_delay,
+                    time_constant: a.brake_time_constant,
+                    torque_gain: a.brake_gain,
+                    pushout_pressure: self.brake_pushout_pressure,
+                })
+                .collect(),
+            supply_pressure: self.brake_supply_pressure,
+        }
+    }
+
     /// Loads a complete parameter set from TOML.
     pub fn from_toml_file(path: &Path) -> Result<Self, ParamsError> {
         let text = std::fs::read_to_string(path)
@@ -338,6 +368,7 @@ impl VehicleParams {
             pos(&format!("{}.brake_delay", a.name), a.brake_delay)?;
             a.spring.validate().map_err(|e| ParamsError::Suspension { axle: a.name.clone(), source: e })?;
         }
+        pos("brake_supply_pressure", self.brake_supply_pressure)?;
         for (front, sharing) in &self.tandems {
             let ok = front + 1 < self.axles.len() && self.axles[*front].unit == self.axles[front + 1].unit;
             if !ok {
