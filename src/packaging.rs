@@ -155,13 +155,13 @@ fn draw_abs_controller(path: &Path) -> Result<(), PackagingError> {
         let (mut speeds, mut wheel, mut chamber, mut command) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut t = 0.0;
         while t < 3.0 {
-            let (cmd, _) = abs.command(0, treadle);
-            rig.step(cmd, h);
+            let (cmd, active) = abs.command(0, treadle);
+            rig.step(treadle, active.then_some(cmd), h);
             abs.advance(t, h, &AbsInputs { omega: &[rig.omega], vehicle_speed: rig.v, treadle }).map_err(|e| err(e.to_string()))?;
             t += h;
             speeds.push((t, rig.v));
             wheel.push((t, rig.omega * rig.radius));
-            chamber.push((t, rig.p[1] / 1e3));
+            chamber.push((t, rig.chamber / 1e3));
             command.push((t, abs.command(0, treadle).0 / 1e3));
         }
         let label = if enabled { "ABS on" } else { "ABS off" };

@@ -240,7 +240,7 @@ mod abs {
                 let mut r = QuarterRig::wet(20.0);
                 r.fz = 20e3 + 2e3 * k as f64;
                 r.mu_peak = 0.45 + 0.01 * k as f64;
-                r.delay_lag = if k < 6 { 0.075 } else { 0.25 };
+                r.transport_delay = if k < 6 { 0.075 } else { 0.25 };
                 r.chamber_lag = if k < 6 { 0.125 } else { 0.25 };
                 r
             })
@@ -272,9 +272,10 @@ mod abs {
             set(c, &omega_vrs(), &omega);
             set(c, &[vr::VEHICLE_SPEED, vr::TREADLE], &[rigs[0].v, treadle(t)]);
             let cmd = get(c, &cmd_vrs());
+            let overriding = get_bool(c, &override_vrs());
             assert_eq!(unsafe { fmi2DoStep(c, t, h, 1) }, 0);
-            for (r, p) in rigs.iter_mut().zip(&cmd) {
-                r.step(*p, h);
+            for ((r, p), on) in rigs.iter_mut().zip(&cmd).zip(&overriding) {
+                r.step(treadle(t), on.then_some(*p), h);
             }
             let mut row = get(c, &cmd_vrs());
             row.extend(get_bool(c, &override_vrs()).iter().map(|&b| b as u8 as f64));
@@ -337,6 +338,22 @@ fn abs_controller_state_round_trips_in_closed_loop() {
     }
 }
 
+/// Per wheel end, the longest run of rows with the wheel's peripheral speed below 5 % of the
+/// vehicle speed while that is above 3 m/s (a locked or nearly locked wheel).
+fn longest_locks(rows: &[Vec<f64>]) -> Vec<usize> {
+    let mut longest = vec![0usize; WHEEL_ENDS];
+    let mut current = vec![0usize; WHEEL_ENDS];
+    for row in rows {
+        let v = row[3 * WHEEL_ENDS];
+        for k in 0..WHEEL_ENDS {
+            let locked = v > 3.0 && row[2 * WHEEL_ENDS + k] * 0.49 < 0.05 * v;
+            current[k] = if locked { current[k] + 1 } else { 0 };
+            longest[k] = longest[k].max(current[k]);
+        }
+    }
+    longest
+}
+
 #[test]
 fn abs_controller_reset_reruns_identically_and_keeps_wheels_rolling() {
     let log = Log::new();
@@ -351,16 +368,7 @@ fn abs_controller_reset_reruns_identically_and_keeps_wheels_rolling() {
     let second = abs::run(c, &mut abs::rigs(), 0.0, 4.0, h);
     assert_eq!(bits(&first), bits(&second));
     // physics: with ABS no wheel stays locked while the vehicle is above the cut-out speed
-    let mut longest_lock = vec![0usize; WHEEL_ENDS];
-    let mut current = vec![0usize; WHEEL_ENDS];
-    for row in &first {
-        let v = row[3 * WHEEL_ENDS];
-        for k in 0..WHEEL_ENDS {
-            let locked = v > 3.0 && row[2 * WHEEL_ENDS + k] * 0.49 < 0.05 * v;
-            current[k] = if locked { current[k] + 1 } else { 0 };
-            longest_lock[k] = longest_lock[k].max(current[k]);
-        }
-    }
+    let longest_lock = longest_locks(&first);
     println!("ABS closed loop, longest run of steps with a wheel below 5 % of vehicle speed, per wheel end: {longest_lock:?}");
     assert!(longest_lock.iter().all(|&n| (n as f64) * h < 0.1), "{longest_lock:?}");
     // and without ABS the same rigs lock
@@ -368,8 +376,9 @@ fn abs_controller_reset_reruns_identically_and_keeps_wheels_rolling() {
     assert_eq!(unsafe { fmi2SetBoolean(c2, [abs_controller::vr::ENABLE].as_ptr(), 1, [0].as_ptr()) }, 0);
     init(c2);
     let off = abs::run(c2, &mut abs::rigs(), 0.0, 4.0, h);
-    let locked_wheels = (0..WHEEL_ENDS).filter(|&k| off.iter().any(|r| r[3 * WHEEL_ENDS] > 3.0 && r[2 * WHEEL_ENDS + k] == 0.0)).count();
-    println!("ABS off: {locked_wheels} of {WHEEL_ENDS} wheels locked above 3 m/s");
+    let off_locks = longest_locks(&off);
+    let locked_wheels = off_locks.iter().filter(|&&n| n as f64 * h >= 0.1).count();
+    println!("ABS off: {locked_wheels} of {WHEEL_ENDS} wheels below 5 % of the vehicle speed for 0.1 s or more above 3 m/s (longest runs {off_locks:?})");
     assert!(locked_wheels >= WHEEL_ENDS / 2, "{locked_wheels}");
     assert!(off.iter().all(|r| r[WHEEL_ENDS..2 * WHEEL_ENDS].iter().all(|&o| o == 0.0)), "no override when disabled");
     unsafe {

@@ -41,13 +41,16 @@
 //! and low-passes it (`accel_filter_time`), then switches phases. Commands are held between
 //! samples (zero-order hold: a stepped increase, like the pulsed inlet valve). Hold and the
 //! start of a re-apply need the chamber pressure, which a plain ABS does not measure: each
-//! channel runs an observer of the vehicle's brake pneumatics, the cascade of two first-order
-//! lags (transport-delay lag `T_d`, chamber lag `tau`, per wheel end, the structure of
-//! `tankdyn::vehicle::model`) driven by the command in force, integrated exactly over each
-//! cycle. The pressure command while `Inactive` is the live treadle (the modulator is open),
-//! and an active command never exceeds the live treadle.
+//! channel runs an observer of the vehicle's brake pneumatics (the structure of
+//! `tankdyn::vehicle::brake`): the chamber's first-order lag `tau`, driven while `Inactive`
+//! by the treadle delayed by the axle's transport delay `T_d` (the controller keeps its own
+//! record of the treadle, a [`TreadleHistory`]) and while active by its command, which acts
+//! at the modulator, downstream of the delay; integrated exactly over each cycle. The
+//! pressure command while `Inactive` is the live treadle (the modulator is open), and an
+//! active command never exceeds the live treadle.
 #![forbid(unsafe_code)]
 
+use crate::vehicle::brake::{AxleBrakeParams, BrakeParams, BrakeSystem, TreadleHistory};
 use thiserror::Error;
 
 /// Controller errors, each naming the value.
@@ -61,6 +64,8 @@ pub enum AbsError {
     ChannelCount { what: &'static str, expected: usize, got: usize },
     #[error("ABS state {what} = {value} is invalid")]
     InvalidState { what: &'static str, value: String },
+    #[error("observer brake model: {0}")]
+    Brake(#[from] crate::vehicle::brake::BrakeError),
 }
 
 /// Controller parameters (all channels alike). Sources at each default in [`Default`].
@@ -195,8 +200,8 @@ impl AbsParams {
 /// `brake_delay`, `brake_time_constant`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChannelPneumatics {
-    /// Time constant of the first-order stand-in for the transport delay, s.
-    pub delay_lag: f64,
+    /// Pneumatic transport delay of the treadle to the chamber, s.
+    pub transport_delay: f64,
     /// Chamber time constant, s.
     pub chamber_lag: f64,
 }
@@ -241,15 +246,15 @@ pub struct ChannelState {
     pub accel: f64,
     /// Active command, Pa (used when the phase is not `Inactive`).
     pub command: f64,
-    /// Observer: delay-lag stage and chamber pressure, Pa.
-    pub estimate: [f64; 2],
+    /// Observer: chamber pressure, Pa.
+    pub estimate: f64,
     /// Time spent at the treadle demand while re-applying, s.
     pub at_demand_time: f64,
 }
 
 impl Default for ChannelState {
     fn default() -> Self {
-        ChannelState { phase: Phase::Inactive, phase_time: 0.0, last_speed: None, accel: 0.0, command: 0.0, estimate: [0.0; 2], at_demand_time: 0.0 }
+        ChannelState { phase: Phase::Inactive, phase_time: 0.0, last_speed: None, accel: 0.0, command: 0.0, estimate: 0.0, at_demand_time: 0.0 }
     }
 }
 
@@ -261,6 +266,8 @@ pub struct AbsState {
     pub start_time: f64,
     /// Index of the last sample taken (0: none yet).
     pub samples: u64,
+    /// The treadle as received at the communication points (the observer's delay line).
+    pub treadle: TreadleHistory,
 }
 
 /// Inputs of one sample.
@@ -279,16 +286,14 @@ pub struct AbsInputs<'a> {
 pub struct AbsController {
     params: AbsParams,
     pneumatics: Vec<ChannelPneumatics>,
+    /// The observer's brake model: one "axle" per channel (delay, lag; no torque).
+    brakes: BrakeSystem,
     state: AbsState,
 }
 
-/// Exact solution over `dt` of `x1' = (u - x1)/a, x2' = (x1 - x2)/b` for constant `u`.
-pub fn lag_cascade(x: [f64; 2], u: f64, a: f64, b: f64, dt: f64) -> [f64; 2] {
-    let (e1, e2) = (x[0] - u, x[1] - u);
-    let ea = (-dt / a).exp();
-    let eb = (-dt / b).exp();
-    let coupling = if ((a - b) / b).abs() > 1e-6 { a / (a - b) * (ea - eb) } else { dt / b * eb };
-    [u + e1 * ea, u + e2 * eb + e1 * coupling]
+/// Exact solution over `dt` of the chamber lag `p' = (u - p) / tau` for constant `u`.
+pub fn chamber_lag(p: f64, u: f64, tau: f64, dt: f64) -> f64 {
+    u + (p - u) * (-dt / tau).exp()
 }
 
 fn check_input(name: impl Fn() -> String, value: f64) -> Result<f64, AbsError> {
@@ -304,14 +309,22 @@ impl AbsController {
     pub fn new(params: AbsParams, pneumatics: Vec<ChannelPneumatics>) -> Result<AbsController, AbsError> {
         params.validate()?;
         for (k, p) in pneumatics.iter().enumerate() {
-            for (what, v) in [("delay_lag", p.delay_lag), ("chamber_lag", p.chamber_lag)] {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(AbsError::InvalidParameter { name: format!("channel {k} {what}"), value: v, reason: "must be finite and > 0" });
-                }
+            if !(p.transport_delay.is_finite() && p.transport_delay >= 0.0) {
+                return Err(AbsError::InvalidParameter { name: format!("channel {k} transport_delay"), value: p.transport_delay, reason: "must be finite and >= 0" });
+            }
+            if !(p.chamber_lag.is_finite() && p.chamber_lag > 0.0) {
+                return Err(AbsError::InvalidParameter { name: format!("channel {k} chamber_lag"), value: p.chamber_lag, reason: "must be finite and > 0" });
             }
         }
+        let axles = pneumatics
+            .iter()
+            .enumerate()
+            .map(|(k, p)| AxleBrakeParams { name: format!("channel {k}"), wheel_ends: 1, transport_delay: p.transport_delay, time_constant: p.chamber_lag, torque_gain: 0.0, pushout_pressure: 0.0 })
+            .collect();
+        // no supply limit in the observer: the vehicle's command limit is its own
+        let brakes = BrakeSystem::new(BrakeParams { axles, supply_pressure: f64::MAX })?;
         let n = pneumatics.len();
-        Ok(AbsController { params, pneumatics, state: AbsState { channels: vec![ChannelState::default(); n], start_time: 0.0, samples: 0 } })
+        Ok(AbsController { params, pneumatics, brakes, state: AbsState { channels: vec![ChannelState::default(); n], start_time: 0.0, samples: 0, treadle: TreadleHistory::default() } })
     }
 
     pub fn params(&self) -> &AbsParams {
@@ -336,8 +349,7 @@ impl AbsController {
             finite("last speed", c.last_speed.unwrap_or(0.0))?;
             finite("acceleration", c.accel)?;
             finite("command", c.command)?;
-            finite("estimate", c.estimate[0])?;
-            finite("estimate", c.estimate[1])?;
+            finite("estimate", c.estimate)?;
             finite("time at demand", c.at_demand_time)?;
         }
         self.state = state;
@@ -347,7 +359,7 @@ impl AbsController {
     /// Start (or restart) at `t0`: every channel inactive, no sample taken.
     pub fn start(&mut self, t0: f64) {
         let n = self.channels();
-        self.state = AbsState { channels: vec![ChannelState::default(); n], start_time: t0, samples: 0 };
+        self.state = AbsState { channels: vec![ChannelState::default(); n], start_time: t0, samples: 0, treadle: TreadleHistory::default() };
     }
 
     /// Time of sample `k`.
@@ -358,6 +370,8 @@ impl AbsController {
     /// Take every sample in `(t, t + h]` with the inputs held.
     pub fn advance(&mut self, t: f64, h: f64, inputs: &AbsInputs<'_>) -> Result<(), AbsError> {
         self.check_inputs(inputs)?;
+        // the treadle as received, held over the step (the observer's delay line)
+        self.brakes.record_treadle(&mut self.state.treadle, t, inputs.treadle.max(0.0))?;
         let end = t + h;
         let tolerance = 1e-9 * (1.0 + end.abs());
         while self.sample_time(self.state.samples + 1) <= end + tolerance {
@@ -409,13 +423,16 @@ impl AbsController {
         let v_ref = inputs.vehicle_speed.max(0.0);
         let allowed = p.enabled && treadle > p.min_treadle && v_ref > p.min_speed;
         let alpha = dt / (p.accel_filter_time + dt);
+        let now = self.sample_time(self.state.samples + 1);
         for k in 0..self.channels() {
-            let (command_in_force, _) = self.command(k, treadle);
+            let (command_in_force, active) = self.command(k, treadle);
+            // what reached the chamber over the cycle that just ended: the active command, or
+            // the treadle as it arrives after the transport delay (at the cycle's midpoint)
+            let arriving = if active { command_in_force } else { self.brakes.axle_command(&self.state.treadle, k, now - 0.5 * dt) };
             let slip = self.brake_slip(inputs.omega[k], v_ref);
             let pn = self.pneumatics[k];
             let c = &mut self.state.channels[k];
-            // observer over the cycle that just ended, with the command that was in force
-            c.estimate = lag_cascade(c.estimate, command_in_force, pn.delay_lag, pn.chamber_lag, dt);
+            c.estimate = chamber_lag(c.estimate, arriving, pn.chamber_lag, dt);
             // differentiated, filtered peripheral speed
             let v_w = inputs.omega[k] * p.wheel_radius;
             let raw = match c.last_speed {
@@ -426,7 +443,7 @@ impl AbsController {
             c.accel += alpha * (raw - c.accel);
             c.phase_time += dt;
             let a = c.accel;
-            let chamber = c.estimate[1];
+            let chamber = c.estimate;
             let decel = a < -p.decel_threshold;
             let deep = slip > p.slip_lock;
             let next = if !allowed {
@@ -485,32 +502,53 @@ mod tests {
     use crate::control::rig::QuarterRig;
 
     fn tractor() -> ChannelPneumatics {
-        ChannelPneumatics { delay_lag: 0.075, chamber_lag: 0.125 }
+        ChannelPneumatics { transport_delay: 0.075, chamber_lag: 0.125 }
     }
 
+    /// The observer reproduces the vehicle's brake model (`vehicle::brake`, integrated here
+    /// by fine RK4 with its own delay line): a treadle step, then an active hold and release,
+    /// sampled at the controller cycle.
     #[test]
-    fn lag_cascade_is_exact() {
-        // against a fine RK4 of the two lags
-        let (a, b, u, dt) = (0.075, 0.125, 6e5, 0.05);
-        let mut x = [1e5, 3e4];
-        let n = 5000;
-        let h = dt / n as f64;
-        let f = |x: [f64; 2]| [(u - x[0]) / a, (x[0] - x[1]) / b];
-        for _ in 0..n {
-            let k1 = f(x);
-            let k2 = f([x[0] + 0.5 * h * k1[0], x[1] + 0.5 * h * k1[1]]);
-            let k3 = f([x[0] + 0.5 * h * k2[0], x[1] + 0.5 * h * k2[1]]);
-            let k4 = f([x[0] + h * k3[0], x[1] + h * k3[1]]);
-            for i in 0..2 {
-                x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    fn observer_follows_the_vehicle_brake_model() {
+        use crate::vehicle::brake::BrakeState;
+        let pn = tractor();
+        let sys = BrakeSystem::new(BrakeParams {
+            axles: vec![AxleBrakeParams { name: "a".into(), wheel_ends: 1, transport_delay: pn.transport_delay, time_constant: pn.chamber_lag, torque_gain: 0.0, pushout_pressure: 0.0 }],
+            supply_pressure: 1e9,
+        })
+        .unwrap();
+        let mut state = BrakeState { chamber_pressure: vec![0.0], history: TreadleHistory::default() };
+        let mut abs = AbsController::new(AbsParams::default(), vec![pn]).unwrap();
+        abs.start(0.0);
+        let h = abs.params().cycle_time;
+        let mut worst = 0.0f64;
+        for k in 0..200 {
+            let t = k as f64 * h;
+            let treadle = if t >= 0.1 { 6e5 } else { 0.0 };
+            // force an active phase with a fixed command from 0.5 s to 0.7 s
+            let overriding = (0.5..0.7).contains(&t);
+            if overriding {
+                let c = &mut abs.state.channels[0];
+                c.phase = Phase::Hold;
+                c.command = 2e5;
+            } else if abs.state.channels[0].phase != Phase::Inactive {
+                abs.state.channels[0].phase = Phase::Inactive;
             }
+            let (cmd, active) = abs.command(0, treadle);
+            sys.record_treadle(&mut state.history, t, treadle).unwrap();
+            let n = 100;
+            for j in 0..n {
+                let tj = t + j as f64 * h / n as f64;
+                let mut r = [0.0];
+                let f = |st: &BrakeState, tt: f64, r: &mut [f64]| sys.pressure_rates(st, tt, &[active.then_some(cmd)], r).unwrap();
+                f(&state, tj + 0.5 * h / n as f64, &mut r);
+                state.chamber_pressure[0] += h / n as f64 * r[0];
+            }
+            // the controller's own sample at t + h (its phase logic disabled by a low speed)
+            abs.advance(t, h, &AbsInputs { omega: &[0.0], vehicle_speed: 0.0, treadle }).unwrap();
+            worst = worst.max((abs.state().channels[0].estimate - state.chamber_pressure[0]).abs());
         }
-        let exact = lag_cascade([1e5, 3e4], u, a, b, dt);
-        assert!((exact[0] - x[0]).abs() < 1e-6 && (exact[1] - x[1]).abs() < 1e-6, "{exact:?} vs {x:?}");
-        // equal time constants: the limit
-        let e = lag_cascade([1e5, 3e4], u, 0.1, 0.1, dt);
-        let near = lag_cascade([1e5, 3e4], u, 0.1 * (1.0 + 1e-5), 0.1, dt);
-        assert!((e[1] - near[1]).abs() < 1.0, "{e:?} {near:?}");
+        assert!(worst < 2e-3 * 6e5, "largest observer error {worst} Pa");
     }
 
     #[test]
@@ -520,7 +558,7 @@ mod tests {
         assert!(bad.validate().unwrap_err().to_string().contains("abs.accel_threshold_high"));
         let bad = AbsParams { cycle_time: 0.0, ..AbsParams::default() };
         assert!(bad.validate().unwrap_err().to_string().contains("abs.cycle_time"));
-        assert!(AbsController::new(AbsParams::default(), vec![ChannelPneumatics { delay_lag: -1.0, chamber_lag: 0.1 }]).is_err());
+        assert!(AbsController::new(AbsParams::default(), vec![ChannelPneumatics { transport_delay: -1.0, chamber_lag: 0.1 }]).is_err());
     }
 
     /// Brake the rig from `v0` with treadle `treadle` for `t_end` s, the controller sampled at
@@ -533,11 +571,11 @@ mod tests {
         let mut rows = Vec::new();
         let mut t = 0.0;
         while t < t_end - 1e-12 {
-            let (cmd, _) = abs.command(0, treadle);
-            rig.step(cmd, h);
+            let (cmd, active) = abs.command(0, treadle);
+            rig.step(treadle, active.then_some(cmd), h);
             abs.advance(t, h, &AbsInputs { omega: &[rig.omega], vehicle_speed: rig.v, treadle }).unwrap();
             t += h;
-            rows.push((t, rig.slip(), rig.p[1], abs.command(0, treadle).0, abs.state().channels[0].phase));
+            rows.push((t, rig.slip(), rig.chamber, abs.command(0, treadle).0, abs.state().channels[0].phase));
         }
         rows
     }

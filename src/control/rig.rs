@@ -5,14 +5,17 @@
 //!
 //! * vehicle share: mass m decelerated by the tire force, `m dv/dt = -Fx`;
 //! * wheel: spin inertia J, `J domega/dt = Fx r - T_b` (no negative spin);
-//! * brake: `T_b = G max(0, p - p0)`, chamber pressure p behind two first-order lags of the
-//!   command (the TankVehicle brake structure);
+//! * brake: `T_b = G max(0, p - p0)`, chamber pressure p behind a first-order lag of its
+//!   command: the treadle after a pure transport delay, or the ABS override, which acts at
+//!   the wheel end's modulator, after the delay (the TankVehicle brake structure); the delay
+//!   line is the rig's own record of the treadle (independent of `vehicle::brake`);
 //! * tire: a piecewise-linear mu(brake slip) curve, rising to `mu_peak` at `s_peak` and
 //!   falling to `mu_lock` at lock (the shape of measured wet-road curves, Burckhardt's
 //!   model in Bosch's Automotive Handbook; the numbers are a wet road, engineering choice).
 #![forbid(unsafe_code)]
 
 use super::abs::ChannelPneumatics;
+use std::collections::VecDeque;
 
 /// State and parameters of the rig (SI units).
 #[derive(Debug, Clone, PartialEq)]
@@ -21,8 +24,12 @@ pub struct QuarterRig {
     pub v: f64,
     /// Wheel spin, rad/s.
     pub omega: f64,
-    /// Pneumatic states: delay-lag stage and chamber pressure, Pa.
-    pub p: [f64; 2],
+    /// Chamber pressure, Pa.
+    pub chamber: f64,
+    /// Rig time, s.
+    pub time: f64,
+    /// Treadle changes (time, Pa) of the last transport delay; 0 before the first.
+    treadle_records: VecDeque<(f64, f64)>,
     pub mass: f64,
     pub fz: f64,
     pub spin_inertia: f64,
@@ -31,7 +38,8 @@ pub struct QuarterRig {
     pub gain: f64,
     /// Push-out pressure, Pa.
     pub pushout: f64,
-    pub delay_lag: f64,
+    /// Pneumatic transport delay of the treadle, s.
+    pub transport_delay: f64,
     pub chamber_lag: f64,
     pub mu_peak: f64,
     pub mu_lock: f64,
@@ -40,20 +48,22 @@ pub struct QuarterRig {
 
 impl QuarterRig {
     /// One trailer wheel end of TankVehicle on a wet road: 3 t vehicle share, 30 kN load,
-    /// duals (J = 43.2 kg m2), gain 20 N m/kPa, push-out 35 kPa, lags 0.25 s + 0.25 s
+    /// duals (J = 43.2 kg m2), gain 20 N m/kPa, push-out 35 kPa, delay 0.25 s and lag 0.25 s
     /// (data/vehicle_dynamic.toml trailer axles); mu 0.5 peak at 15 % slip, 0.35 locked.
     pub fn wet(v: f64) -> QuarterRig {
         QuarterRig {
             v,
             omega: v / 0.49,
-            p: [0.0; 2],
+            chamber: 0.0,
+            time: 0.0,
+            treadle_records: VecDeque::new(),
             mass: 3000.0,
             fz: 30e3,
             spin_inertia: 43.2,
             radius: 0.49,
             gain: 0.02,
             pushout: 35e3,
-            delay_lag: 0.25,
+            transport_delay: 0.25,
             chamber_lag: 0.25,
             mu_peak: 0.5,
             mu_lock: 0.35,
@@ -63,7 +73,7 @@ impl QuarterRig {
 
     /// The rig's pneumatics, for a controller's observer.
     pub fn pneumatics(&self) -> ChannelPneumatics {
-        ChannelPneumatics { delay_lag: self.delay_lag, chamber_lag: self.chamber_lag }
+        ChannelPneumatics { transport_delay: self.transport_delay, chamber_lag: self.chamber_lag }
     }
 
     /// Friction coefficient at brake slip `s`.
@@ -81,18 +91,28 @@ impl QuarterRig {
         ((self.v - self.omega * self.radius) / self.v.max(0.1)).clamp(0.0, 1.0)
     }
 
-    /// Advance by `h` s with the chamber command `command` Pa (explicit Euler, 0.1 ms).
-    pub fn step(&mut self, command: f64, h: f64) {
+    /// Advance by `h` s with the treadle `treadle` Pa held and the ABS `pressure_override`
+    /// (Pa, `None` = the modulator passes the delayed treadle); explicit Euler, 0.1 ms.
+    pub fn step(&mut self, treadle: f64, pressure_override: Option<f64>, h: f64) {
+        if self.treadle_records.back().map_or(treadle != 0.0, |r| r.1 != treadle) {
+            self.treadle_records.push_back((self.time, treadle));
+        }
         let n = (h / 1e-4).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for _ in 0..n {
             let fx = if self.v > 0.0 { self.mu(self.slip()) * self.fz } else { 0.0 };
-            let torque = self.gain * (self.p[1] - self.pushout).max(0.0);
+            let torque = self.gain * (self.chamber - self.pushout).max(0.0);
             let spinning = if self.omega > 0.0 { 1.0 } else { 0.0 };
             self.omega = (self.omega + dt * (fx * self.radius - torque * spinning) / self.spin_inertia).max(0.0);
             self.v = (self.v - dt * fx / self.mass).max(0.0);
-            self.p[0] += dt * (command - self.p[0]) / self.delay_lag;
-            self.p[1] += dt * (self.p[0] - self.p[1]) / self.chamber_lag;
+            let arrived = self.time - self.transport_delay;
+            let delayed = self.treadle_records.iter().rev().find(|r| r.0 <= arrived).map_or(0.0, |r| r.1);
+            let command = pressure_override.unwrap_or(delayed);
+            self.chamber += dt * (command - self.chamber) / self.chamber_lag;
+            self.time += dt;
+        }
+        while self.treadle_records.len() >= 2 && self.treadle_records[1].0 <= self.time - self.transport_delay {
+            self.treadle_records.pop_front();
         }
     }
 }

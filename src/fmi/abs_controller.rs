@@ -11,7 +11,7 @@
 #![forbid(unsafe_code)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
-use super::state::{StateBytesError, StateReader, StateWriter};
+use super::state::{read_treadle_history, write_treadle_history, StateBytesError, StateReader, StateWriter};
 use super::variables::{
     BaseUnit, Causality, DisplayUnit, Initial, Kind, Unit, Value, Variability, Variable, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, SECOND,
@@ -185,8 +185,8 @@ pub fn channel_pneumatics() -> Vec<ChannelPneumatics> {
     let axles = toml::from_str::<VehicleParams>(VEHICLE_TOML).map(|p| p.axles).unwrap_or_default();
     (0..WHEEL_ENDS)
         .map(|k| match axles.get(k / 2) {
-            Some(a) => ChannelPneumatics { delay_lag: a.brake_delay, chamber_lag: a.brake_time_constant },
-            None => ChannelPneumatics { delay_lag: 0.075, chamber_lag: 0.125 },
+            Some(a) => ChannelPneumatics { transport_delay: a.brake_delay, chamber_lag: a.brake_time_constant },
+            None => ChannelPneumatics { transport_delay: 0.075, chamber_lag: 0.125 },
         })
         .collect()
 }
@@ -294,7 +294,7 @@ impl Model for AbsModel {
             (vr::SLIP, |c, _, _, v, w| Value::Real(c.slip(w, v))),
             (vr::WHEEL_ACCEL, |c, k, _, _, _| Value::Real(c.state().channels[k].accel)),
             (vr::PHASE, |c, k, _, _, _| Value::Integer(c.state().channels[k].phase.code() as i32)),
-            (vr::CHAMBER_ESTIMATE, |c, k, _, _, _| Value::Real(c.state().channels[k].estimate[1])),
+            (vr::CHAMBER_ESTIMATE, |c, k, _, _, _| Value::Real(c.state().channels[k].estimate)),
         ];
         for (base, f) in blocks {
             if let Some(k) = Self::channel(value_reference, base) {
@@ -375,8 +375,9 @@ impl Model for AbsModel {
                 w.bool(true).f64(s.start_time).u64(s.samples);
                 for ch in &s.channels {
                     w.u8(ch.phase.code()).f64(ch.phase_time).opt_f64(ch.last_speed).f64(ch.accel).f64(ch.command);
-                    w.f64(ch.estimate[0]).f64(ch.estimate[1]).f64(ch.at_demand_time);
+                    w.f64(ch.estimate).f64(ch.at_demand_time);
                 }
+                write_treadle_history(&mut w, &s.treadle);
             }
         }
         Ok(w.into_bytes())
@@ -416,12 +417,13 @@ impl Model for AbsModel {
                     last_speed: r.opt_f64("last speed")?,
                     accel: r.finite("acceleration")?,
                     command: r.finite("command")?,
-                    estimate: [r.finite("estimate")?, r.finite("estimate")?],
+                    estimate: r.finite("estimate")?,
                     at_demand_time: r.finite("time at demand")?,
                 });
             }
             let mut c = AbsController::new(m.params.clone(), m.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
-            c.set_state(AbsState { channels, start_time, samples }).map_err(abs_error("ABS state"))?;
+            let treadle = read_treadle_history(&mut r)?;
+            c.set_state(AbsState { channels, start_time, samples, treadle }).map_err(abs_error("ABS state"))?;
             m.controller = Some(c);
         }
         r.finish()?;
@@ -439,8 +441,8 @@ mod tests {
         let p: VehicleParams = toml::from_str(VEHICLE_TOML).expect("data/vehicle_dynamic.toml parses");
         assert_eq!(2 * p.axles.len(), WHEEL_ENDS);
         let pn = channel_pneumatics();
-        assert_eq!(pn[0], ChannelPneumatics { delay_lag: p.axles[0].brake_delay, chamber_lag: p.axles[0].brake_time_constant });
-        assert_eq!(pn[11], ChannelPneumatics { delay_lag: p.axles[5].brake_delay, chamber_lag: p.axles[5].brake_time_constant });
+        assert_eq!(pn[0], ChannelPneumatics { transport_delay: p.axles[0].brake_delay, chamber_lag: p.axles[0].brake_time_constant });
+        assert_eq!(pn[11], ChannelPneumatics { transport_delay: p.axles[5].brake_delay, chamber_lag: p.axles[5].brake_time_constant });
     }
 
     #[test]

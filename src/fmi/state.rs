@@ -18,6 +18,7 @@
 //! so a round trip is bit-exact.
 #![forbid(unsafe_code)]
 
+use crate::vehicle::brake::TreadleHistory;
 use thiserror::Error;
 
 /// First 8 bytes of every serialized state.
@@ -314,3 +315,26 @@ mod tests {
         assert!(StateReader::new(&huge.into_bytes()).f64s("v").is_err());
     }
 }
+
+/// Writes a brake delay line: the treadle before the records, then (time, pressure) pairs.
+pub fn write_treadle_history(w: &mut StateWriter, history: &TreadleHistory) {
+    let records: Vec<f64> = history.records.iter().flat_map(|&(t, p)| [t, p]).collect();
+    w.f64(history.before).f64s(&records);
+}
+
+/// The treadle history of an FMU state: finite, non-negative pressures at increasing times.
+pub fn read_treadle_history(r: &mut StateReader) -> Result<TreadleHistory, StateBytesError> {
+    let before = r.finite("treadle before the history")?;
+    let flat = r.f64s("treadle history")?;
+    let bad = |why: &str| StateBytesError::Invalid { what: "treadle history", value: format!("{why}: {flat:?}") };
+    if flat.len() % 2 != 0 || before < 0.0 {
+        return Err(bad("odd length or negative pressure"));
+    }
+    let records: std::collections::VecDeque<(f64, f64)> = flat.chunks(2).map(|c| (c[0], c[1])).collect();
+    let ordered = records.iter().zip(records.iter().skip(1)).all(|(a, b)| a.0 < b.0);
+    if !ordered || records.iter().any(|&(t, p)| !t.is_finite() || !(p >= 0.0 && p.is_finite())) {
+        return Err(bad("times not increasing or a pressure not finite and >= 0"));
+    }
+    Ok(TreadleHistory { before, records })
+}
+

@@ -21,7 +21,7 @@
 #![forbid(unsafe_code)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
-use super::state::{StateBytesError, StateReader, StateWriter};
+use super::state::{read_treadle_history, write_treadle_history, StateBytesError, StateReader, StateWriter};
 use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
@@ -29,7 +29,6 @@ use super::variables::{
 use crate::simulation::setup::{build_model, cargo_mode, section, ModelSources, ShapeSource};
 use crate::simulation::stepper::Stepper;
 use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
-use crate::vehicle::brake::TreadleHistory;
 use crate::vehicle::outputs::output_values;
 use crate::vehicle::params::VehicleParams;
 use crate::vehicle::tire::magic_formula::MagicFormula;
@@ -291,22 +290,6 @@ pub fn output_index(value_reference: u32) -> Option<usize> {
     }
 }
 
-/// The treadle history of an FMU state: finite, non-negative pressures at increasing times.
-fn read_treadle_history(r: &mut StateReader) -> Result<TreadleHistory, StateBytesError> {
-    let before = r.finite("treadle before the history")?;
-    let flat = r.f64s("treadle history")?;
-    let bad = |why: &str| StateBytesError::Invalid { what: "treadle history", value: format!("{why}: {flat:?}") };
-    if flat.len() % 2 != 0 || before < 0.0 {
-        return Err(bad("odd length or negative pressure"));
-    }
-    let records: std::collections::VecDeque<(f64, f64)> = flat.chunks(2).map(|c| (c[0], c[1])).collect();
-    let ordered = records.iter().zip(records.iter().skip(1)).all(|(a, b)| a.0 < b.0);
-    if !ordered || records.iter().any(|&(t, p)| !t.is_finite() || !(p >= 0.0 && p.is_finite())) {
-        return Err(bad("times not increasing or a pressure not finite and >= 0"));
-    }
-    Ok(TreadleHistory { before, records })
-}
-
 struct Simulation {
     model: VehicleModel<MagicFormula>,
     stepper: Stepper,
@@ -534,8 +517,7 @@ impl Model for TankVehicle {
                 let s = &sim.stepper;
                 w.bool(true).f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
                 // the brakes' delay line: treadle before the records, then (time, pressure) pairs
-                let records: Vec<f64> = s.treadle.records.iter().flat_map(|&(t, p)| [t, p]).collect();
-                w.f64(s.treadle.before).f64s(&records);
+                write_treadle_history(&mut w, &s.treadle);
                 // the data files as read when the model was built: a restore needs no file
                 w.str(&sim.sources.vehicle.to_toml_string().map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?);
                 match &sim.sources.shape {
