@@ -9,8 +9,8 @@
 //! Baumgarte-stabilised); pitch and articulation are free, roll is coupled by the fifth-wheel +
 //! trailer-structure torsional spring-damper. Axles: bounce and roll DOFs each (earth
 //! vertical), following their body in the ground plane (their horizontal inertia is added to
-//! the body's mass matrix at the roll centre). Wheel ends: spin. Brakes: two first-order lags
-//! per wheel end. Cargo: `CargoSource` (rigid or quasi-static liquid) with a filtered tank
+//! the body's mass matrix at the roll centre). Wheel ends: spin. Brakes (`vehicle::brake`): a
+//! chamber lag per wheel end fed by the delayed treadle (an input) or the ABS override. Cargo: `CargoSource` (rigid or quasi-static liquid) with a filtered tank
 //! acceleration. Speed: free, or a PI drive-torque controller on the driven axles.
 #![forbid(unsafe_code)]
 
