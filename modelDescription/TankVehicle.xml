@@ -79,103 +79,103 @@
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="brake.treadle_pressure" valueReference="11" description="brake treadle (application) pressure, gauge; every chamber follows it through its pneumatic delay and lag unless brake.override[k] is true (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.treadle_pressure" valueReference="11" description="brake treadle (application) pressure, gauge; every chamber follows it after its axle&apos;s pneumatic transport delay, through the chamber lag, unless brake.override[k] is true (negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="brake.pressure_cmd[0]" valueReference="200" description="chamber pressure command of wheel end 0 (steer axle, left), gauge (ABS interface); used only while brake.override[0] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[0]" valueReference="200" description="chamber pressure command of wheel end 0 (steer axle, left), gauge (ABS interface); used only while brake.override[0] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="brake.pressure_cmd[1]" valueReference="201" description="chamber pressure command of wheel end 1 (steer axle, right), gauge (ABS interface); used only while brake.override[1] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[1]" valueReference="201" description="chamber pressure command of wheel end 1 (steer axle, right), gauge (ABS interface); used only while brake.override[1] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="brake.pressure_cmd[2]" valueReference="202" description="chamber pressure command of wheel end 2 (drive axle 1, left), gauge (ABS interface); used only while brake.override[2] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[2]" valueReference="202" description="chamber pressure command of wheel end 2 (drive axle 1, left), gauge (ABS interface); used only while brake.override[2] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="brake.pressure_cmd[3]" valueReference="203" description="chamber pressure command of wheel end 3 (drive axle 1, right), gauge (ABS interface); used only while brake.override[3] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[3]" valueReference="203" description="chamber pressure command of wheel end 3 (drive axle 1, right), gauge (ABS interface); used only while brake.override[3] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="brake.pressure_cmd[4]" valueReference="204" description="chamber pressure command of wheel end 4 (drive axle 2, left), gauge (ABS interface); used only while brake.override[4] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[4]" valueReference="204" description="chamber pressure command of wheel end 4 (drive axle 2, left), gauge (ABS interface); used only while brake.override[4] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="brake.pressure_cmd[5]" valueReference="205" description="chamber pressure command of wheel end 5 (drive axle 2, right), gauge (ABS interface); used only while brake.override[5] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[5]" valueReference="205" description="chamber pressure command of wheel end 5 (drive axle 2, right), gauge (ABS interface); used only while brake.override[5] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="brake.pressure_cmd[6]" valueReference="206" description="chamber pressure command of wheel end 6 (trailer axle 1, left), gauge (ABS interface); used only while brake.override[6] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[6]" valueReference="206" description="chamber pressure command of wheel end 6 (trailer axle 1, left), gauge (ABS interface); used only while brake.override[6] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 18 -->
-    <ScalarVariable name="brake.pressure_cmd[7]" valueReference="207" description="chamber pressure command of wheel end 7 (trailer axle 1, right), gauge (ABS interface); used only while brake.override[7] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[7]" valueReference="207" description="chamber pressure command of wheel end 7 (trailer axle 1, right), gauge (ABS interface); used only while brake.override[7] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="brake.pressure_cmd[8]" valueReference="208" description="chamber pressure command of wheel end 8 (trailer axle 2, left), gauge (ABS interface); used only while brake.override[8] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[8]" valueReference="208" description="chamber pressure command of wheel end 8 (trailer axle 2, left), gauge (ABS interface); used only while brake.override[8] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 20 -->
-    <ScalarVariable name="brake.pressure_cmd[9]" valueReference="209" description="chamber pressure command of wheel end 9 (trailer axle 2, right), gauge (ABS interface); used only while brake.override[9] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[9]" valueReference="209" description="chamber pressure command of wheel end 9 (trailer axle 2, right), gauge (ABS interface); used only while brake.override[9] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="brake.pressure_cmd[10]" valueReference="210" description="chamber pressure command of wheel end 10 (trailer axle 3, left), gauge (ABS interface); used only while brake.override[10] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[10]" valueReference="210" description="chamber pressure command of wheel end 10 (trailer axle 3, left), gauge (ABS interface); used only while brake.override[10] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="brake.pressure_cmd[11]" valueReference="211" description="chamber pressure command of wheel end 11 (trailer axle 3, right), gauge (ABS interface); used only while brake.override[11] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)" causality="input" variability="continuous">
+    <ScalarVariable name="brake.pressure_cmd[11]" valueReference="211" description="chamber pressure command of wheel end 11 (trailer axle 3, right), gauge (ABS interface); used only while brake.override[11] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="kPa" start="0.0"/>
     </ScalarVariable>
     <!-- 23 -->
-    <ScalarVariable name="brake.override[0]" valueReference="300" description="ABS interface: false = chamber 0 (steer axle, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[0] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[0]" valueReference="300" description="ABS interface: false = chamber 0 (steer axle, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[0] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 24 -->
-    <ScalarVariable name="brake.override[1]" valueReference="301" description="ABS interface: false = chamber 1 (steer axle, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[1] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[1]" valueReference="301" description="ABS interface: false = chamber 1 (steer axle, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[1] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 25 -->
-    <ScalarVariable name="brake.override[2]" valueReference="302" description="ABS interface: false = chamber 2 (drive axle 1, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[2] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[2]" valueReference="302" description="ABS interface: false = chamber 2 (drive axle 1, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[2] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 26 -->
-    <ScalarVariable name="brake.override[3]" valueReference="303" description="ABS interface: false = chamber 3 (drive axle 1, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[3] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[3]" valueReference="303" description="ABS interface: false = chamber 3 (drive axle 1, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[3] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="brake.override[4]" valueReference="304" description="ABS interface: false = chamber 4 (drive axle 2, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[4] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[4]" valueReference="304" description="ABS interface: false = chamber 4 (drive axle 2, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[4] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 28 -->
-    <ScalarVariable name="brake.override[5]" valueReference="305" description="ABS interface: false = chamber 5 (drive axle 2, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[5] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[5]" valueReference="305" description="ABS interface: false = chamber 5 (drive axle 2, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[5] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 29 -->
-    <ScalarVariable name="brake.override[6]" valueReference="306" description="ABS interface: false = chamber 6 (trailer axle 1, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[6] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[6]" valueReference="306" description="ABS interface: false = chamber 6 (trailer axle 1, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[6] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 30 -->
-    <ScalarVariable name="brake.override[7]" valueReference="307" description="ABS interface: false = chamber 7 (trailer axle 1, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[7] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[7]" valueReference="307" description="ABS interface: false = chamber 7 (trailer axle 1, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[7] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="brake.override[8]" valueReference="308" description="ABS interface: false = chamber 8 (trailer axle 2, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[8] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[8]" valueReference="308" description="ABS interface: false = chamber 8 (trailer axle 2, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[8] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 32 -->
-    <ScalarVariable name="brake.override[9]" valueReference="309" description="ABS interface: false = chamber 9 (trailer axle 2, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[9] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[9]" valueReference="309" description="ABS interface: false = chamber 9 (trailer axle 2, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[9] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 33 -->
-    <ScalarVariable name="brake.override[10]" valueReference="310" description="ABS interface: false = chamber 10 (trailer axle 3, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[10] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[10]" valueReference="310" description="ABS interface: false = chamber 10 (trailer axle 3, left) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[10] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="brake.override[11]" valueReference="311" description="ABS interface: false = chamber 11 (trailer axle 3, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[11] (still through the pneumatic delay and lag)" causality="input" variability="discrete">
+    <ScalarVariable name="brake.override[11]" valueReference="311" description="ABS interface: false = chamber 11 (trailer axle 3, right) follows brake.treadle_pressure; true = it follows brake.pressure_cmd[11] through the chamber lag, without the transport delay" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 35 -->

@@ -125,13 +125,13 @@ macro_rules! variables_table {
             Variable::real_input("steer", vr::STEER, &RADIAN, Some("deg"), 0.0,
                 "road-wheel steer angle of the steer axle (both wheels), positive = steering left (rotation about +z)"),
             Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0,
-                "brake treadle (application) pressure, gauge; every chamber follows it through its pneumatic delay and lag unless brake.override[k] is true (negative values act as 0)"),
+                "brake treadle (application) pressure, gauge; every chamber follows it after its axle's pneumatic transport delay, through the chamber lag, unless brake.override[k] is true (negative values act as 0)"),
             $( Variable::real_input(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, &PASCAL, Some("kPa"), 0.0,
-                concat!("chamber pressure command of wheel end ", $k, " (", $label, "), gauge (ABS interface); used only while brake.override[", $k, "] is true, then the chamber follows it through the same pneumatic delay and lag as the treadle (negative values act as 0)")), )*
+                concat!("chamber pressure command of wheel end ", $k, " (", $label, "), gauge (ABS interface); used only while brake.override[", $k, "] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)")), )*
             $( Variable {
                 name: concat!("brake.override[", $k, "]"),
                 value_reference: vr::OVERRIDE + $k,
-                description: concat!("ABS interface: false = chamber ", $k, " (", $label, ") follows brake.treadle_pressure; true = it follows brake.pressure_cmd[", $k, "] (still through the pneumatic delay and lag)"),
+                description: concat!("ABS interface: false = chamber ", $k, " (", $label, ") follows brake.treadle_pressure; true = it follows brake.pressure_cmd[", $k, "] through the chamber lag, without the transport delay"),
                 causality: Causality::Input,
                 variability: Variability::Discrete,
                 initial: None,

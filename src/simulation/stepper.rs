@@ -106,7 +106,8 @@ impl Stepper {
     /// start); returns the evaluation at the new state.
     pub fn advance<T: TireForceModel>(&mut self, model: &VehicleModel<T>, inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped> {
         let t_end = self.t + h;
-        model.brakes.record_treadle(&mut self.treadle, self.t, inputs.treadle_pressure).map_err(|e| Stopped { time: self.t, reason: e.into() })?;
+        // a negative (gauge) treadle acts as 0
+        model.brakes.record_treadle(&mut self.treadle, self.t, inputs.treadle_pressure.max(0.0)).map_err(|e| Stopped { time: self.t, reason: e.into() })?;
         loop {
             // up to the next jump of a delayed axle command (constant in between)
             let segment_end = match model.brakes.next_command_change(&self.treadle, self.t) {

@@ -475,7 +475,9 @@ impl<T: TireForceModel> VehicleModel<T> {
                 dx[lay.wheel(k)] = (t_drive - (t_brake + t_rr) * spin_sign - fx * r_eff) / a.spin_inertia;
                 // brake chamber: the delayed treadle (or the ABS override) through the lag
                 let axle_command = inputs.delayed_treadle.get(i).copied().unwrap_or(inputs.treadle_pressure);
-                let cmd = self.brakes.wheel_end_command(axle_command, inputs.pressure_override.get(k).copied().flatten())?;
+                // negative (gauge) commands act as 0
+                let over = inputs.pressure_override.get(k).copied().flatten().map(|p| p.max(0.0));
+                let cmd = self.brakes.wheel_end_command(axle_command.max(0.0), over)?;
                 dx[ob] = self.brakes.chamber_rate(k, cmd, p_ch);
             }
             // Suspension forces in the axle frame, as the static roll model (Kang 2001 eqs.
