@@ -190,6 +190,26 @@ fn per_wheel_override_bypasses_the_transport_delay() {
     unsafe { fmi2FreeInstance(c) };
 }
 
+/// Negative (gauge) treadle and override commands act as 0: the run is the unbraked one.
+#[test]
+fn negative_brake_pressures_act_as_zero() {
+    let run = |treadle: f64, cmd: f64| {
+        let log = Log::new();
+        let c = instantiate(&log);
+        enter_init(c);
+        unsafe { assert_eq!(fmi2ExitInitializationMode(c), 0) };
+        set(c, &[vr::TREADLE, vr::PRESSURE_CMD + 3], &[treadle, cmd]);
+        assert_eq!(unsafe { fmi2SetBoolean(c, [vr::OVERRIDE + 3].as_ptr(), 1, [1].as_ptr()) }, 0);
+        for k in 0..100 {
+            assert_eq!(unsafe { fmi2DoStep(c, k as f64 * 0.01, 0.01, 1) }, 0, "{}", log.last());
+        }
+        let y = get(c, &real_outputs());
+        unsafe { fmi2FreeInstance(c) };
+        y
+    };
+    assert_eq!(run(-2e5, -1e5), run(0.0, 0.0));
+}
+
 #[test]
 fn leaving_the_valid_roll_range_discards_without_nan() {
     let log = Log::new();
