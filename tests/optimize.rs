@@ -202,3 +202,29 @@ fn every_thesis_problem_is_reproduced() {
         assert!(r.optimum.objective <= t.objective, "{}: ours {} > thesis {}", p.name, r.optimum.objective, t.objective);
     }
 }
+
+/// Robustness of the multi-start: the best basin of `table2.4_zcg0_0.96` (U_y range 7.849e-2,
+/// thesis shape 8.148e-2) was once reached by a single start of 16, which a rounding-level
+/// change of the 2-D clip pushed 3e-6 m past the R5 <= 50 m limit (the solve then returned
+/// 8.727e-2). Under eight differently shifted Halton start sets every solve must reach the
+/// best value found within 1e-4 relative, and beat the thesis shape by more than 3 %.
+#[test]
+fn multi_start_reaches_the_best_basin_from_shifted_start_sets() {
+    let p = &problems::named("table2.4_zcg0_0.96", load(), CargoParams::default()).unwrap()[0];
+    let thesis = problems::evaluate_reference(p).unwrap().unwrap().objective;
+    let values: Vec<f64> = (0..8)
+        .map(|seed| {
+            let opts = SolverOptions { start_shift_seed: seed, cobyla_check: false, ..SolverOptions::default() };
+            let r = problems::solve(p, &opts).unwrap();
+            assert!(all_satisfied(&r.optimum.constraints, FEASIBILITY_TOLERANCE), "seed {seed}: {:?}", r.optimum.constraints);
+            r.optimum.objective
+        })
+        .collect();
+    let best = values.iter().copied().fold(f64::INFINITY, f64::min);
+    let worst = values.iter().copied().fold(0.0, f64::max);
+    println!("table2.4_zcg0_0.96 over 8 start sets: best {best:.7e} worst {worst:.7e} spread {:.2e} relative; thesis {thesis:.6e}", worst / best - 1.0);
+    assert!(best < 0.97 * thesis, "best {best} vs thesis {thesis}");
+    for (seed, v) in values.iter().enumerate() {
+        assert!(*v <= best * (1.0 + 1e-4), "start set {seed}: {v} vs best {best} (all: {values:?})");
+    }
+}

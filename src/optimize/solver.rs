@@ -17,9 +17,12 @@
 //!
 //! **Solvers.** Kraft's SLSQP (sequential quadratic programming with a BFGS Hessian and an
 //! L1 merit line search; the `slsqp` crate, a pure-Rust translation of NLopt 2.7.1) with
-//! forward-difference gradients, from several deterministic (Halton) starting shapes; the
-//! best feasible optimum is polished by one restart. A derivative-free cross-check runs
-//! Powell's COBYLA (`cobyla` crate) from the best start.
+//! forward-difference gradients, from several deterministic (Halton, optionally shifted)
+//! starting shapes. The best few distinct local results, near-feasible ones included, are
+//! polished by a restart each (a slightly infeasible one with its limits tightened by twice
+//! its violation), so that a best basin reached by a single start, possibly stopped just
+//! outside an active radius limit, is not lost. A derivative-free cross-check runs Powell's
+//! COBYLA (`cobyla` crate) from the best start.
 #![forbid(unsafe_code)]
 
 use super::constraints::{all_satisfied, worst, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
@@ -154,6 +157,15 @@ pub struct SolverOptions {
     /// shapes by constraint violation, after the circular and modified-oval seeds).
     pub starts: usize,
     pub candidates_per_start: usize,
+    /// Seed of the random shift (Cranley-Patterson rotation, mod 1) of the Halton candidate
+    /// shapes; 0 = the plain Halton sequence. Other seeds give other, equally spread start
+    /// sets (the robustness tests solve under several).
+    #[serde(default)]
+    pub start_shift_seed: u64,
+    /// Number of distinct best local results (near-feasible ones included, see
+    /// [`POLISH_MAX_VIOLATION`]) restarted by SLSQP with a fresh Hessian.
+    #[serde(default = "default_polish_count")]
+    pub polish_count: usize,
     /// Objective evaluations allowed per SLSQP run (each gradient costs n + 1).
     pub max_evaluations: usize,
     /// Run the COBYLA cross-check.
@@ -163,11 +175,29 @@ pub struct SolverOptions {
     pub progress: bool,
 }
 
+fn default_polish_count() -> usize {
+    4
+}
+
 impl Default for SolverOptions {
     fn default() -> Self {
-        Self { starts: 16, candidates_per_start: 24, max_evaluations: 4000, cobyla_check: true, cobyla_max_evaluations: 4000, progress: false }
+        Self {
+            starts: 16,
+            candidates_per_start: 24,
+            start_shift_seed: 0,
+            polish_count: default_polish_count(),
+            max_evaluations: 4000,
+            cobyla_check: true,
+            cobyla_max_evaluations: 4000,
+            progress: false,
+        }
     }
 }
+
+/// Largest constraint violation (m) of a local result still worth polishing: SLSQP with
+/// forward-difference gradients often stops (RoundoffLimited) a few 1e-6 m outside an active
+/// constraint at the best optimum; a restart from there lands feasible.
+pub const POLISH_MAX_VIOLATION: f64 = 1e-3;
 
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -209,13 +239,16 @@ struct Evaluator<'a> {
     objective: &'a Objective,
     limits: &'a DesignLimits,
     evaluations: Cell<usize>,
+    /// Safety margin, m, by which the metre-valued limits are tightened for SLSQP (0 except
+    /// in the polish of a slightly infeasible point; see [`Evaluator::slsqp`]).
+    margin: Cell<f64>,
     /// Cached constraint values and forward-difference Jacobian at the last x.
     cache: RefCell<Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>>,
 }
 
 impl<'a> Evaluator<'a> {
     fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits) -> Self {
-        Self { family, objective, limits, evaluations: Cell::new(0), cache: RefCell::new(None) }
+        Self { family, objective, limits, evaluations: Cell::new(0), margin: Cell::new(0.0), cache: RefCell::new(None) }
     }
 
     /// Objective value (own unit) or None at an invalid point.
@@ -226,25 +259,33 @@ impl<'a> Evaluator<'a> {
         self.objective.evaluate(&s).ok().filter(|v| v.is_finite())
     }
 
-    /// Constraint vector, each ≤ 0 when satisfied, in metres (None at an invalid point).
+    /// Constraint vector, each ≤ 0 when satisfied, in metres (None at an invalid point);
+    /// every metre-valued limit tightened by the current margin.
     fn constraint_vector(&self, x: &[f64]) -> Option<Vec<f64>> {
         let p = self.family.params(x, self.limits.area)?;
         let c = p.characteristics();
         let l = self.limits;
-        let mut g = vec![c.width - l.max_width, c.height - l.max_height];
+        let m = self.margin.get();
+        let mut g = vec![c.width - l.max_width + m, c.height - l.max_height + m];
         for &i in self.family.constrained_radii() {
-            g.push(l.min_radius - p.radii[i]);
+            g.push(l.min_radius - p.radii[i] + m);
             // Upper radius limits are scaled to O(1) like the others.
-            g.push((p.radii[i] - l.max_radius[i]) / l.max_radius[i].max(1.0));
+            g.push((p.radii[i] - l.max_radius[i] + m) / l.max_radius[i].max(1.0));
         }
         g.push(self.family.angle_constraint(x));
         if let Some(pm) = l.max_perimeter {
-            g.push(c.perimeter - pm);
+            g.push(c.perimeter - pm + m);
         }
         if let Some(z) = l.max_cg_height {
-            g.push(c.cg_height - z);
+            g.push(c.cg_height - z + m);
         }
         Some(g)
+    }
+
+    /// Set the safety margin of [`Self::constraint_vector`] (drops the cached constraints).
+    fn set_margin(&self, margin: f64) {
+        self.margin.set(margin);
+        *self.cache.borrow_mut() = None;
     }
 
     fn constraint_count(&self) -> usize {
@@ -407,9 +448,31 @@ fn log_uniform(u: f64, lo: f64, hi: f64) -> f64 {
 /// Number of fixed seeds at the head of [`candidates`].
 const SEEDS: usize = 3;
 
+/// SplitMix64 step (the shift of [`candidates`]; deterministic per seed).
+fn splitmix64(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Per-dimension shift in [0, 1) of the Halton points for `seed` (all zero for seed 0).
+fn halton_shift(seed: u64) -> [f64; PRIMES.len()] {
+    let mut shift = [0.0; PRIMES.len()];
+    if seed != 0 {
+        let mut state = seed;
+        for v in &mut shift {
+            *v = (splitmix64(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+        }
+    }
+    shift
+}
+
 /// Deterministic candidate starting vectors: the circle, the modified oval, a generic conical
-/// shape, then Halton shapes.
-fn candidates(family: Family, count: usize) -> Vec<Vec<f64>> {
+/// shape, then Halton shapes (shifted mod 1 by [`halton_shift`] of `shift_seed`).
+fn candidates(family: Family, count: usize, shift_seed: u64) -> Vec<Vec<f64>> {
+    let shift = halton_shift(shift_seed);
     let mut out = Vec::with_capacity(count + 2);
     let circle = EightArcParams::new([1.0; 5], [PI / 5.0; 5]);
     out.push(family.encode(&circle));
@@ -428,7 +491,7 @@ fn candidates(family: Family, count: usize) -> Vec<Vec<f64>> {
     };
     out.push(family.encode(&cone));
     for i in 1..=count {
-        let u = |k: usize| halton(i, PRIMES[k]);
+        let u = |k: usize| (halton(i, PRIMES[k]) + shift[k]).fract();
         match family {
             Family::General => {
                 let r = [log_uniform(u(0), 0.5, 25.0), log_uniform(u(1), 0.39, 2.0), log_uniform(u(2), 0.5, 50.0), log_uniform(u(3), 0.39, 2.0)];
@@ -461,7 +524,7 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
     let ev = Evaluator::new(family, objective, limits);
     // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
     // f / f_median + 10 × (largest constraint violation in m).
-    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1));
+    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
     let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
     let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
     let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
@@ -474,7 +537,7 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
     starts.truncate(opts.starts.max(1));
 
     let bar = if opts.progress {
-        let b = indicatif::ProgressBar::new(starts.len() as u64 + 1 + opts.cobyla_check as u64);
+        let b = indicatif::ProgressBar::new((starts.len() + opts.polish_count) as u64 + opts.cobyla_check as u64);
         b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
         b.set_prefix(name.to_string());
         b
@@ -501,14 +564,25 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         bar.inc(1);
     }
     let mut best = best.expect("at least one start");
-    // Polish: restart SLSQP from the best point (fresh BFGS Hessian).
-    let polish = ev.slsqp(best.start, &best.x.clone(), opts.max_evaluations);
-    if better(&polish, &best) {
-        best = polish.clone();
-        best.status = format!("{} (polished)", polish.status);
+    // Polish: restart SLSQP (fresh BFGS Hessian) from the best few distinct local results,
+    // near-feasible ones included: the best basin is often reached by one start only, and
+    // that start may stop slightly outside an active constraint or at its evaluation limit.
+    // A slightly infeasible point is restarted with every limit tightened by twice its
+    // violation: SLSQP accepts the scaled upper-radius limits to ~1e-7 relative, i.e. a few
+    // 1e-6 m at R = 50 m, beyond FEASIBILITY_TOLERANCE.
+    let polish_starts: Vec<(usize, Vec<f64>, f64)> =
+        polish_points(&runs, opts.polish_count).into_iter().map(|r| (r.start, r.x.clone(), if r.feasible { 0.0 } else { 2.0 * r.max_violation })).collect();
+    for (start, x0, margin) in polish_starts {
+        ev.set_margin(margin);
+        let polish = ev.slsqp(start, &x0, opts.max_evaluations);
+        ev.set_margin(0.0);
+        if better(&polish, &best) {
+            best = polish.clone();
+            best.status = format!("{} (polished)", polish.status);
+        }
+        runs.push(polish);
+        bar.inc(1);
     }
-    runs.push(polish);
-    bar.inc(1);
     let mut solver = String::from("SLSQP");
     let cobyla = if opts.cobyla_check {
         let start = best.start;
@@ -542,6 +616,24 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         evaluations: ev.evaluations.get(),
         elapsed_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// The starting points of the polish: up to `count` local results with violation at most
+/// [`POLISH_MAX_VIOLATION`], lowest objective first, one per distinct optimum (objectives
+/// within 1e-9 relative count as the same optimum).
+fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
+    let mut ranked: Vec<&LocalRun> = runs.iter().filter(|r| r.objective.is_finite() && r.max_violation <= POLISH_MAX_VIOLATION).collect();
+    ranked.sort_by(|a, b| a.objective.total_cmp(&b.objective).then(a.start.cmp(&b.start)));
+    let mut out: Vec<&LocalRun> = Vec::with_capacity(count);
+    for r in ranked {
+        if out.len() == count {
+            break;
+        }
+        if !out.iter().any(|o| (o.objective - r.objective).abs() <= 1e-9 * o.objective.abs()) {
+            out.push(r);
+        }
+    }
+    out
 }
 
 /// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
