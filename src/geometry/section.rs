@@ -1,5 +1,5 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
-use super::segment::{line_green, line_green3, Station};
+use super::segment::{line_area, line_green, line_green3, Station};
 use super::{AreaMoments, GeometryError, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -205,13 +205,13 @@ impl Section {
     /// Exact area moments of the part of the section in the half-plane `normal·p ≤ offset`.
     /// `normal` must be a unit vector.
     pub fn clip(&self, hp: HalfPlane) -> Clip {
-        self.clip_accumulating::<AreaMoments>(hp).0
+        self.clip_accumulating::<AreaMoments>(hp).clip
     }
 
     /// [`Section::clip`] plus the third moments of the wetted region (exact, same pieces).
     pub fn clip_with_third(&self, hp: HalfPlane) -> (Clip, ThirdMoments) {
-        let (clip, both) = self.clip_accumulating::<WithThird>(hp);
-        (clip, both.third)
+        let region = self.clip_accumulating::<WithThird>(hp);
+        (region.clip, region.acc.third)
     }
 
     /// Third moments of the whole section about the origin.
@@ -219,8 +219,116 @@ impl Section {
         self.full3
     }
 
-    /// The clip, accumulating whatever `A` integrates over the wetted boundary pieces.
-    fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> (Clip, A) {
+    /// The clip, accumulating whatever `A` integrates over the wetted boundary pieces: the
+    /// one-pass convex clip, or the general transition-tracking clip where that pass finds
+    /// no clean entry/exit pair (a crossing at a joint within rounding, a tangency, a
+    /// boundary piece on the line).
+    fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> WettedRegion<A> {
+        self.clip_convex(hp).unwrap_or_else(|| {
+            let (clip, acc) = self.clip_general(hp);
+            WettedRegion { clip, acc, surface_length_rate: 0.0 }
+        })
+    }
+
+    /// Clip of the convex section in one pass: each segment is wholly dry, wholly wet, or
+    /// crossed; a crossing is an exit from the liquid where the boundary's rate `n·dp/dt` is
+    /// positive, an entry where it is negative. The wet pieces and the chord exit → entry
+    /// close the wetted region. `None` unless exactly one entry and one exit are found
+    /// (or none, with every segment on the same side).
+    fn clip_convex<A: GreenAccumulator>(&self, hp: HalfPlane) -> Option<WettedRegion<A>> {
+        let HalfPlane { normal, offset } = hp;
+        let mut acc = A::default();
+        let mut entry: Option<SurfaceCrossing> = None;
+        let mut exit: Option<SurfaceCrossing> = None;
+        let (mut wet_whole, mut dry_whole) = (0usize, 0usize);
+        for (idx, ((seg, green), &(start, end))) in self.segments.iter().zip(&self.segment_green).zip(&self.segment_ends).enumerate() {
+            let f0 = normal.dot(start) - offset;
+            let f1 = normal.dot(end) - offset;
+            let sagitta = self.segment_sagitta[idx];
+            if f0 > sagitta && f1 > sagitta {
+                dry_whole += 1;
+                continue;
+            }
+            if f0 < -sagitta && f1 < -sagitta {
+                acc.add_whole(green, &self.segment_green3[idx]);
+                wet_whole += 1;
+                continue;
+            }
+            let (st_start, st_end) = self.segment_stations[idx];
+            let (roots, nr) = seg.crossings_from(normal, offset, (st_start, st_end));
+            if nr == 0 {
+                if f0 < 0.0 && f1 < 0.0 {
+                    acc.add_whole(green, &self.segment_green3[idx]);
+                    wet_whole += 1;
+                } else if f0 > 0.0 && f1 > 0.0 {
+                    dry_whole += 1;
+                } else {
+                    return None; // an end on the line
+                }
+                continue;
+            }
+            // The piece before a crossing is wet iff the crossing is an exit; pieces alternate.
+            let mut piece_start = st_start;
+            let mut last_is_exit = None;
+            for &root in &roots[..nr] {
+                let tangent = seg.derivative_at(root);
+                let rate = normal.dot(tangent);
+                let is_exit = if rate > 0.0 {
+                    true
+                } else if rate < 0.0 {
+                    false
+                } else {
+                    return None; // tangency
+                };
+                if last_is_exit == Some(is_exit) {
+                    return None;
+                }
+                let crossing = Some(SurfaceCrossing { point: seg.point_at(root), tangent });
+                if is_exit {
+                    if exit.is_some() {
+                        return None;
+                    }
+                    acc.add_between(seg, piece_start, root);
+                    exit = crossing;
+                } else {
+                    if entry.is_some() {
+                        return None;
+                    }
+                    entry = crossing;
+                }
+                piece_start = root;
+                last_is_exit = Some(is_exit);
+            }
+            if last_is_exit == Some(false) {
+                acc.add_between(seg, piece_start, st_end);
+            }
+        }
+        match (entry, exit) {
+            (Some(entry), Some(exit)) => {
+                acc.add_chord(exit.point, entry.point);
+                let chord = entry.point - exit.point;
+                let surface_length = chord.dot(chord).sqrt();
+                // Surface direction (n_z, -n_y): report the chord ends in that order.
+                let dir = Vec2::new(normal.z, -normal.y);
+                let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
+                // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
+                let surface_length_rate = if surface_length > 0.0 {
+                    chord.dot(entry.tangent * (1.0 / normal.dot(entry.tangent)) - exit.tangent * (1.0 / normal.dot(exit.tangent))) / surface_length
+                } else {
+                    0.0
+                };
+                Some(WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length }, acc, surface_length_rate })
+            }
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0 }, acc: A::whole_section(self), surface_length_rate: 0.0 }),
+            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0 }),
+            _ => None,
+        }
+    }
+
+    /// The general clip: tracks every wet/dry transition along the boundary (robust against
+    /// crossings at joints and tangencies) and closes the wetted boundary with a chord from
+    /// each exit to the next entry.
+    fn clip_general<A: GreenAccumulator>(&self, hp: HalfPlane) -> (Clip, A) {
         let HalfPlane { normal, offset } = hp;
         let mut acc = A::default();
         // Transitions along the boundary: (is_exit, point). Convex sections give one of each;
@@ -246,7 +354,7 @@ impl Section {
             let (roots, nr) = if (f0 > sagitta && f1 > sagitta) || (f0 < -sagitta && f1 < -sagitta) {
                 ([Station::default(); 2], 0) // wholly on one side: no crossing possible
             } else {
-                seg.crossings(normal, offset)
+                seg.crossings_from(normal, offset, self.segment_stations[idx])
             };
             if nr == 0 {
                 // No interior crossing: the whole segment lies on one side (it may touch the line).
@@ -343,67 +451,121 @@ impl Section {
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
-    /// `target_area`: guarded Newton on the monotone wetted area (dA/d offset = chord length),
-    /// falling back to bisection whenever a Newton step leaves the bracket or stalls.
+    /// `target_area`; see [`Section::offset_for_area_near`] (here started from the offset
+    /// linear in the fill fraction between the support lines).
     pub fn offset_for_area(&self, normal: Vec2, target_area: f64) -> Result<(f64, Clip), GeometryError> {
+        self.offset_for_area_near(normal, target_area, None)
+    }
+
+    /// [`Section::offset_for_area`] started from `guess` (e.g. the previous solution, or
+    /// `normal · m` with m the midpoint of a nearby surface chord: a free surface turning at
+    /// constant wetted area pivots about its chord midpoint to first order). A guess outside
+    /// the support range is ignored.
+    ///
+    /// Safeguarded Halley iteration on the monotone wetted area A(d): A' = chord length L,
+    /// A'' = dL/dd (each chord end slides along the wall by tangent / (n·tangent)), so
+    /// the step is `-f / (L (1 - f A'' / (2 L²)))`; it falls back to bisection whenever a
+    /// step leaves the bracket or fails to halve |f| (near empty/full, where L -> 0).
+    pub fn offset_for_area_near(&self, normal: Vec2, target_area: f64, guess: Option<f64>) -> Result<(f64, Clip), GeometryError> {
         if !normal.is_finite() || !(normal.norm() > 0.5) {
             return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
         }
-        let normal = normal * (1.0 / normal.norm());
+        let length2 = normal.dot(normal);
+        let normal = if length2 == 1.0 { normal } else { normal * (1.0 / length2.sqrt()) };
         if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
             return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
         }
-        let (mut lo, mut hi) = self.support(normal);
         if target_area >= self.full.area {
             // Full: the whole section (clipping exactly at the support line can report a
             // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((hi, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
+            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
         }
         if target_area <= 0.0 {
-            return Ok((lo, Clip::default()));
+            return Ok((self.support(normal).0, Clip::default()));
         }
         // The Green's-theorem sums carry rounding of a few 1e-15 x the section area (measured
         // 2e-15..7e-15 relative on the catalogue sections); a tolerance below that floor never
-        // triggers and the loop runs on until the bracket collapses (10+ clips instead of 4).
-        let tol = 1e-14 * self.full.area.max(1e-300);
-        // Initial guess: linear in the fill fraction.
-        let mut d = lo + (hi - lo) * (target_area / self.full.area);
-        let mut best = (d, Clip::default(), f64::INFINITY);
+        // triggers and the loop runs on until the bracket collapses.
+        let tol = 1e-14 * self.full.area;
+        // Iterates with |f| above this take the area alone; closer ones (the last one or two)
+        // the full moments, which the result needs.
+        let full_pass_below = 1e-5 * self.full.area;
+        // Bracket of the offset; the support range (the whole section) is taken only when a
+        // bisection needs it or there is no guess.
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut support_known = false;
+        let mut d = match guess {
+            Some(g) if g.is_finite() => g,
+            _ => {
+                (lo, hi) = self.support(normal);
+                support_known = true;
+                lo + (hi - lo) * (target_area / self.full.area)
+            }
+        };
+        // (offset, clip, |f|, clip has the full moments)
+        let mut best = (d, Clip::default(), f64::INFINITY, false);
         let mut last_abs_f = f64::INFINITY;
         let mut bisect_next = false;
         for _ in 0..200 {
-            let clip = self.clip(HalfPlane { normal, offset: d });
+            let full_pass = last_abs_f <= full_pass_below;
+            let hp = HalfPlane { normal, offset: d };
+            let (clip, length_rate) = if full_pass {
+                let r = self.clip_accumulating::<AreaMoments>(hp);
+                (r.clip, r.surface_length_rate)
+            } else {
+                let r = self.clip_accumulating::<AreaOnly>(hp);
+                (r.clip, r.surface_length_rate)
+            };
             let f = clip.moments.area - target_area;
             if f.abs() < best.2 {
-                best = (d, clip, f.abs());
+                best = (d, clip, f.abs(), full_pass);
             }
             if f.abs() <= tol {
-                return Ok((d, clip));
+                if full_pass {
+                    return Ok((d, clip));
+                }
+                last_abs_f = f.abs(); // converged on the area alone: the full pass at this d
+                continue;
             }
             if f < 0.0 {
                 lo = d;
             } else {
                 hi = d;
             }
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
+            // (An infinite side of the bracket, before the support is taken, never collapses.)
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) && lo.is_finite() && hi.is_finite() {
                 break;
             }
-            // Newton unless it leaves the open bracket, or the last Newton step failed to halve
-            // |f| (slow convergence near empty/full, where dA/d offset -> 0): then bisect once.
-            let newton = if clip.surface_length > 0.0 { d - f / clip.surface_length } else { f64::NAN };
+            let length = clip.surface_length;
+            let step = if length > 0.0 {
+                let newton = f / length;
+                // Halley's correction; plain Newton when it is not a modest one.
+                let halley = 1.0 - 0.5 * newton * length_rate / length;
+                if halley > 0.5 && halley < 2.0 { newton / halley } else { newton }
+            } else {
+                f64::NAN
+            };
+            let next = d - step;
             let slow = f.abs() > 0.5 * last_abs_f;
-            d = if !bisect_next && !slow && newton > lo && newton < hi {
-                newton
-            } else if bisect_next || !(newton > lo && newton < hi) {
+            let inside = next > lo && next < hi;
+            d = if !bisect_next && !slow && inside {
+                next
+            } else if bisect_next || !inside {
                 bisect_next = false;
+                if !support_known {
+                    let (slo, shi) = self.support(normal);
+                    (lo, hi) = (lo.max(slo), hi.min(shi));
+                    support_known = true;
+                }
                 0.5 * (lo + hi)
             } else {
-                bisect_next = true; // slow: take this Newton step, bisect after it
-                newton
+                bisect_next = true; // slow: take this step, bisect after it
+                next
             };
             last_abs_f = f.abs();
         }
-        Ok((best.0, best.1))
+        let (d, clip, _, has_moments) = best;
+        Ok((d, if has_moments { clip } else { self.clip(HalfPlane { normal, offset: d }) }))
     }
 
     /// Points along the boundary (for plots and brute-force references), `per_segment` each.
@@ -434,6 +596,21 @@ fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
     ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
 }
 
+/// A clip with what its accumulator integrated, and d(chord length)/d(offset) (0 when the
+/// general clip produced it).
+struct WettedRegion<A> {
+    clip: Clip,
+    acc: A,
+    surface_length_rate: f64,
+}
+
+/// Where the free surface crosses the boundary, with the boundary's dp/dt there.
+#[derive(Clone, Copy)]
+struct SurfaceCrossing {
+    point: Vec2,
+    tangent: Vec2,
+}
+
 /// What [`Section::clip`] integrates along the wetted boundary: the area moments alone (the
 /// hot path), or with the third moments.
 trait GreenAccumulator: Default {
@@ -462,6 +639,31 @@ impl GreenAccumulator for AreaMoments {
     }
     fn area_moments(&self) -> AreaMoments {
         *self
+    }
+}
+
+/// The wetted area alone (the iterations of the free-surface search).
+#[derive(Default, Clone, Copy)]
+struct AreaOnly(f64);
+
+impl GreenAccumulator for AreaOnly {
+    #[inline]
+    fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
+        self.0 += green.area;
+    }
+    #[inline]
+    fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
+        self.0 += seg.area_between(a, b);
+    }
+    #[inline]
+    fn add_chord(&mut self, p: Vec2, q: Vec2) {
+        self.0 += line_area(p, q);
+    }
+    fn whole_section(section: &Section) -> Self {
+        AreaOnly(section.full.area)
+    }
+    fn area_moments(&self) -> AreaMoments {
+        AreaMoments { area: self.0, ..AreaMoments::default() }
     }
 }
 

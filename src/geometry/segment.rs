@@ -122,6 +122,14 @@ impl Segment {
     /// Stations strictly inside the range where the segment crosses the line `n·p = offset`,
     /// sorted ascending (at most two for a line or an arc of a convex boundary).
     pub fn crossings(&self, normal: Vec2, offset: f64) -> ([Station; 2], usize) {
+        self.crossings_from(normal, offset, self.end_stations())
+    }
+
+    /// [`Segment::crossings`] with the segment's end stations given (cached by the section):
+    /// an arc's candidate crossing directions come from the addition formulas, a cheap
+    /// cross-product test drops those outside the arc, and one `atan2` (the angle from the
+    /// start) is taken per remaining crossing.
+    pub fn crossings_from(&self, normal: Vec2, offset: f64, stations: (Station, Station)) -> ([Station; 2], usize) {
         let mut out = [Station::default(); 2];
         let mut count = 0;
         match *self {
@@ -147,17 +155,27 @@ impl Segment {
                     let (cos_phi, sin_phi) = (a / rho, b / rho);
                     let cos_d = (c / rho).clamp(-1.0, 1.0);
                     let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
-                    let phi = b.atan2(a);
-                    let delta = sin_d.atan2(cos_d);
-                    for (cand, sign) in [(phi - delta, -1.0), (phi + delta, 1.0)] {
-                        let t = start_angle + wrap_positive(cand - start_angle);
-                        if t > start_angle && t < end_angle && !(count == 1 && t == out[0].t) {
-                            // cos(phi ± d), sin(phi ± d) by the addition formulas
-                            out[count] = Station {
-                                t,
-                                cos: cos_phi * cos_d - sign * sin_phi * sin_d,
-                                sin: sin_phi * cos_d + sign * cos_phi * sin_d,
-                            };
+                    let sweep = end_angle - start_angle;
+                    let (st0, st1) = stations;
+                    for sign in [-1.0, 1.0] {
+                        // cos(phi ± d), sin(phi ± d) by the addition formulas
+                        let (cos_t, sin_t) = (cos_phi * cos_d - sign * sin_phi * sin_d, sin_phi * cos_d + sign * cos_phi * sin_d);
+                        let sin_from_start = sin_t * st0.cos - cos_t * st0.sin; // sin(t - t0)
+                        let cos_from_start = cos_t * st0.cos + sin_t * st0.sin;
+                        if sweep < PI {
+                            // Inside a short arc: sin(t - t0) >= 0 and sin(t1 - t) >= 0 (up to rounding).
+                            let sin_to_end = st1.sin * cos_t - st1.cos * sin_t;
+                            if sin_from_start < -1e-12 || sin_to_end < -1e-12 {
+                                continue;
+                            }
+                        }
+                        let mut from_start = sin_from_start.atan2(cos_from_start);
+                        if from_start < 0.0 {
+                            from_start += 2.0 * PI;
+                        }
+                        let t = start_angle + from_start;
+                        if from_start > 0.0 && from_start < sweep && !(count == 1 && t == out[0].t) {
+                            out[count] = Station { t, cos: cos_t, sin: sin_t };
                             count += 1;
                         }
                     }
@@ -178,6 +196,14 @@ impl Segment {
         }
     }
 
+    /// Derivative dp/dt at a station (no trigonometry).
+    pub fn derivative_at(&self, st: Station) -> Vec2 {
+        match *self {
+            Segment::Line { start, end } => end - start,
+            Segment::Arc { semi_y, semi_z, .. } => Vec2::new(-semi_y * st.sin, semi_z * st.cos),
+        }
+    }
+
     /// Stations at the two ends of the parameter range.
     pub fn end_stations(&self) -> (Station, Station) {
         match *self {
@@ -191,6 +217,14 @@ impl Segment {
         match *self {
             Segment::Line { .. } => line_green(self.point(a.t), self.point(b.t)),
             Segment::Arc { center, semi_y, semi_z, .. } => arc_green(center, semi_y, semi_z, a, b),
+        }
+    }
+
+    /// Area part of [`Segment::green_between`] alone, `∮ y dz` (the free-surface search).
+    pub fn area_between(&self, a: Station, b: Station) -> f64 {
+        match *self {
+            Segment::Line { .. } => line_area(self.point(a.t), self.point(b.t)),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_area(center.y, semi_y, semi_z, a, b),
         }
     }
 
@@ -313,19 +347,17 @@ impl Segment {
     }
 }
 
-/// `x` reduced to [0, 2 pi) (cheap for the small multiples of 2 pi that occur here).
-fn wrap_positive(mut x: f64) -> f64 {
-    const TAU: f64 = 2.0 * PI;
-    if !(x.abs() < 64.0 * TAU) {
-        return x.rem_euclid(TAU);
-    }
-    while x < 0.0 {
-        x += TAU;
-    }
-    while x >= TAU {
-        x -= TAU;
-    }
-    x
+/// `∮ y dz` along the straight line p0 → p1 (the area term of [`line_green`]).
+pub(crate) fn line_area(p0: Vec2, p1: Vec2) -> f64 {
+    0.5 * (p0.y + p1.y) * (p1.z - p0.z)
+}
+
+/// `∮ y dz` along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t`:
+/// `b (cy J_10 + a J_20)` (the area term of [`arc_green`]).
+fn arc_area(cy: f64, a: f64, b: f64, st0: Station, st1: Station) -> f64 {
+    let j10 = st1.sin - st0.sin;
+    let j20 = 0.5 * ((st1.t - st0.t) + (st1.sin * st1.cos - st0.sin * st0.cos));
+    b * (cy * j10 + a * j20)
 }
 
 /// Exact Green's integrals along the straight line p0 → p1.
@@ -373,7 +405,7 @@ fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMo
     let j31 = -0.25 * (c1.powi(4) - c0.powi(4));
     let (cy, cz) = (center.y, center.z);
     AreaMoments {
-        area: b * (cy * j10 + a * j20),
+        area: arc_area(cy, a, b, st0, st1),
         first_y: 0.5 * b * (cy * cy * j10 + 2.0 * cy * a * j20 + a * a * j30),
         first_z: 0.5 * a * (cz * cz * j01 + 2.0 * cz * b * j02 + b * b * j03),
         second_yy: b * (cy * cy * cy * j10 + 3.0 * cy * cy * a * j20 + 3.0 * cy * a * a * j30 + a * a * a * j40) / 3.0,

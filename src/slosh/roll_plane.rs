@@ -55,9 +55,10 @@ pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
 }
 
 /// Wetted region of `section` holding `area` under the free-surface unit normal `normal`
-/// ("apparent up"): (offset, moments, surface chord).
-fn wetted(section: &Section, area: f64, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-    let (offset, clip) = section.offset_for_area(normal, area)?;
+/// ("apparent up"), the surface offset searched from `guess` if given: (offset, moments,
+/// surface chord).
+fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<f64>) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+    let (offset, clip) = section.offset_for_area_near(normal, area, guess)?;
     Ok((offset, clip.moments, clip.surface))
 }
 
@@ -73,6 +74,10 @@ pub struct RollPlane<'a> {
     static_cg: Vec2,
     /// Static free-surface height h (eq. 2.15), m.
     static_level: f64,
+    /// Midpoint of the static free-surface chord (None at 100 % fill): a surface turning at
+    /// constant area pivots about it to first order, so `normal · midpoint` starts the
+    /// search of the tilted surface.
+    static_chord_midpoint: Option<Vec2>,
 }
 
 impl<'a> RollPlane<'a> {
@@ -80,9 +85,10 @@ impl<'a> RollPlane<'a> {
     pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
         let fill = check_fill(fill)?;
         let target_area = fill * section.area();
-        let (static_level, moments, _) = wetted(section, target_area, Vec2::new(0.0, 1.0))?;
+        let (static_level, moments, chord) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
         let static_cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-        Ok(Self { section, fill, target_area, static_cg, static_level })
+        let static_chord_midpoint = chord.map(|(a, b)| (a + b) * 0.5);
+        Ok(Self { section, fill, target_area, static_cg, static_level, static_chord_midpoint })
     }
     pub fn fill(&self) -> f64 {
         self.fill
@@ -109,7 +115,8 @@ impl<'a> RollPlane<'a> {
         let surface_angle = lateral_accel_g.atan() + roll;
         let (s, c) = surface_angle.sin_cos();
         let normal = Vec2::new(s, c);
-        let (offset, moments, surface_points) = wetted(self.section, self.target_area, normal)?;
+        let guess = self.static_chord_midpoint.map(|m| normal.dot(m));
+        let (offset, moments, surface_points) = wetted(self.section, self.target_area, normal, guess)?;
         let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.fill))?;
         Ok(RollPlaneShift {
             surface_angle,
