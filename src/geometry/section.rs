@@ -36,6 +36,9 @@ pub struct Section {
     segments: Vec<Segment>,
     /// Green's integral of each whole segment (cached: whole segments inside the liquid cost nothing).
     segment_green: Vec<AreaMoments>,
+    /// Prefix sums of `segment_green` (n + 1 entries, the first zero): the whole segments
+    /// between two crossings cost one difference.
+    segment_green_prefix: Vec<AreaMoments>,
     /// Third-moment Green's integral of each whole segment (cached).
     segment_green3: Vec<ThirdMoments>,
     /// Start and end point of each segment (cached).
@@ -96,6 +99,12 @@ impl Section {
             turning += kink + segments[i].turning();
         }
         let segment_green: Vec<AreaMoments> = segments.iter().map(|s| s.green_full()).collect();
+        let segment_green_prefix: Vec<AreaMoments> = std::iter::once(AreaMoments::default())
+            .chain(segment_green.iter().scan(AreaMoments::default(), |sum, m| {
+                *sum += *m;
+                Some(*sum)
+            }))
+            .collect();
         let full = segment_green.iter().fold(AreaMoments::default(), |acc, m| acc + *m);
         if !(full.area > 0.0) {
             return Err(GeometryError::NotCounterClockwise { area: full.area });
@@ -109,7 +118,7 @@ impl Section {
         let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
         let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
-        let mut sec = Section { segments, segment_green, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
         let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
@@ -226,8 +235,14 @@ impl Section {
     fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> WettedRegion<A> {
         self.clip_convex(hp).unwrap_or_else(|| {
             let (clip, acc) = self.clip_general(hp);
-            WettedRegion { clip, acc, surface_length_rate: 0.0 }
+            WettedRegion { clip, acc, surface_length_rate: 0.0, crossing_segments: None }
         })
+    }
+
+    /// The clip from the crossing segments of a nearby clip if they still hold the crossings,
+    /// else from a pass over the whole boundary.
+    fn clip_near<A: GreenAccumulator>(&self, hp: HalfPlane, crossing_segments: Option<(usize, usize)>) -> WettedRegion<A> {
+        crossing_segments.and_then(|segs| self.clip_from_crossing_segments(hp, segs)).unwrap_or_else(|| self.clip_accumulating(hp))
     }
 
     /// Clip of the convex section in one pass: each segment is wholly dry, wholly wet, or
@@ -271,30 +286,21 @@ impl Section {
             let mut piece_start = st_start;
             let mut last_is_exit = None;
             for &root in &roots[..nr] {
-                let tangent = seg.derivative_at(root);
-                let rate = normal.dot(tangent);
-                let is_exit = if rate > 0.0 {
-                    true
-                } else if rate < 0.0 {
-                    false
-                } else {
-                    return None; // tangency
-                };
+                let (is_exit, crossing) = SurfaceCrossing::classify(seg, idx, root, normal)?;
                 if last_is_exit == Some(is_exit) {
                     return None;
                 }
-                let crossing = Some(SurfaceCrossing { point: seg.point_at(root), tangent });
                 if is_exit {
                     if exit.is_some() {
                         return None;
                     }
                     acc.add_between(seg, piece_start, root);
-                    exit = crossing;
+                    exit = Some(crossing);
                 } else {
                     if entry.is_some() {
                         return None;
                     }
-                    entry = crossing;
+                    entry = Some(crossing);
                 }
                 piece_start = root;
                 last_is_exit = Some(is_exit);
@@ -304,25 +310,77 @@ impl Section {
             }
         }
         match (entry, exit) {
-            (Some(entry), Some(exit)) => {
-                acc.add_chord(exit.point, entry.point);
-                let chord = entry.point - exit.point;
-                let surface_length = chord.dot(chord).sqrt();
-                // Surface direction (n_z, -n_y): report the chord ends in that order.
-                let dir = Vec2::new(normal.z, -normal.y);
-                let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
-                // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
-                let surface_length_rate = if surface_length > 0.0 {
-                    chord.dot(entry.tangent * (1.0 / normal.dot(entry.tangent)) - exit.tangent * (1.0 / normal.dot(exit.tangent))) / surface_length
-                } else {
-                    0.0
-                };
-                Some(WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length }, acc, surface_length_rate })
-            }
-            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0 }, acc: A::whole_section(self), surface_length_rate: 0.0 }),
-            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0 }),
+            (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0 }, acc: A::whole_section(self), surface_length_rate: 0.0, crossing_segments: None }),
+            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0, crossing_segments: None }),
             _ => None,
         }
+    }
+
+    /// The wet boundary pieces `acc` closed by the free-surface chord exit → entry.
+    fn closed_by_chord<A: GreenAccumulator>(mut acc: A, normal: Vec2, entry: SurfaceCrossing, exit: SurfaceCrossing) -> WettedRegion<A> {
+        acc.add_chord(exit.point, entry.point);
+        let chord = entry.point - exit.point;
+        let surface_length = chord.dot(chord).sqrt();
+        // Surface direction (n_z, -n_y): report the chord ends in that order.
+        let dir = Vec2::new(normal.z, -normal.y);
+        let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
+        // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
+        let surface_length_rate = if surface_length > 0.0 {
+            chord.dot(entry.tangent * (1.0 / normal.dot(entry.tangent)) - exit.tangent * (1.0 / normal.dot(exit.tangent))) / surface_length
+        } else {
+            0.0
+        };
+        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length }, acc, surface_length_rate, crossing_segments: Some((entry.segment, exit.segment)) }
+    }
+
+    /// The clip when the segments holding the entry and the exit crossing are known (from a
+    /// nearby clip): only those are intersected; the whole segments between them come from
+    /// the prefix sums. `None` unless the crossings are found on them.
+    fn clip_from_crossing_segments<A: GreenAccumulator>(&self, hp: HalfPlane, (entry_seg, exit_seg): (usize, usize)) -> Option<WettedRegion<A>> {
+        let HalfPlane { normal, offset } = hp;
+        let n = self.segments.len();
+        let crossings = |idx: usize| {
+            let (roots, nr) = self.segments[idx].crossings_from(normal, offset, self.segment_stations[idx]);
+            (roots, nr)
+        };
+        let mut acc = A::default();
+        if entry_seg == exit_seg {
+            let seg = &self.segments[entry_seg];
+            let (roots, nr) = crossings(entry_seg);
+            if nr != 2 {
+                return None;
+            }
+            let (first_is_exit, first) = SurfaceCrossing::classify(seg, entry_seg, roots[0], normal)?;
+            let (second_is_exit, second) = SurfaceCrossing::classify(seg, entry_seg, roots[1], normal)?;
+            if first_is_exit == second_is_exit {
+                return None;
+            }
+            let (st_start, st_end) = self.segment_stations[entry_seg];
+            if first_is_exit {
+                // wet: start → exit, entry → end, and every other segment
+                acc.add_between(seg, st_start, roots[0]);
+                acc.add_between(seg, roots[1], st_end);
+                acc.add_whole_run(self, (entry_seg + 1) % n, n - 1);
+                return Some(Self::closed_by_chord(acc, normal, second, first));
+            }
+            acc.add_between(seg, roots[0], roots[1]);
+            return Some(Self::closed_by_chord(acc, normal, first, second));
+        }
+        let (entry_roots, n_entry) = crossings(entry_seg);
+        let (exit_roots, n_exit) = crossings(exit_seg);
+        if n_entry != 1 || n_exit != 1 {
+            return None;
+        }
+        let (entry_is_exit, entry) = SurfaceCrossing::classify(&self.segments[entry_seg], entry_seg, entry_roots[0], normal)?;
+        let (exit_is_exit, exit) = SurfaceCrossing::classify(&self.segments[exit_seg], exit_seg, exit_roots[0], normal)?;
+        if entry_is_exit || !exit_is_exit {
+            return None;
+        }
+        acc.add_between(&self.segments[entry_seg], entry_roots[0], self.segment_stations[entry_seg].1);
+        acc.add_whole_run(self, (entry_seg + 1) % n, (exit_seg + n - entry_seg - 1) % n);
+        acc.add_between(&self.segments[exit_seg], self.segment_stations[exit_seg].0, exit_roots[0]);
+        Some(Self::closed_by_chord(acc, normal, entry, exit))
     }
 
     /// The general clip: tracks every wet/dry transition along the boundary (robust against
@@ -506,16 +564,20 @@ impl Section {
         let mut best = (d, Clip::default(), f64::INFINITY, false);
         let mut last_abs_f = f64::INFINITY;
         let mut bisect_next = false;
+        // Segments crossed by the last iterate's surface: the next one most likely crosses
+        // the same two.
+        let mut crossing_segments = None;
         for _ in 0..200 {
             let full_pass = last_abs_f <= full_pass_below;
             let hp = HalfPlane { normal, offset: d };
-            let (clip, length_rate) = if full_pass {
-                let r = self.clip_accumulating::<AreaMoments>(hp);
-                (r.clip, r.surface_length_rate)
+            let (clip, length_rate, segments) = if full_pass {
+                let r = self.clip_near::<AreaMoments>(hp, crossing_segments);
+                (r.clip, r.surface_length_rate, r.crossing_segments)
             } else {
-                let r = self.clip_accumulating::<AreaOnly>(hp);
-                (r.clip, r.surface_length_rate)
+                let r = self.clip_near::<AreaOnly>(hp, crossing_segments);
+                (r.clip, r.surface_length_rate, r.crossing_segments)
             };
+            crossing_segments = segments;
             let f = clip.moments.area - target_area;
             if f.abs() < best.2 {
                 best = (d, clip, f.abs(), full_pass);
@@ -568,6 +630,18 @@ impl Section {
         Ok((d, if has_moments { clip } else { self.clip(HalfPlane { normal, offset: d }) }))
     }
 
+    /// Green's integrals of the `count` whole segments from index `from` on (cyclic), from
+    /// the prefix sums.
+    fn whole_run(&self, from: usize, count: usize) -> AreaMoments {
+        let n = self.segments.len();
+        let p = &self.segment_green_prefix;
+        if from + count <= n {
+            p[from + count] - p[from]
+        } else {
+            (p[n] - p[from]) + p[from + count - n]
+        }
+    }
+
     /// Points along the boundary (for plots and brute-force references), `per_segment` each.
     pub fn sample_boundary(&self, per_segment: usize) -> Vec<Vec2> {
         let k = per_segment.max(1);
@@ -602,19 +676,44 @@ struct WettedRegion<A> {
     clip: Clip,
     acc: A,
     surface_length_rate: f64,
+    /// Segments of the entry and the exit crossing (one-pass and hinted clips).
+    crossing_segments: Option<(usize, usize)>,
 }
 
-/// Where the free surface crosses the boundary, with the boundary's dp/dt there.
+/// Where the free surface crosses the boundary: segment index, point, and the boundary's
+/// dp/dt there.
 #[derive(Clone, Copy)]
 struct SurfaceCrossing {
+    segment: usize,
     point: Vec2,
     tangent: Vec2,
+}
+
+impl SurfaceCrossing {
+    /// The crossing at `root` of segment `segment` and whether it is an exit from the liquid
+    /// (`n·dp/dt > 0`) or an entry (< 0); `None` at a tangency.
+    fn classify(seg: &Segment, segment: usize, root: Station, normal: Vec2) -> Option<(bool, SurfaceCrossing)> {
+        let tangent = seg.derivative_at(root);
+        let rate = normal.dot(tangent);
+        if rate == 0.0 || rate.is_nan() {
+            return None;
+        }
+        Some((rate > 0.0, SurfaceCrossing { segment, point: seg.point_at(root), tangent }))
+    }
 }
 
 /// What [`Section::clip`] integrates along the wetted boundary: the area moments alone (the
 /// hot path), or with the third moments.
 trait GreenAccumulator: Default {
     fn add_whole(&mut self, green: &AreaMoments, green3: &ThirdMoments);
+    /// The `count` whole segments from index `from` on (cyclic).
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        let n = section.segments.len();
+        for k in 0..count {
+            let i = (from + k) % n;
+            self.add_whole(&section.segment_green[i], &section.segment_green3[i]);
+        }
+    }
     fn add_between(&mut self, seg: &Segment, a: Station, b: Station);
     fn add_chord(&mut self, p: Vec2, q: Vec2);
     fn whole_section(section: &Section) -> Self;
@@ -625,6 +724,9 @@ impl GreenAccumulator for AreaMoments {
     #[inline]
     fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
         *self += *green;
+    }
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        *self += section.whole_run(from, count);
     }
     #[inline]
     fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
@@ -650,6 +752,9 @@ impl GreenAccumulator for AreaOnly {
     #[inline]
     fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
         self.0 += green.area;
+    }
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        self.0 += section.whole_run(from, count).area;
     }
     #[inline]
     fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
