@@ -119,8 +119,8 @@ impl Section {
         let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
         let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
-        let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
-        let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
+        let (ylo, yhi) = sec.support_of_segments(Vec2::new(1.0, 0.0));
+        let (zlo, zhi) = sec.support_of_segments(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
         sec.z_range = (zlo, zhi);
         Ok(sec)
@@ -199,8 +199,15 @@ impl Section {
         Section::from_segments(segs, false).expect("translation preserves validity")
     }
 
-    /// Minimum and maximum of `normal·p` over the section.
+    /// Minimum and maximum of `normal·p` over the section (cached for the vertical).
     pub fn support(&self, normal: Vec2) -> (f64, f64) {
+        if normal == Vec2::new(0.0, 1.0) && self.z_range != (0.0, 0.0) {
+            return self.z_range;
+        }
+        self.support_of_segments(normal)
+    }
+
+    fn support_of_segments(&self, normal: Vec2) -> (f64, f64) {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
         for ((s, st), ends) in self.segments.iter().zip(&self.segment_stations).zip(&self.segment_ends) {
