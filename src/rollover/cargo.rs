@@ -5,7 +5,7 @@
 use super::params::VehicleParams;
 use super::RolloverError;
 use crate::geometry::{Section, Vec2};
-use crate::slosh::roll_plane::{check_fill, roll_plane_shift};
+use crate::slosh::roll_plane::{check_fill, roll_plane_shift, StaticLiquid};
 use crate::slosh::SloshError;
 use crate::STANDARD_GRAVITY;
 
@@ -24,23 +24,23 @@ pub trait RollPlaneCargo: std::fmt::Debug + Send + Sync {
 /// Quasi-static liquid in a cleanbore cross-section (thesis 2.4, eq. 2.18), the model of
 /// [`roll_plane_shift`]: free surface normal to `u = (sin φ, cos φ)`, `φ = atan(a_y) + θ`,
 /// wetted area β A. Only the c.g. is needed here, so [`RollPlaneCargo::cg`] solves the
-/// wetted region directly ([`Section::offset_for_area`], the same solve `roll_plane_shift`
-/// does) without re-solving the static liquid at every call; the test
+/// wetted region directly ([`StaticLiquid::tilted`], the same solve `roll_plane_shift`
+/// does, from the same start) without re-solving the static liquid at every call; the test
 /// `quasi_static_cg_is_roll_plane_shift` checks the two agree.
 #[derive(Debug, Clone)]
 pub struct QuasiStaticLiquid {
     section: Section,
     /// Fill volume ratio β = wetted area / section area, in (0, 1].
     fill: f64,
-    /// β × section area, m².
-    wetted_area: f64,
+    /// The static liquid (solved once; it starts every tilted-surface search).
+    liquid: StaticLiquid,
 }
 
 impl QuasiStaticLiquid {
     pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
         let fill = check_fill(fill)?;
-        let wetted_area = fill * section.area();
-        Ok(Self { section, fill, wetted_area })
+        let liquid = StaticLiquid::solve(&section, fill)?;
+        Ok(Self { section, fill, liquid })
     }
     pub fn section(&self) -> &Section {
         &self.section
@@ -57,8 +57,8 @@ impl RollPlaneCargo for QuasiStaticLiquid {
             return Ok(roll_plane_shift(&self.section, self.fill, lateral_accel_g, roll)?.cg);
         }
         let (s, c) = (lateral_accel_g.atan() + roll).sin_cos();
-        let (_, clip) = self.section.offset_for_area(Vec2::new(s, c), self.wetted_area).map_err(SloshError::from)?;
-        clip.moments.centroid().ok_or(RolloverError::Slosh(SloshError::FillOutOfRange(self.fill)))
+        let (_, moments, _) = self.liquid.tilted(&self.section, Vec2::new(s, c))?;
+        moments.centroid().ok_or(RolloverError::Slosh(SloshError::FillOutOfRange(self.fill)))
     }
 }
 

@@ -62,44 +62,75 @@ fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<f64>) -> Res
     Ok((offset, clip.moments, clip.surface))
 }
 
-/// A section at a fixed fill ratio with its static (level, unaccelerated) liquid solved once,
-/// for repeated evaluations (the vehicle models keep the fill constant during a run).
+/// The static (level, unaccelerated) liquid of a section at a fixed fill ratio, solved once
+/// and owned (it does not borrow the section), and the start it gives the search of a tilted
+/// free surface.
 #[derive(Debug, Clone, Copy)]
-pub struct RollPlane<'a> {
-    section: &'a Section,
+pub struct StaticLiquid {
     fill: f64,
     /// Wetted area β A, m².
     target_area: f64,
     /// Static liquid c.g. (eq. 2.16), m.
-    static_cg: Vec2,
+    cg: Vec2,
     /// Static free-surface height h (eq. 2.15), m.
-    static_level: f64,
+    level: f64,
     /// Midpoint of the static free-surface chord (None at 100 % fill): a surface turning at
     /// constant area pivots about it to first order, so `normal · midpoint` starts the
     /// search of the tilted surface.
-    static_chord_midpoint: Option<Vec2>,
+    chord_midpoint: Option<Vec2>,
 }
 
-impl<'a> RollPlane<'a> {
+impl StaticLiquid {
     /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
-    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+    pub fn solve(section: &Section, fill: f64) -> Result<Self, SloshError> {
         let fill = check_fill(fill)?;
         let target_area = fill * section.area();
-        let (static_level, moments, chord) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
-        let static_cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-        let static_chord_midpoint = chord.map(|(a, b)| (a + b) * 0.5);
-        Ok(Self { section, fill, target_area, static_cg, static_level, static_chord_midpoint })
+        let (level, moments, chord) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
+        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+        Ok(Self { fill, target_area, cg, level, chord_midpoint: chord.map(|(a, b)| (a + b) * 0.5) })
     }
     pub fn fill(&self) -> f64 {
         self.fill
     }
     /// Static liquid c.g., m.
+    pub fn cg(&self) -> Vec2 {
+        self.cg
+    }
+    /// Static free-surface height above the lowest point, m.
+    pub fn level(&self) -> f64 {
+        self.level
+    }
+
+    /// Wetted region of `section` (the one solved) under the free-surface unit normal
+    /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
+    pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+        wetted(section, self.target_area, normal, self.chord_midpoint.map(|m| normal.dot(m)))
+    }
+}
+
+/// A section at a fixed fill ratio with its static liquid solved once, for repeated
+/// evaluations (the vehicle models keep the fill constant during a run).
+#[derive(Debug, Clone, Copy)]
+pub struct RollPlane<'a> {
+    section: &'a Section,
+    liquid: StaticLiquid,
+}
+
+impl<'a> RollPlane<'a> {
+    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
+    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+        Ok(Self { section, liquid: StaticLiquid::solve(section, fill)? })
+    }
+    pub fn fill(&self) -> f64 {
+        self.liquid.fill
+    }
+    /// Static liquid c.g., m.
     pub fn static_cg(&self) -> Vec2 {
-        self.static_cg
+        self.liquid.cg
     }
     /// Static free-surface height above the lowest point, m.
     pub fn static_level(&self) -> f64 {
-        self.static_level
+        self.liquid.level
     }
 
     /// Load shift at lateral acceleration `lateral_accel_g` (g, positive toward +y) and roll
@@ -115,9 +146,8 @@ impl<'a> RollPlane<'a> {
         let surface_angle = lateral_accel_g.atan() + roll;
         let (s, c) = surface_angle.sin_cos();
         let normal = Vec2::new(s, c);
-        let guess = self.static_chord_midpoint.map(|m| normal.dot(m));
-        let (offset, moments, surface_points) = wetted(self.section, self.target_area, normal, guess)?;
-        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.fill))?;
+        let (offset, moments, surface_points) = self.liquid.tilted(self.section, normal)?;
+        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.liquid.fill))?;
         Ok(RollPlaneShift {
             surface_angle,
             surface: HalfPlane { normal, offset },
@@ -125,8 +155,8 @@ impl<'a> RollPlane<'a> {
             free_surface_intercept: (c.abs() > VERTICAL_COS).then(|| offset / c),
             surface_points,
             cg,
-            static_cg: self.static_cg,
-            shift: cg - self.static_cg,
+            static_cg: self.liquid.cg,
+            shift: cg - self.liquid.cg,
             wetted: moments,
             central_second: moments.central_second(),
             area: moments.area,
