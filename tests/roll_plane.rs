@@ -228,3 +228,36 @@ fn cached_static_solver_matches_one_shot() {
     assert!((rp.static_cg() - s.centroid()).norm() > 0.0 && rp.static_cg().y.abs() < 1e-12);
     assert!(matches!(RollPlane::new(&s, 0.0), Err(SloshError::FillOutOfRange(v)) if v == 0.0));
 }
+
+/// The free-surface search started from the crossing segments and offset of some other
+/// surface (any pair of segment indices, any offset in the section) walks to the true
+/// crossing segments or falls back to the full pass, and gives the same wetted region as the
+/// unstarted search: area to 1e-12 relative, c.g. to 1e-10 m, on random sections (8-arc,
+/// ellipse, rounded rectangle, polygon) and surfaces.
+#[test]
+fn search_from_wrong_crossing_segments_gives_the_same_region() {
+    use tankdyn::geometry::SurfaceSearchStart;
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    let mut u = || rng.gen::<f64>();
+    let mut hinted_cases = 0;
+    for case in 0..300 {
+        let s = random_section(&mut u);
+        let n_segments = s.segments().len();
+        let phi = PI * (2.0 * u() - 1.0);
+        let normal = Vec2::new(phi.sin(), phi.cos());
+        let fill = 0.005 + 0.99 * u();
+        let target = fill * s.area();
+        let (_, plain) = s.offset_for_area(normal, target).unwrap();
+        let (lo, hi) = s.support(normal);
+        let start = SurfaceSearchStart {
+            offset: lo + (hi - lo) * u(),
+            crossing_segments: Some(((u() * n_segments as f64) as usize % n_segments, (u() * n_segments as f64) as usize % n_segments)),
+        };
+        let (_, started) = s.offset_for_area_near(normal, target, Some(start)).unwrap();
+        assert!((started.moments.area - target).abs() < 1e-12 * target, "case {case}: area {} vs {target}", started.moments.area);
+        let (a, b) = (plain.moments.centroid().unwrap(), started.moments.centroid().unwrap());
+        assert!((a - b).norm() < 1e-10, "case {case}: c.g. {a:?} vs {b:?}");
+        hinted_cases += started.crossing_segments.is_some() as usize;
+    }
+    assert!(hinted_cases > 250, "the one-pass clip resolved only {hinted_cases} of 300 cases");
+}

@@ -16,7 +16,7 @@ mod vec2;
 
 pub use error::GeometryError;
 pub use moments::{AreaMoments, ThirdMoments};
-pub use section::{Clip, HalfPlane, Section};
+pub use section::{Clip, HalfPlane, Section, SurfaceSearchStart};
 pub use segment::Segment;
 pub use vec2::Vec2;
 

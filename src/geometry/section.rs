@@ -28,6 +28,18 @@ pub struct Clip {
     pub surface: Option<(Vec2, Vec2)>,
     /// Length of the free-surface chord inside the section, m (= d(area)/d(offset)).
     pub surface_length: f64,
+    /// Indices of the boundary segments holding the entry into and the exit from the liquid
+    /// (`None` when the clip did not resolve them: empty, full, or the general clip); a
+    /// start of [`Section::offset_for_area_near`] for a nearby surface.
+    pub crossing_segments: Option<(usize, usize)>,
+}
+
+/// Where [`Section::offset_for_area_near`] starts: an offset and, if known, the segments
+/// whose crossings a nearby surface had ([`Clip::crossing_segments`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSearchStart {
+    pub offset: f64,
+    pub crossing_segments: Option<(usize, usize)>,
 }
 
 /// A closed, convex, counter-clockwise cross-section.
@@ -242,7 +254,7 @@ impl Section {
     fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> WettedRegion<A> {
         self.clip_convex(hp).unwrap_or_else(|| {
             let (clip, acc) = self.clip_general(hp);
-            WettedRegion { clip, acc, surface_length_rate: 0.0, crossing_segments: None }
+            WettedRegion { clip, acc, surface_length_rate: 0.0 }
         })
     }
 
@@ -318,8 +330,8 @@ impl Section {
         }
         match (entry, exit) {
             (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
-            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0 }, acc: A::whole_section(self), surface_length_rate: 0.0, crossing_segments: None }),
-            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0, crossing_segments: None }),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, acc: A::whole_section(self), surface_length_rate: 0.0 }),
+            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0 }),
             _ => None,
         }
     }
@@ -338,15 +350,49 @@ impl Section {
         } else {
             0.0
         };
-        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length }, acc, surface_length_rate, crossing_segments: Some((entry.segment, exit.segment)) }
+        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)) }, acc, surface_length_rate }
     }
 
-    /// The clip when the segments holding the entry and the exit crossing are known (from a
-    /// nearby clip): only those are intersected; the whole segments between them come from
-    /// the prefix sums. `None` unless the crossings are found on them.
-    fn clip_from_crossing_segments<A: GreenAccumulator>(&self, hp: HalfPlane, (entry_seg, exit_seg): (usize, usize)) -> Option<WettedRegion<A>> {
+    /// From segment `from`, the nearest segment whose ends lie on either side of the line in
+    /// the order of an entry into the liquid (dry start, wet end; `entry`) or of an exit,
+    /// judged by the end points alone: a wholly wet segment has the entry behind it and the
+    /// exit ahead, a wholly dry one the reverse. `None` when an end lies on the line or the
+    /// walk turns back (a crossing at a joint) or finds nothing (both crossings on one arc).
+    fn walk_to_crossing(&self, normal: Vec2, offset: f64, from: usize, entry: bool) -> Option<usize> {
+        let n = self.segments.len();
+        let mut idx = from % n;
+        let mut last_step = 0isize;
+        for _ in 0..n {
+            let (start, end) = self.segment_ends[idx];
+            let (f0, f1) = (normal.dot(start) - offset, normal.dot(end) - offset);
+            let wet = f0 < 0.0 && f1 < 0.0;
+            let dry = f0 > 0.0 && f1 > 0.0;
+            if !wet && !dry {
+                let wanted = if entry { f0 > 0.0 && f1 < 0.0 } else { f0 < 0.0 && f1 > 0.0 };
+                return wanted.then_some(idx);
+            }
+            let step: isize = if wet == entry { -1 } else { 1 };
+            if step == -last_step {
+                return None;
+            }
+            last_step = step;
+            idx = (idx as isize + step).rem_euclid(n as isize) as usize;
+        }
+        None
+    }
+
+    /// The clip from the segments that held the entry and the exit crossing of a nearby clip:
+    /// the crossing segments are found by [`Self::walk_to_crossing`] from them, only those are
+    /// intersected, and the whole segments between come from the prefix sums. `None` unless
+    /// exactly one entry and one exit are found there.
+    fn clip_from_crossing_segments<A: GreenAccumulator>(&self, hp: HalfPlane, (entry_hint, exit_hint): (usize, usize)) -> Option<WettedRegion<A>> {
         let HalfPlane { normal, offset } = hp;
         let n = self.segments.len();
+        let (entry_seg, exit_seg) = if entry_hint == exit_hint {
+            (entry_hint, exit_hint)
+        } else {
+            (self.walk_to_crossing(normal, offset, entry_hint, true)?, self.walk_to_crossing(normal, offset, exit_hint, false)?)
+        };
         let crossings = |idx: usize| {
             let (roots, nr) = self.segments[idx].crossings_from(normal, offset, self.segment_stations[idx]);
             (roots, nr)
@@ -473,7 +519,7 @@ impl Section {
         }
         if n_trans == 0 {
             return if state == Some(true) {
-                (Clip { moments: self.full, surface: None, surface_length: 0.0 }, A::whole_section(self))
+                (Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, A::whole_section(self))
             } else {
                 (Clip::default(), A::default())
             };
@@ -512,7 +558,7 @@ impl Section {
                 }
             });
         }
-        (Clip { moments: acc.area_moments(), surface, surface_length }, acc)
+        (Clip { moments: acc.area_moments(), surface, surface_length, crossing_segments: None }, acc)
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
@@ -531,11 +577,11 @@ impl Section {
     /// A'' = dL/dd (each chord end slides along the wall by tangent / (n·tangent)), so
     /// the step is `-f / (L (1 - f A'' / (2 L²)))`; it falls back to bisection whenever a
     /// step leaves the bracket or fails to halve |f| (near empty/full, where L -> 0).
-    pub fn offset_for_area_near(&self, normal: Vec2, target_area: f64, guess: Option<f64>) -> Result<(f64, Clip), GeometryError> {
-        if !normal.is_finite() || !(normal.norm() > 0.5) {
+    pub fn offset_for_area_near(&self, normal: Vec2, target_area: f64, guess: Option<SurfaceSearchStart>) -> Result<(f64, Clip), GeometryError> {
+        let length2 = normal.dot(normal);
+        if !normal.is_finite() || !(length2 > 0.25) {
             return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
         }
-        let length2 = normal.dot(normal);
         let normal = if length2 == 1.0 { normal } else { normal * (1.0 / length2.sqrt()) };
         if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
             return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
@@ -543,7 +589,7 @@ impl Section {
         if target_area >= self.full.area {
             // Full: the whole section (clipping exactly at the support line can report a
             // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
+            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }));
         }
         if target_area <= 0.0 {
             return Ok((self.support(normal).0, Clip::default()));
@@ -560,34 +606,34 @@ impl Section {
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
         let mut support_known = false;
         let mut d = match guess {
-            Some(g) if g.is_finite() => g,
+            Some(g) if g.offset.is_finite() => g.offset,
             _ => {
                 (lo, hi) = self.support(normal);
                 support_known = true;
                 lo + (hi - lo) * (target_area / self.full.area)
             }
         };
-        // (offset, clip, |f|, clip has the full moments)
-        let mut best = (d, Clip::default(), f64::INFINITY, false);
+        // (offset, |f|) of the best iterate
+        let mut best = (d, f64::INFINITY);
         let mut last_abs_f = f64::INFINITY;
         let mut bisect_next = false;
         // Segments crossed by the last iterate's surface: the next one most likely crosses
         // the same two.
-        let mut crossing_segments = None;
+        let mut crossing_segments = guess.and_then(|g| g.crossing_segments);
         for _ in 0..200 {
             let full_pass = last_abs_f <= full_pass_below;
             let hp = HalfPlane { normal, offset: d };
             let (clip, length_rate, segments) = if full_pass {
                 let r = self.clip_near::<AreaMoments>(hp, crossing_segments);
-                (r.clip, r.surface_length_rate, r.crossing_segments)
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
             } else {
                 let r = self.clip_near::<AreaOnly>(hp, crossing_segments);
-                (r.clip, r.surface_length_rate, r.crossing_segments)
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
             };
             crossing_segments = segments;
             let f = clip.moments.area - target_area;
-            if f.abs() < best.2 {
-                best = (d, clip, f.abs(), full_pass);
+            if f.abs() < best.1 {
+                best = (d, f.abs());
             }
             if f.abs() <= tol {
                 if full_pass {
@@ -633,8 +679,8 @@ impl Section {
             };
             last_abs_f = f.abs();
         }
-        let (d, clip, _, has_moments) = best;
-        Ok((d, if has_moments { clip } else { self.clip(HalfPlane { normal, offset: d }) }))
+        // Not converged (the bracket collapsed): the best iterate, with its full moments.
+        Ok((best.0, self.clip(HalfPlane { normal, offset: best.0 })))
     }
 
     /// Green's integrals of the `count` whole segments from index `from` on (cyclic), from
@@ -683,8 +729,6 @@ struct WettedRegion<A> {
     clip: Clip,
     acc: A,
     surface_length_rate: f64,
-    /// Segments of the entry and the exit crossing (one-pass and hinted clips).
-    crossing_segments: Option<(usize, usize)>,
 }
 
 /// Where the free surface crosses the boundary: segment index, point, and the boundary's

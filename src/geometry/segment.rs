@@ -152,8 +152,9 @@ impl Segment {
                 let rho = (a * a + b * b).sqrt();
                 // |c| = rho is a tangency (touching, not crossing): no sign change, no crossing.
                 if rho > 0.0 && c.abs() < rho {
-                    let (cos_phi, sin_phi) = (a / rho, b / rho);
-                    let cos_d = (c / rho).clamp(-1.0, 1.0);
+                    let inv_rho = 1.0 / rho;
+                    let (cos_phi, sin_phi) = (a * inv_rho, b * inv_rho);
+                    let cos_d = (c * inv_rho).clamp(-1.0, 1.0);
                     let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
                     let sweep = end_angle - start_angle;
                     let (st0, st1) = stations;

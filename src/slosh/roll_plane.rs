@@ -13,7 +13,7 @@
 #![forbid(unsafe_code)]
 
 use super::SloshError;
-use crate::geometry::{AreaMoments, HalfPlane, Section, Vec2};
+use crate::geometry::{AreaMoments, Clip, HalfPlane, Section, SurfaceSearchStart, Vec2};
 use serde::{Deserialize, Serialize};
 
 /// Below this |cos φ| the surface is treated as vertical and has no z-intercept on y = 0.
@@ -55,11 +55,9 @@ pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
 }
 
 /// Wetted region of `section` holding `area` under the free-surface unit normal `normal`
-/// ("apparent up"), the surface offset searched from `guess` if given: (offset, moments,
-/// surface chord).
-fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<f64>) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-    let (offset, clip) = section.offset_for_area_near(normal, area, guess)?;
-    Ok((offset, clip.moments, clip.surface))
+/// ("apparent up"), searched from `guess` if given: (offset, clip).
+fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<SurfaceSearchStart>) -> Result<(f64, Clip), SloshError> {
+    Ok(section.offset_for_area_near(normal, area, guess)?)
 }
 
 /// The static (level, unaccelerated) liquid of a section at a fixed fill ratio, solved once
@@ -78,6 +76,8 @@ pub struct StaticLiquid {
     /// constant area pivots about it to first order, so `normal · midpoint` starts the
     /// search of the tilted surface.
     chord_midpoint: Option<Vec2>,
+    /// Segments crossed by the static surface (the tilted one crosses them or nearby ones).
+    crossing_segments: Option<(usize, usize)>,
 }
 
 impl StaticLiquid {
@@ -85,9 +85,9 @@ impl StaticLiquid {
     pub fn solve(section: &Section, fill: f64) -> Result<Self, SloshError> {
         let fill = check_fill(fill)?;
         let target_area = fill * section.area();
-        let (level, moments, chord) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
-        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-        Ok(Self { fill, target_area, cg, level, chord_midpoint: chord.map(|(a, b)| (a + b) * 0.5) })
+        let (level, clip) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
+        let cg = clip.moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+        Ok(Self { fill, target_area, cg, level, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments })
     }
     pub fn fill(&self) -> f64 {
         self.fill
@@ -104,7 +104,9 @@ impl StaticLiquid {
     /// Wetted region of `section` (the one solved) under the free-surface unit normal
     /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
     pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-        wetted(section, self.target_area, normal, self.chord_midpoint.map(|m| normal.dot(m)))
+        let start = self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: self.crossing_segments });
+        let (offset, clip) = wetted(section, self.target_area, normal, start)?;
+        Ok((offset, clip.moments, clip.surface))
     }
 }
 
