@@ -619,7 +619,10 @@ impl Section {
         let mut bisect_next = false;
         // Segments crossed by the last iterate's surface: the next one most likely crosses
         // the same two.
-        let mut crossing_segments = guess.and_then(|g| g.crossing_segments);
+        // Without given crossing segments, the walk starts from two opposite ones (it finds
+        // the crossed ones in a few end-point tests, or falls back to the full pass).
+        let n = self.segments.len();
+        let mut crossing_segments = guess.and_then(|g| g.crossing_segments).or((n >= 2).then_some((0, n / 2)));
         for _ in 0..200 {
             let full_pass = last_abs_f <= full_pass_below;
             let hp = HalfPlane { normal, offset: d };
