@@ -562,7 +562,8 @@ impl Section {
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
-    /// `target_area`; see [`Section::offset_for_area_near`] (here started from the offset
+    /// `target_area` (the liquid-volume condition of thesis eqs 2.15 and 2.17, wetted area =
+    /// β × section area); see [`Section::offset_for_area_near`] (here started from the offset
     /// linear in the fill fraction between the support lines).
     pub fn offset_for_area(&self, normal: Vec2, target_area: f64) -> Result<(f64, Clip), GeometryError> {
         self.offset_for_area_near(normal, target_area, None)
