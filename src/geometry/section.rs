@@ -1,5 +1,5 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
-use super::segment::{line_green, line_green3, Station};
+use super::segment::{line_area, line_green, line_green3, Station};
 use super::{AreaMoments, GeometryError, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -28,6 +28,18 @@ pub struct Clip {
     pub surface: Option<(Vec2, Vec2)>,
     /// Length of the free-surface chord inside the section, m (= d(area)/d(offset)).
     pub surface_length: f64,
+    /// Indices of the boundary segments holding the entry into and the exit from the liquid
+    /// (`None` when the clip did not resolve them: empty, full, or the general clip); a
+    /// start of [`Section::offset_for_area_near`] for a nearby surface.
+    pub crossing_segments: Option<(usize, usize)>,
+}
+
+/// Where [`Section::offset_for_area_near`] starts: an offset and, if known, the segments
+/// whose crossings a nearby surface had ([`Clip::crossing_segments`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSearchStart {
+    pub offset: f64,
+    pub crossing_segments: Option<(usize, usize)>,
 }
 
 /// A closed, convex, counter-clockwise cross-section.
@@ -36,6 +48,9 @@ pub struct Section {
     segments: Vec<Segment>,
     /// Green's integral of each whole segment (cached: whole segments inside the liquid cost nothing).
     segment_green: Vec<AreaMoments>,
+    /// Prefix sums of `segment_green` (n + 1 entries, the first zero): the whole segments
+    /// between two crossings cost one difference.
+    segment_green_prefix: Vec<AreaMoments>,
     /// Third-moment Green's integral of each whole segment (cached).
     segment_green3: Vec<ThirdMoments>,
     /// Start and end point of each segment (cached).
@@ -96,6 +111,12 @@ impl Section {
             turning += kink + segments[i].turning();
         }
         let segment_green: Vec<AreaMoments> = segments.iter().map(|s| s.green_full()).collect();
+        let segment_green_prefix: Vec<AreaMoments> = std::iter::once(AreaMoments::default())
+            .chain(segment_green.iter().scan(AreaMoments::default(), |sum, m| {
+                *sum += *m;
+                Some(*sum)
+            }))
+            .collect();
         let full = segment_green.iter().fold(AreaMoments::default(), |acc, m| acc + *m);
         if !(full.area > 0.0) {
             return Err(GeometryError::NotCounterClockwise { area: full.area });
@@ -109,9 +130,9 @@ impl Section {
         let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
         let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
-        let mut sec = Section { segments, segment_green, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
-        let (ylo, yhi) = sec.support(Vec2::new(1.0, 0.0));
-        let (zlo, zhi) = sec.support(Vec2::new(0.0, 1.0));
+        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let (ylo, yhi) = sec.support_of_segments(Vec2::new(1.0, 0.0));
+        let (zlo, zhi) = sec.support_of_segments(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
         sec.z_range = (zlo, zhi);
         Ok(sec)
@@ -190,8 +211,15 @@ impl Section {
         Section::from_segments(segs, false).expect("translation preserves validity")
     }
 
-    /// Minimum and maximum of `normal·p` over the section.
+    /// Minimum and maximum of `normal·p` over the section (cached for the vertical).
     pub fn support(&self, normal: Vec2) -> (f64, f64) {
+        if normal == Vec2::new(0.0, 1.0) && self.z_range != (0.0, 0.0) {
+            return self.z_range;
+        }
+        self.support_of_segments(normal)
+    }
+
+    fn support_of_segments(&self, normal: Vec2) -> (f64, f64) {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
         for ((s, st), ends) in self.segments.iter().zip(&self.segment_stations).zip(&self.segment_ends) {
@@ -205,13 +233,13 @@ impl Section {
     /// Exact area moments of the part of the section in the half-plane `normal·p ≤ offset`.
     /// `normal` must be a unit vector.
     pub fn clip(&self, hp: HalfPlane) -> Clip {
-        self.clip_accumulating::<AreaMoments>(hp).0
+        self.clip_accumulating::<AreaMoments>(hp).clip
     }
 
     /// [`Section::clip`] plus the third moments of the wetted region (exact, same pieces).
     pub fn clip_with_third(&self, hp: HalfPlane) -> (Clip, ThirdMoments) {
-        let (clip, both) = self.clip_accumulating::<WithThird>(hp);
-        (clip, both.third)
+        let region = self.clip_accumulating::<WithThird>(hp);
+        (region.clip, region.acc.third)
     }
 
     /// Third moments of the whole section about the origin.
@@ -219,8 +247,199 @@ impl Section {
         self.full3
     }
 
-    /// The clip, accumulating whatever `A` integrates over the wetted boundary pieces.
-    fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> (Clip, A) {
+    /// The clip, accumulating whatever `A` integrates over the wetted boundary pieces: the
+    /// one-pass convex clip, or the general transition-tracking clip where that pass finds
+    /// no clean entry/exit pair (a crossing at a joint within rounding, a tangency, a
+    /// boundary piece on the line).
+    fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> WettedRegion<A> {
+        self.clip_convex(hp).unwrap_or_else(|| {
+            let (clip, acc) = self.clip_general(hp);
+            WettedRegion { clip, acc, surface_length_rate: 0.0 }
+        })
+    }
+
+    /// The clip from the crossing segments of a nearby clip if they still hold the crossings,
+    /// else from a pass over the whole boundary.
+    fn clip_near<A: GreenAccumulator>(&self, hp: HalfPlane, crossing_segments: Option<(usize, usize)>) -> WettedRegion<A> {
+        crossing_segments.and_then(|segs| self.clip_from_crossing_segments(hp, segs)).unwrap_or_else(|| self.clip_accumulating(hp))
+    }
+
+    /// Clip of the convex section in one pass: each segment is wholly dry, wholly wet, or
+    /// crossed; a crossing is an exit from the liquid where the boundary's rate `n·dp/dt` is
+    /// positive, an entry where it is negative. The wet pieces and the chord exit → entry
+    /// close the wetted region. `None` unless exactly one entry and one exit are found
+    /// (or none, with every segment on the same side).
+    fn clip_convex<A: GreenAccumulator>(&self, hp: HalfPlane) -> Option<WettedRegion<A>> {
+        let HalfPlane { normal, offset } = hp;
+        let mut acc = A::default();
+        let mut entry: Option<SurfaceCrossing> = None;
+        let mut exit: Option<SurfaceCrossing> = None;
+        let (mut wet_whole, mut dry_whole) = (0usize, 0usize);
+        for (idx, ((seg, green), &(start, end))) in self.segments.iter().zip(&self.segment_green).zip(&self.segment_ends).enumerate() {
+            let f0 = normal.dot(start) - offset;
+            let f1 = normal.dot(end) - offset;
+            let sagitta = self.segment_sagitta[idx];
+            if f0 > sagitta && f1 > sagitta {
+                dry_whole += 1;
+                continue;
+            }
+            if f0 < -sagitta && f1 < -sagitta {
+                acc.add_whole(green, &self.segment_green3[idx]);
+                wet_whole += 1;
+                continue;
+            }
+            let (st_start, st_end) = self.segment_stations[idx];
+            let (roots, nr) = seg.crossings_from(normal, offset, (st_start, st_end));
+            if nr == 0 {
+                if f0 < 0.0 && f1 < 0.0 {
+                    acc.add_whole(green, &self.segment_green3[idx]);
+                    wet_whole += 1;
+                } else if f0 > 0.0 && f1 > 0.0 {
+                    dry_whole += 1;
+                } else {
+                    return None; // an end on the line
+                }
+                continue;
+            }
+            // The piece before a crossing is wet iff the crossing is an exit; pieces alternate.
+            let mut piece_start = st_start;
+            let mut last_is_exit = None;
+            for &root in &roots[..nr] {
+                let (is_exit, crossing) = SurfaceCrossing::classify(seg, idx, root, normal)?;
+                if last_is_exit == Some(is_exit) {
+                    return None;
+                }
+                if is_exit {
+                    if exit.is_some() {
+                        return None;
+                    }
+                    acc.add_between(seg, piece_start, root);
+                    exit = Some(crossing);
+                } else {
+                    if entry.is_some() {
+                        return None;
+                    }
+                    entry = Some(crossing);
+                }
+                piece_start = root;
+                last_is_exit = Some(is_exit);
+            }
+            if last_is_exit == Some(false) {
+                acc.add_between(seg, piece_start, st_end);
+            }
+        }
+        match (entry, exit) {
+            (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, acc: A::whole_section(self), surface_length_rate: 0.0 }),
+            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0 }),
+            _ => None,
+        }
+    }
+
+    /// The wet boundary pieces `acc` closed by the free-surface chord exit → entry.
+    fn closed_by_chord<A: GreenAccumulator>(mut acc: A, normal: Vec2, entry: SurfaceCrossing, exit: SurfaceCrossing) -> WettedRegion<A> {
+        acc.add_chord(exit.point, entry.point);
+        let chord = entry.point - exit.point;
+        let surface_length = chord.dot(chord).sqrt();
+        // Surface direction (n_z, -n_y): report the chord ends in that order.
+        let dir = Vec2::new(normal.z, -normal.y);
+        let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
+        // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
+        let surface_length_rate = if surface_length > 0.0 {
+            chord.dot(entry.tangent * (1.0 / normal.dot(entry.tangent)) - exit.tangent * (1.0 / normal.dot(exit.tangent))) / surface_length
+        } else {
+            0.0
+        };
+        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)) }, acc, surface_length_rate }
+    }
+
+    /// From segment `from`, the nearest segment whose ends lie on either side of the line in
+    /// the order of an entry into the liquid (dry start, wet end; `entry`) or of an exit,
+    /// judged by the end points alone: a wholly wet segment has the entry behind it and the
+    /// exit ahead, a wholly dry one the reverse. `None` when an end lies on the line or the
+    /// walk turns back (a crossing at a joint) or finds nothing (both crossings on one arc).
+    fn walk_to_crossing(&self, normal: Vec2, offset: f64, from: usize, entry: bool) -> Option<usize> {
+        let n = self.segments.len();
+        let mut idx = from % n;
+        let mut last_step = 0isize;
+        for _ in 0..n {
+            let (start, end) = self.segment_ends[idx];
+            let (f0, f1) = (normal.dot(start) - offset, normal.dot(end) - offset);
+            let wet = f0 < 0.0 && f1 < 0.0;
+            let dry = f0 > 0.0 && f1 > 0.0;
+            if !wet && !dry {
+                let wanted = if entry { f0 > 0.0 && f1 < 0.0 } else { f0 < 0.0 && f1 > 0.0 };
+                return wanted.then_some(idx);
+            }
+            let step: isize = if wet == entry { -1 } else { 1 };
+            if step == -last_step {
+                return None;
+            }
+            last_step = step;
+            idx = (idx as isize + step).rem_euclid(n as isize) as usize;
+        }
+        None
+    }
+
+    /// The clip from the segments that held the entry and the exit crossing of a nearby clip:
+    /// the crossing segments are found by [`Self::walk_to_crossing`] from them, only those are
+    /// intersected, and the whole segments between come from the prefix sums. `None` unless
+    /// exactly one entry and one exit are found there.
+    fn clip_from_crossing_segments<A: GreenAccumulator>(&self, hp: HalfPlane, (entry_hint, exit_hint): (usize, usize)) -> Option<WettedRegion<A>> {
+        let HalfPlane { normal, offset } = hp;
+        let n = self.segments.len();
+        let (entry_seg, exit_seg) = if entry_hint == exit_hint {
+            (entry_hint, exit_hint)
+        } else {
+            (self.walk_to_crossing(normal, offset, entry_hint, true)?, self.walk_to_crossing(normal, offset, exit_hint, false)?)
+        };
+        let crossings = |idx: usize| {
+            let (roots, nr) = self.segments[idx].crossings_from(normal, offset, self.segment_stations[idx]);
+            (roots, nr)
+        };
+        let mut acc = A::default();
+        if entry_seg == exit_seg {
+            let seg = &self.segments[entry_seg];
+            let (roots, nr) = crossings(entry_seg);
+            if nr != 2 {
+                return None;
+            }
+            let (first_is_exit, first) = SurfaceCrossing::classify(seg, entry_seg, roots[0], normal)?;
+            let (second_is_exit, second) = SurfaceCrossing::classify(seg, entry_seg, roots[1], normal)?;
+            if first_is_exit == second_is_exit {
+                return None;
+            }
+            let (st_start, st_end) = self.segment_stations[entry_seg];
+            if first_is_exit {
+                // wet: start → exit, entry → end, and every other segment
+                acc.add_between(seg, st_start, roots[0]);
+                acc.add_between(seg, roots[1], st_end);
+                acc.add_whole_run(self, (entry_seg + 1) % n, n - 1);
+                return Some(Self::closed_by_chord(acc, normal, second, first));
+            }
+            acc.add_between(seg, roots[0], roots[1]);
+            return Some(Self::closed_by_chord(acc, normal, first, second));
+        }
+        let (entry_roots, n_entry) = crossings(entry_seg);
+        let (exit_roots, n_exit) = crossings(exit_seg);
+        if n_entry != 1 || n_exit != 1 {
+            return None;
+        }
+        let (entry_is_exit, entry) = SurfaceCrossing::classify(&self.segments[entry_seg], entry_seg, entry_roots[0], normal)?;
+        let (exit_is_exit, exit) = SurfaceCrossing::classify(&self.segments[exit_seg], exit_seg, exit_roots[0], normal)?;
+        if entry_is_exit || !exit_is_exit {
+            return None;
+        }
+        acc.add_between(&self.segments[entry_seg], entry_roots[0], self.segment_stations[entry_seg].1);
+        acc.add_whole_run(self, (entry_seg + 1) % n, (exit_seg + n - entry_seg - 1) % n);
+        acc.add_between(&self.segments[exit_seg], self.segment_stations[exit_seg].0, exit_roots[0]);
+        Some(Self::closed_by_chord(acc, normal, entry, exit))
+    }
+
+    /// The general clip: tracks every wet/dry transition along the boundary (robust against
+    /// crossings at joints and tangencies) and closes the wetted boundary with a chord from
+    /// each exit to the next entry.
+    fn clip_general<A: GreenAccumulator>(&self, hp: HalfPlane) -> (Clip, A) {
         let HalfPlane { normal, offset } = hp;
         let mut acc = A::default();
         // Transitions along the boundary: (is_exit, point). Convex sections give one of each;
@@ -246,7 +465,7 @@ impl Section {
             let (roots, nr) = if (f0 > sagitta && f1 > sagitta) || (f0 < -sagitta && f1 < -sagitta) {
                 ([Station::default(); 2], 0) // wholly on one side: no crossing possible
             } else {
-                seg.crossings(normal, offset)
+                seg.crossings_from(normal, offset, self.segment_stations[idx])
             };
             if nr == 0 {
                 // No interior crossing: the whole segment lies on one side (it may touch the line).
@@ -300,7 +519,7 @@ impl Section {
         }
         if n_trans == 0 {
             return if state == Some(true) {
-                (Clip { moments: self.full, surface: None, surface_length: 0.0 }, A::whole_section(self))
+                (Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, A::whole_section(self))
             } else {
                 (Clip::default(), A::default())
             };
@@ -339,71 +558,145 @@ impl Section {
                 }
             });
         }
-        (Clip { moments: acc.area_moments(), surface, surface_length }, acc)
+        (Clip { moments: acc.area_moments(), surface, surface_length, crossing_segments: None }, acc)
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
-    /// `target_area`: guarded Newton on the monotone wetted area (dA/d offset = chord length),
-    /// falling back to bisection whenever a Newton step leaves the bracket or stalls.
+    /// `target_area` (the liquid-volume condition of thesis eqs 2.15 and 2.17, wetted area =
+    /// β × section area); see [`Section::offset_for_area_near`] (here started from the offset
+    /// linear in the fill fraction between the support lines).
     pub fn offset_for_area(&self, normal: Vec2, target_area: f64) -> Result<(f64, Clip), GeometryError> {
-        if !normal.is_finite() || !(normal.norm() > 0.5) {
+        self.offset_for_area_near(normal, target_area, None)
+    }
+
+    /// [`Section::offset_for_area`] started from `guess` (e.g. the previous solution, or
+    /// `normal · m` with m the midpoint of a nearby surface chord: a free surface turning at
+    /// constant wetted area pivots about its chord midpoint to first order). A guess outside
+    /// the support range is ignored.
+    ///
+    /// Safeguarded Halley iteration on the monotone wetted area A(d): A' = chord length L,
+    /// A'' = dL/dd (each chord end slides along the wall by tangent / (n·tangent)), so
+    /// the step is `-f / (L (1 - f A'' / (2 L²)))`; it falls back to bisection whenever a
+    /// step leaves the bracket or fails to halve |f| (near empty/full, where L -> 0).
+    pub fn offset_for_area_near(&self, normal: Vec2, target_area: f64, guess: Option<SurfaceSearchStart>) -> Result<(f64, Clip), GeometryError> {
+        let length2 = normal.dot(normal);
+        if !normal.is_finite() || !(length2 > 0.25) {
             return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
         }
-        let normal = normal * (1.0 / normal.norm());
+        let normal = if length2 == 1.0 { normal } else { normal * (1.0 / length2.sqrt()) };
         if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
             return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
         }
-        let (mut lo, mut hi) = self.support(normal);
         if target_area >= self.full.area {
             // Full: the whole section (clipping exactly at the support line can report a
             // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((hi, Clip { moments: self.full, surface: None, surface_length: 0.0 }));
+            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }));
         }
         if target_area <= 0.0 {
-            return Ok((lo, Clip::default()));
+            return Ok((self.support(normal).0, Clip::default()));
         }
         // The Green's-theorem sums carry rounding of a few 1e-15 x the section area (measured
         // 2e-15..7e-15 relative on the catalogue sections); a tolerance below that floor never
-        // triggers and the loop runs on until the bracket collapses (10+ clips instead of 4).
-        let tol = 1e-14 * self.full.area.max(1e-300);
-        // Initial guess: linear in the fill fraction.
-        let mut d = lo + (hi - lo) * (target_area / self.full.area);
-        let mut best = (d, Clip::default(), f64::INFINITY);
+        // triggers and the loop runs on until the bracket collapses.
+        let tol = 1e-14 * self.full.area;
+        // Iterates with |f| above this take the area alone; closer ones (the last one or two)
+        // the full moments, which the result needs.
+        let full_pass_below = 1e-5 * self.full.area;
+        // Bracket of the offset; the support range (the whole section) is taken only when a
+        // bisection needs it or there is no guess.
+        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut support_known = false;
+        let mut d = match guess {
+            Some(g) if g.offset.is_finite() => g.offset,
+            _ => {
+                (lo, hi) = self.support(normal);
+                support_known = true;
+                lo + (hi - lo) * (target_area / self.full.area)
+            }
+        };
+        // (offset, |f|) of the best iterate
+        let mut best = (d, f64::INFINITY);
         let mut last_abs_f = f64::INFINITY;
         let mut bisect_next = false;
+        // Segments crossed by the last iterate's surface: the next one most likely crosses
+        // the same two.
+        // Without given crossing segments, the walk starts from two opposite ones (it finds
+        // the crossed ones in a few end-point tests, or falls back to the full pass).
+        let n = self.segments.len();
+        let mut crossing_segments = guess.and_then(|g| g.crossing_segments).or((n >= 2).then_some((0, n / 2)));
         for _ in 0..200 {
-            let clip = self.clip(HalfPlane { normal, offset: d });
+            let full_pass = last_abs_f <= full_pass_below;
+            let hp = HalfPlane { normal, offset: d };
+            let (clip, length_rate, segments) = if full_pass {
+                let r = self.clip_near::<AreaMoments>(hp, crossing_segments);
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
+            } else {
+                let r = self.clip_near::<AreaOnly>(hp, crossing_segments);
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
+            };
+            crossing_segments = segments;
             let f = clip.moments.area - target_area;
-            if f.abs() < best.2 {
-                best = (d, clip, f.abs());
+            if f.abs() < best.1 {
+                best = (d, f.abs());
             }
             if f.abs() <= tol {
-                return Ok((d, clip));
+                if full_pass {
+                    return Ok((d, clip));
+                }
+                last_abs_f = f.abs(); // converged on the area alone: the full pass at this d
+                continue;
             }
             if f < 0.0 {
                 lo = d;
             } else {
                 hi = d;
             }
-            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) {
+            // (An infinite side of the bracket, before the support is taken, never collapses.)
+            if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) && lo.is_finite() && hi.is_finite() {
                 break;
             }
-            // Newton unless it leaves the open bracket, or the last Newton step failed to halve
-            // |f| (slow convergence near empty/full, where dA/d offset -> 0): then bisect once.
-            let newton = if clip.surface_length > 0.0 { d - f / clip.surface_length } else { f64::NAN };
+            let length = clip.surface_length;
+            let step = if length > 0.0 {
+                let newton = f / length;
+                // Halley's correction; plain Newton when it is not a modest one.
+                let halley = 1.0 - 0.5 * newton * length_rate / length;
+                if halley > 0.5 && halley < 2.0 { newton / halley } else { newton }
+            } else {
+                f64::NAN
+            };
+            let next = d - step;
             let slow = f.abs() > 0.5 * last_abs_f;
-            d = if !bisect_next && !slow && newton > lo && newton < hi {
-                newton
-            } else if bisect_next || !(newton > lo && newton < hi) {
+            let inside = next > lo && next < hi;
+            d = if !bisect_next && !slow && inside {
+                next
+            } else if bisect_next || !inside {
                 bisect_next = false;
+                if !support_known {
+                    let (slo, shi) = self.support(normal);
+                    (lo, hi) = (lo.max(slo), hi.min(shi));
+                    support_known = true;
+                }
                 0.5 * (lo + hi)
             } else {
-                bisect_next = true; // slow: take this Newton step, bisect after it
-                newton
+                bisect_next = true; // slow: take this step, bisect after it
+                next
             };
             last_abs_f = f.abs();
         }
-        Ok((best.0, best.1))
+        // Not converged (the bracket collapsed): the best iterate, with its full moments.
+        Ok((best.0, self.clip(HalfPlane { normal, offset: best.0 })))
+    }
+
+    /// Green's integrals of the `count` whole segments from index `from` on (cyclic), from
+    /// the prefix sums.
+    fn whole_run(&self, from: usize, count: usize) -> AreaMoments {
+        let n = self.segments.len();
+        let p = &self.segment_green_prefix;
+        if from + count <= n {
+            p[from + count] - p[from]
+        } else {
+            (p[n] - p[from]) + p[from + count - n]
+        }
     }
 
     /// Points along the boundary (for plots and brute-force references), `per_segment` each.
@@ -434,10 +727,48 @@ fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
     ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
 }
 
+/// A clip with what its accumulator integrated, and d(chord length)/d(offset) (0 when the
+/// general clip produced it).
+struct WettedRegion<A> {
+    clip: Clip,
+    acc: A,
+    surface_length_rate: f64,
+}
+
+/// Where the free surface crosses the boundary: segment index, point, and the boundary's
+/// dp/dt there.
+#[derive(Clone, Copy)]
+struct SurfaceCrossing {
+    segment: usize,
+    point: Vec2,
+    tangent: Vec2,
+}
+
+impl SurfaceCrossing {
+    /// The crossing at `root` of segment `segment` and whether it is an exit from the liquid
+    /// (`n·dp/dt > 0`) or an entry (< 0); `None` at a tangency.
+    fn classify(seg: &Segment, segment: usize, root: Station, normal: Vec2) -> Option<(bool, SurfaceCrossing)> {
+        let tangent = seg.derivative_at(root);
+        let rate = normal.dot(tangent);
+        if rate == 0.0 || rate.is_nan() {
+            return None;
+        }
+        Some((rate > 0.0, SurfaceCrossing { segment, point: seg.point_at(root), tangent }))
+    }
+}
+
 /// What [`Section::clip`] integrates along the wetted boundary: the area moments alone (the
 /// hot path), or with the third moments.
 trait GreenAccumulator: Default {
     fn add_whole(&mut self, green: &AreaMoments, green3: &ThirdMoments);
+    /// The `count` whole segments from index `from` on (cyclic).
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        let n = section.segments.len();
+        for k in 0..count {
+            let i = (from + k) % n;
+            self.add_whole(&section.segment_green[i], &section.segment_green3[i]);
+        }
+    }
     fn add_between(&mut self, seg: &Segment, a: Station, b: Station);
     fn add_chord(&mut self, p: Vec2, q: Vec2);
     fn whole_section(section: &Section) -> Self;
@@ -448,6 +779,9 @@ impl GreenAccumulator for AreaMoments {
     #[inline]
     fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
         *self += *green;
+    }
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        *self += section.whole_run(from, count);
     }
     #[inline]
     fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
@@ -462,6 +796,34 @@ impl GreenAccumulator for AreaMoments {
     }
     fn area_moments(&self) -> AreaMoments {
         *self
+    }
+}
+
+/// The wetted area alone (the iterations of the free-surface search).
+#[derive(Default, Clone, Copy)]
+struct AreaOnly(f64);
+
+impl GreenAccumulator for AreaOnly {
+    #[inline]
+    fn add_whole(&mut self, green: &AreaMoments, _: &ThirdMoments) {
+        self.0 += green.area;
+    }
+    fn add_whole_run(&mut self, section: &Section, from: usize, count: usize) {
+        self.0 += section.whole_run(from, count).area;
+    }
+    #[inline]
+    fn add_between(&mut self, seg: &Segment, a: Station, b: Station) {
+        self.0 += seg.area_between(a, b);
+    }
+    #[inline]
+    fn add_chord(&mut self, p: Vec2, q: Vec2) {
+        self.0 += line_area(p, q);
+    }
+    fn whole_section(section: &Section) -> Self {
+        AreaOnly(section.full.area)
+    }
+    fn area_moments(&self) -> AreaMoments {
+        AreaMoments { area: self.0, ..AreaMoments::default() }
     }
 }
 

@@ -13,7 +13,7 @@
 #![forbid(unsafe_code)]
 
 use super::SloshError;
-use crate::geometry::{AreaMoments, HalfPlane, Section, Vec2};
+use crate::geometry::{AreaMoments, Clip, HalfPlane, Section, SurfaceSearchStart, Vec2};
 use serde::{Deserialize, Serialize};
 
 /// Below this |cos φ| the surface is treated as vertical and has no z-intercept on y = 0.
@@ -55,45 +55,84 @@ pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
 }
 
 /// Wetted region of `section` holding `area` under the free-surface unit normal `normal`
-/// ("apparent up"): (offset, moments, surface chord).
-fn wetted(section: &Section, area: f64, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-    let (offset, clip) = section.offset_for_area(normal, area)?;
-    Ok((offset, clip.moments, clip.surface))
+/// ("apparent up"), searched from `guess` if given: (offset, clip).
+fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<SurfaceSearchStart>) -> Result<(f64, Clip), SloshError> {
+    Ok(section.offset_for_area_near(normal, area, guess)?)
 }
 
-/// A section at a fixed fill ratio with its static (level, unaccelerated) liquid solved once,
-/// for repeated evaluations (the vehicle models keep the fill constant during a run).
+/// The static (level, unaccelerated) liquid of a section at a fixed fill ratio, solved once
+/// and owned (it does not borrow the section), and the start it gives the search of a tilted
+/// free surface.
 #[derive(Debug, Clone, Copy)]
-pub struct RollPlane<'a> {
-    section: &'a Section,
+pub struct StaticLiquid {
     fill: f64,
     /// Wetted area β A, m².
     target_area: f64,
     /// Static liquid c.g. (eq. 2.16), m.
-    static_cg: Vec2,
+    cg: Vec2,
     /// Static free-surface height h (eq. 2.15), m.
-    static_level: f64,
+    level: f64,
+    /// Midpoint of the static free-surface chord (None at 100 % fill): a surface turning at
+    /// constant area pivots about it to first order, so `normal · midpoint` starts the
+    /// search of the tilted surface.
+    chord_midpoint: Option<Vec2>,
+    /// Segments crossed by the static surface (the tilted one crosses them or nearby ones).
+    crossing_segments: Option<(usize, usize)>,
 }
 
-impl<'a> RollPlane<'a> {
+impl StaticLiquid {
     /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
-    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+    pub fn solve(section: &Section, fill: f64) -> Result<Self, SloshError> {
         let fill = check_fill(fill)?;
         let target_area = fill * section.area();
-        let (static_level, moments, _) = wetted(section, target_area, Vec2::new(0.0, 1.0))?;
-        let static_cg = moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-        Ok(Self { section, fill, target_area, static_cg, static_level })
+        let (level, clip) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
+        let cg = clip.moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
+        Ok(Self { fill, target_area, cg, level, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments })
     }
     pub fn fill(&self) -> f64 {
         self.fill
     }
     /// Static liquid c.g., m.
+    pub fn cg(&self) -> Vec2 {
+        self.cg
+    }
+    /// Static free-surface height above the lowest point, m.
+    pub fn level(&self) -> f64 {
+        self.level
+    }
+
+    /// Wetted region of `section` (the one solved) under the free-surface unit normal
+    /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
+    pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+        let start = self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: self.crossing_segments });
+        let (offset, clip) = wetted(section, self.target_area, normal, start)?;
+        Ok((offset, clip.moments, clip.surface))
+    }
+}
+
+/// A section at a fixed fill ratio with its static liquid solved once, for repeated
+/// evaluations (the vehicle models keep the fill constant during a run).
+#[derive(Debug, Clone, Copy)]
+pub struct RollPlane<'a> {
+    section: &'a Section,
+    liquid: StaticLiquid,
+}
+
+impl<'a> RollPlane<'a> {
+    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
+    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+        Ok(Self { section, liquid: StaticLiquid::solve(section, fill)? })
+    }
+    pub fn fill(&self) -> f64 {
+        self.liquid.fill
+    }
+    /// Static liquid c.g., m.
     pub fn static_cg(&self) -> Vec2 {
-        self.static_cg
+        self.liquid.cg
     }
     /// Static free-surface height above the lowest point, m.
     pub fn static_level(&self) -> f64 {
-        self.static_level
+        self.liquid.level
     }
 
     /// Load shift at lateral acceleration `lateral_accel_g` (g, positive toward +y) and roll
@@ -109,8 +148,8 @@ impl<'a> RollPlane<'a> {
         let surface_angle = lateral_accel_g.atan() + roll;
         let (s, c) = surface_angle.sin_cos();
         let normal = Vec2::new(s, c);
-        let (offset, moments, surface_points) = wetted(self.section, self.target_area, normal)?;
-        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.fill))?;
+        let (offset, moments, surface_points) = self.liquid.tilted(self.section, normal)?;
+        let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.liquid.fill))?;
         Ok(RollPlaneShift {
             surface_angle,
             surface: HalfPlane { normal, offset },
@@ -118,8 +157,8 @@ impl<'a> RollPlane<'a> {
             free_surface_intercept: (c.abs() > VERTICAL_COS).then(|| offset / c),
             surface_points,
             cg,
-            static_cg: self.static_cg,
-            shift: cg - self.static_cg,
+            static_cg: self.liquid.cg,
+            shift: cg - self.liquid.cg,
             wetted: moments,
             central_second: moments.central_second(),
             area: moments.area,
