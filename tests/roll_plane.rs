@@ -261,3 +261,41 @@ fn search_from_wrong_crossing_segments_gives_the_same_region() {
     }
     assert!(hinted_cases > 250, "the one-pass clip resolved only {hinted_cases} of 300 cases");
 }
+
+/// The search finishes most solves by adding the thin strip between its last chord and the
+/// final one (`Section::strip_shifted`) instead of clipping again: the result must equal a
+/// fresh clip at the returned surface, on random sections, fills and angles, and on the
+/// catalogue at fixed fill (RollPlane::shift), to far below the 1e-9 of the closed forms.
+#[test]
+fn strip_finished_search_equals_a_fresh_clip_at_the_final_surface() {
+    let mut rng = ChaCha8Rng::seed_from_u64(77);
+    let mut u = || rng.gen::<f64>();
+    let (mut worst_area, mut worst_cg, mut worst_second) = (0.0f64, 0.0f64, 0.0f64);
+    let mut check = |s: &Section, out: &tankdyn::slosh::roll_plane::RollPlaneShift| {
+        let fresh = s.clip(out.surface).moments;
+        let scale = s.area();
+        worst_area = worst_area.max((fresh.area - out.wetted.area).abs() / scale);
+        if let (Some(a), Some(b)) = (fresh.centroid(), out.wetted.centroid()) {
+            worst_cg = worst_cg.max((a - b).norm());
+        }
+        for (x, y) in [(fresh.second_yy, out.wetted.second_yy), (fresh.second_zz, out.wetted.second_zz), (fresh.second_yz, out.wetted.second_yz)] {
+            worst_second = worst_second.max((x - y).abs() / (scale * scale));
+        }
+    };
+    for _ in 0..1000 {
+        let s = random_section(&mut u);
+        let out = roll_plane_shift(&s, 0.02 + 0.96 * u(), -1.0 + 2.0 * u(), (-20.0 + 40.0 * u()).to_radians()).unwrap();
+        check(&s, &out);
+    }
+    for name in ["circular", "modified_oval", "OPT1", "modified_square", "elliptic"] {
+        let s = catalog::section(name).unwrap();
+        let rp = tankdyn::slosh::roll_plane::RollPlane::new(&s, 0.6).unwrap();
+        for k in 0..20 {
+            check(&s, &rp.shift(0.02 * k as f64, 0.05).unwrap());
+        }
+    }
+    println!("strip-finished vs fresh clip: area {worst_area:.2e} of the section area, c.g. {worst_cg:.2e} m, second moments {worst_second:.2e} of area^2");
+    // measured: area 7e-15, c.g. 3e-12 m (4e-13 m when every solve ends with a fresh clip),
+    // second moments 5e-13
+    assert!(worst_area < 1e-13 && worst_cg < 1e-11 && worst_second < 5e-12);
+}

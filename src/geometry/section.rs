@@ -18,6 +18,15 @@ pub struct HalfPlane {
     pub offset: f64,
 }
 
+/// Offset searches take the full moments once |area error| is below this fraction of the
+/// section area (earlier iterates take the area alone).
+const FULL_PASS_BELOW: f64 = 5e-2;
+/// Below this fraction of the wetted (or the dry, if smaller) area, and with both chord ends
+/// sliding less than `STRIP_MAX_STEP` x the chord length along the wall, a full-moment iterate
+/// finishes with the strip correction ([`Section::strip_shifted`]) instead of another clip.
+const STRIP_BELOW: f64 = 1e-4;
+const STRIP_MAX_STEP: f64 = 1e-5;
+
 /// Result of clipping a section by a half-plane.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Clip {
@@ -254,7 +263,7 @@ impl Section {
     fn clip_accumulating<A: GreenAccumulator>(&self, hp: HalfPlane) -> WettedRegion<A> {
         self.clip_convex(hp).unwrap_or_else(|| {
             let (clip, acc) = self.clip_general(hp);
-            WettedRegion { clip, acc, surface_length_rate: 0.0 }
+            WettedRegion { clip, acc, surface_length_rate: 0.0, ends: None }
         })
     }
 
@@ -330,8 +339,8 @@ impl Section {
         }
         match (entry, exit) {
             (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
-            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, acc: A::whole_section(self), surface_length_rate: 0.0 }),
-            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0 }),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, acc: A::whole_section(self), surface_length_rate: 0.0, ends: None }),
+            (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0, ends: None }),
             _ => None,
         }
     }
@@ -350,7 +359,7 @@ impl Section {
         } else {
             0.0
         };
-        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)) }, acc, surface_length_rate }
+        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)) }, acc, surface_length_rate, ends: Some((entry, exit)) }
     }
 
     /// From segment `from`, the nearest segment whose ends lie on either side of the line in
@@ -601,7 +610,8 @@ impl Section {
         let tol = 1e-14 * self.full.area;
         // Iterates with |f| above this take the area alone; closer ones (the last one or two)
         // the full moments, which the result needs.
-        let full_pass_below = 1e-5 * self.full.area;
+        let full_pass_below = FULL_PASS_BELOW * self.full.area;
+        let strip_below = STRIP_BELOW * target_area.min(self.full.area - target_area);
         // Bracket of the offset; the support range (the whole section) is taken only when a
         // bisection needs it or there is no guess.
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
@@ -627,12 +637,12 @@ impl Section {
         for _ in 0..200 {
             let full_pass = last_abs_f <= full_pass_below;
             let hp = HalfPlane { normal, offset: d };
-            let (clip, length_rate, segments) = if full_pass {
+            let (clip, length_rate, segments, ends) = if full_pass {
                 let r = self.clip_near::<AreaMoments>(hp, crossing_segments);
-                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments, r.ends)
             } else {
                 let r = self.clip_near::<AreaOnly>(hp, crossing_segments);
-                (r.clip, r.surface_length_rate, r.clip.crossing_segments)
+                (r.clip, r.surface_length_rate, r.clip.crossing_segments, r.ends)
             };
             crossing_segments = segments;
             let f = clip.moments.area - target_area;
@@ -664,6 +674,16 @@ impl Section {
             } else {
                 f64::NAN
             };
+            // Close enough: instead of clipping again at d - step, add the thin strip between
+            // this chord and the moved one (chord ends slid along the wall tangents), exact
+            // to O(slide^3) in every moment.
+            if full_pass && f.abs() <= strip_below {
+                if let Some((entry, exit)) = ends {
+                    if let Some(moved) = self.strip_shifted(&clip, normal, entry, exit, -step) {
+                        return Ok((d - step, moved));
+                    }
+                }
+            }
             let next = d - step;
             let slow = f.abs() > 0.5 * last_abs_f;
             let inside = next > lo && next < hi;
@@ -685,6 +705,43 @@ impl Section {
         }
         // Not converged (the bracket collapsed): the best iterate, with its full moments.
         Ok((best.0, self.clip(HalfPlane { normal, offset: best.0 })))
+    }
+
+    /// `clip` (surface `n·p = d`, crossings `entry`, `exit`) moved to `d + delta`: the wall
+    /// pieces entry' → entry and exit → exit' and the chord exit' → entry' added, the old
+    /// chord removed, each end moved along its wall tangent by `delta / (n·tangent)`. The
+    /// straight pieces differ from the curved wall by O(curvature delta^2) over a length
+    /// O(delta): the moments are exact to O(delta^3). `None` when an end would leave its
+    /// segment (a joint in between) or slide more than `STRIP_MAX_STEP` x the chord length.
+    fn strip_shifted(&self, clip: &Clip, normal: Vec2, entry: SurfaceCrossing, exit: SurfaceCrossing, delta: f64) -> Option<Clip> {
+        let max_slide = STRIP_MAX_STEP * clip.surface_length;
+        let moved = |c: SurfaceCrossing| -> Option<Vec2> {
+            let dt = delta / normal.dot(c.tangent);
+            // the slide along the wall (long where the wall runs nearly along the surface);
+            // on an arc also small against its tightest radius of curvature b^2 / a
+            let (t0, t1, limit) = match self.segments[c.segment] {
+                Segment::Line { .. } => (0.0, 1.0, max_slide),
+                Segment::Arc { start_angle, end_angle, semi_y, semi_z, .. } => {
+                    let tightest = semi_y.min(semi_z).powi(2) / semi_y.max(semi_z);
+                    (start_angle, end_angle, max_slide.min(STRIP_MAX_STEP * tightest))
+                }
+            };
+            if !(dt.abs() * c.tangent.dot(c.tangent).sqrt() <= limit) {
+                return None;
+            }
+            let t = c.station.t + dt;
+            (dt.is_finite() && t > t0 && t < t1).then(|| c.point + c.tangent * dt)
+        };
+        let (entry2, exit2) = (moved(entry)?, moved(exit)?);
+        let mut strip = AreaMoments::default();
+        strip.add_chord(entry2, entry.point);
+        strip.add_chord(exit.point, exit2);
+        strip.add_chord(exit2, entry2);
+        strip.add_chord(entry.point, exit.point);
+        let chord = entry2 - exit2;
+        let dir = Vec2::new(normal.z, -normal.y);
+        let surface = if dir.dot(chord) >= 0.0 { (exit2, entry2) } else { (entry2, exit2) };
+        Some(Clip { moments: clip.moments + strip, surface: Some(surface), surface_length: chord.dot(chord).sqrt(), crossing_segments: clip.crossing_segments })
     }
 
     /// Green's integrals of the `count` whole segments from index `from` on (cyclic), from
@@ -733,6 +790,8 @@ struct WettedRegion<A> {
     clip: Clip,
     acc: A,
     surface_length_rate: f64,
+    /// The surface's (entry, exit) crossings when the clip resolved them.
+    ends: Option<(SurfaceCrossing, SurfaceCrossing)>,
 }
 
 /// Where the free surface crosses the boundary: segment index, point, and the boundary's
@@ -740,6 +799,7 @@ struct WettedRegion<A> {
 #[derive(Clone, Copy)]
 struct SurfaceCrossing {
     segment: usize,
+    station: Station,
     point: Vec2,
     tangent: Vec2,
 }
@@ -753,7 +813,7 @@ impl SurfaceCrossing {
         if rate == 0.0 || rate.is_nan() {
             return None;
         }
-        Some((rate > 0.0, SurfaceCrossing { segment, point: seg.point_at(root), tangent }))
+        Some((rate > 0.0, SurfaceCrossing { segment, station: root, point: seg.point_at(root), tangent }))
     }
 }
 
