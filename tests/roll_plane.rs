@@ -252,6 +252,7 @@ fn search_from_wrong_crossing_segments_gives_the_same_region() {
         let start = SurfaceSearchStart {
             offset: lo + (hi - lo) * u(),
             crossing_segments: Some(((u() * n_segments as f64) as usize % n_segments, (u() * n_segments as f64) as usize % n_segments)),
+            close: case % 2 == 0,
         };
         let (_, started) = s.offset_for_area_near(normal, target, Some(start)).unwrap();
         assert!((started.moments.area - target).abs() < 1e-12 * target, "case {case}: area {} vs {target}", started.moments.area);
@@ -298,4 +299,26 @@ fn strip_finished_search_equals_a_fresh_clip_at_the_final_surface() {
     // measured: area 7e-15, c.g. 3e-12 m (4e-13 m when every solve ends with a fresh clip),
     // second moments 5e-13
     assert!(worst_area < 1e-13 && worst_cg < 1e-11 && worst_second < 5e-12);
+}
+
+/// A start table (exact solves at 65 surface angles, interpolated as the search's start) only
+/// changes where the search starts: the shifts equal the plain fixed-fill ones.
+#[test]
+fn start_table_gives_the_plain_results() {
+    let mut worst = (0.0f64, 0.0f64);
+    for name in ["circular", "modified_oval", "OPT1", "modified_square", "elliptic"] {
+        let s = catalog::section(name).unwrap();
+        for fill in [0.05, 0.3, 0.6, 0.95] {
+            let plain = tankdyn::slosh::roll_plane::RollPlane::new(&s, fill).unwrap();
+            let table = tankdyn::slosh::roll_plane::RollPlane::with_start_table(&s, fill).unwrap();
+            for k in 0..41 {
+                let (a, roll) = (-1.0 + 0.05 * k as f64, 0.1 * ((k % 5) as f64 - 2.0));
+                let (p, t) = (plain.shift(a, roll).unwrap(), table.shift(a, roll).unwrap());
+                worst.0 = worst.0.max((p.area - t.area).abs() / s.area());
+                worst.1 = worst.1.max((p.cg - t.cg).norm());
+            }
+        }
+    }
+    println!("start table vs plain: area {:.2e} of the section area, c.g. {:.2e} m", worst.0, worst.1);
+    assert!(worst.0 < 1e-13 && worst.1 < 1e-11);
 }

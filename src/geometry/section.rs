@@ -49,6 +49,9 @@ pub struct Clip {
 pub struct SurfaceSearchStart {
     pub offset: f64,
     pub crossing_segments: Option<(usize, usize)>,
+    /// The offset is expected very close to the answer (an interpolated exact solution):
+    /// the first iterate takes the full moments, so it can finish the search.
+    pub close: bool,
 }
 
 /// A closed, convex, counter-clockwise cross-section.
@@ -634,8 +637,10 @@ impl Section {
         // the crossed ones in a few end-point tests, or falls back to the full pass).
         let n = self.segments.len();
         let mut crossing_segments = guess.and_then(|g| g.crossing_segments).or((n >= 2).then_some((0, n / 2)));
+        let mut first_full = guess.is_some_and(|g| g.close);
         for _ in 0..200 {
-            let full_pass = last_abs_f <= full_pass_below;
+            let full_pass = last_abs_f <= full_pass_below || first_full;
+            first_full = false;
             let hp = HalfPlane { normal, offset: d };
             let (clip, length_rate, segments, ends) = if full_pass {
                 let r = self.clip_near::<AreaMoments>(hp, crossing_segments);

@@ -104,24 +104,89 @@ impl StaticLiquid {
     /// Wetted region of `section` (the one solved) under the free-surface unit normal
     /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
     pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-        let start = self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: self.crossing_segments });
+        let start = self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: self.crossing_segments, close: false });
+        self.tilted_from(section, normal, start)
+    }
+
+    fn tilted_from(&self, section: &Section, normal: Vec2, start: Option<SurfaceSearchStart>) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
         let (offset, clip) = wetted(section, self.target_area, normal, start)?;
         Ok((offset, clip.moments, clip.surface))
     }
 }
 
+/// Exact tilted-surface solutions of one section and fill at surface angles spaced
+/// `START_TABLE_STEP` over [-90, 90] deg: a cubic interpolation of them starts the search of
+/// any angle in between (the result stays the exact solve; only the iterations it takes
+/// change). Built once for a fixed fill ([`RollPlane::with_start_table`]).
+#[derive(Debug, Clone)]
+struct StartTable {
+    /// Free-surface offsets at the nodes, m.
+    offsets: Vec<f64>,
+    /// Segments crossed at the nodes.
+    crossing_segments: Vec<Option<(usize, usize)>>,
+}
+
+/// Node spacing of the start table, rad (64 intervals over 180 deg).
+const START_TABLE_STEP: f64 = std::f64::consts::PI / 64.0;
+
+impl StartTable {
+    fn build(section: &Section, liquid: &StaticLiquid) -> Result<Self, SloshError> {
+        let n = (std::f64::consts::PI / START_TABLE_STEP).round() as usize;
+        let (mut offsets, mut crossing_segments) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
+        let mut start = None;
+        for k in 0..=n {
+            let angle = -std::f64::consts::FRAC_PI_2 + k as f64 * START_TABLE_STEP;
+            let (sa, ca) = angle.sin_cos();
+            let normal = Vec2::new(sa, ca);
+            // from the static midpoint, or from the neighbour's crossing segments
+            let guess = liquid.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: start.or(liquid.crossing_segments), close: false });
+            let (offset, clip) = wetted(section, liquid.target_area, normal, guess)?;
+            start = clip.crossing_segments;
+            offsets.push(offset);
+            crossing_segments.push(clip.crossing_segments);
+        }
+        Ok(Self { offsets, crossing_segments })
+    }
+
+    /// The interpolated start at surface angle `angle` (rad), `None` outside the table.
+    fn start(&self, angle: f64) -> Option<SurfaceSearchStart> {
+        let x = (angle + std::f64::consts::FRAC_PI_2) / START_TABLE_STEP;
+        let n = self.offsets.len() - 1;
+        if !(x >= 1.0 && x <= (n - 2) as f64 + 1.0) {
+            return None;
+        }
+        let i = (x.floor() as usize).min(n - 2);
+        let t = x - i as f64;
+        // Catmull-Rom through nodes i-1 .. i+2
+        let (p0, p1, p2, p3) = (self.offsets[i - 1], self.offsets[i], self.offsets[i + 1], self.offsets[i + 2]);
+        let offset = p1 + 0.5 * t * (p2 - p0 + t * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + t * (3.0 * (p1 - p2) + p3 - p0)));
+        let nearest = if t < 0.5 { i } else { i + 1 };
+        Some(SurfaceSearchStart { offset, crossing_segments: self.crossing_segments[nearest], close: true })
+    }
+}
+
 /// A section at a fixed fill ratio with its static liquid solved once, for repeated
 /// evaluations (the vehicle models keep the fill constant during a run).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct RollPlane<'a> {
     section: &'a Section,
     liquid: StaticLiquid,
+    starts: Option<StartTable>,
 }
 
 impl<'a> RollPlane<'a> {
     /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
     pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
-        Ok(Self { section, liquid: StaticLiquid::solve(section, fill)? })
+        Ok(Self { section, liquid: StaticLiquid::solve(section, fill)?, starts: None })
+    }
+
+    /// [`Self::new`] plus exact solutions at 65 surface angles (about 65 solves, once) that
+    /// start every later search close to its answer: for many evaluations at this fill
+    /// (vehicle runs, rollover sweeps). Results are the same exact solves.
+    pub fn with_start_table(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+        let liquid = StaticLiquid::solve(section, fill)?;
+        let starts = if liquid.chord_midpoint.is_some() { Some(StartTable::build(section, &liquid)?) } else { None };
+        Ok(Self { section, liquid, starts })
     }
     pub fn fill(&self) -> f64 {
         self.liquid.fill
@@ -148,7 +213,10 @@ impl<'a> RollPlane<'a> {
         let surface_angle = lateral_accel_g.atan() + roll;
         let (s, c) = surface_angle.sin_cos();
         let normal = Vec2::new(s, c);
-        let (offset, moments, surface_points) = self.liquid.tilted(self.section, normal)?;
+        let (offset, moments, surface_points) = match self.starts.as_ref().and_then(|t| t.start(surface_angle)) {
+            Some(start) => self.liquid.tilted_from(self.section, normal, Some(start))?,
+            None => self.liquid.tilted(self.section, normal)?,
+        };
         let cg = moments.centroid().ok_or(SloshError::FillOutOfRange(self.liquid.fill))?;
         Ok(RollPlaneShift {
             surface_angle,
