@@ -38,6 +38,17 @@ pub fn dot(a: V3, b: V3) -> f64 {
 pub fn cross(a: V3, b: V3) -> V3 {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
+/// Velocity-product part of the acceleration of body point `r` (body frame): w x v + w x (w x r).
+#[inline]
+pub fn point_bias_accel(omega: V3, vel: V3, r: V3) -> V3 {
+    add(cross(omega, vel), cross(omega, cross(omega, r)))
+}
+/// Acceleration (body frame) of body point `r` from the body-frame rates `nudot = (v', w')`:
+/// v' + w' x r + w x v + w x (w x r).
+#[inline]
+pub fn point_accel(nudot: &[f64; 6], omega: V3, vel: V3, r: V3) -> V3 {
+    add(add([nudot[0], nudot[1], nudot[2]], cross([nudot[3], nudot[4], nudot[5]], r)), point_bias_accel(omega, vel, r))
+}
 #[inline]
 pub fn mat_vec(m: &M3, v: V3) -> V3 {
     [dot(m[0], v), dot(m[1], v), dot(m[2], v)]

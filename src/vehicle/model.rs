@@ -327,7 +327,7 @@ impl<T: TireForceModel> VehicleModel<T> {
             let r = [gm.x_rel, 0.0, gm.z_rc_rel];
             add_horizontal_point_mass(&mut mm[gm.body], a.unsprung_mass, r);
             let b = gm.body;
-            let c = add(cross(omg[b], vel[b]), cross(omg[b], cross(omg[b], r)));
+            let c = point_bias_accel(omg[b], vel[b], r);
             add6(&mut gen[b], wrench([-a.unsprung_mass * c[0], -a.unsprung_mass * c[1], 0.0], r));
         }
 
@@ -545,10 +545,7 @@ impl<T: TireForceModel> VehicleModel<T> {
         for b in 0..2 {
             let r = self.kingpin[b];
             nudot_free[b] = lu[b].solve(&gen[b]);
-            let nd = nudot_free[b];
-            let c = add(cross(omg[b], vel[b]), cross(omg[b], cross(omg[b], r)));
-            let ak = add(add([nd[0], nd[1], nd[2]], cross([nd[3], nd[4], nd[5]], r)), c);
-            a_free[b] = mat_vec(&rot[b], ak);
+            a_free[b] = mat_vec(&rot[b], point_accel(&nudot_free[b], omg[b], vel[b], r));
             let ob = lay.body(b);
             kp_pos[b] = add([x[ob], x[ob + 1], x[ob + 2]], mat_vec(&rot[b], r));
             kp_vel[b] = mat_vec(&rot[b], add(vel[b], cross(omg[b], r)));
@@ -601,20 +598,13 @@ impl<T: TireForceModel> VehicleModel<T> {
             let gm = &self.geom[i];
             let b = gm.body;
             let r = [gm.x_rel, 0.0, gm.z_rc_rel];
-            let nd = nudot[b];
-            let acc = add(add([nd[0], nd[1], nd[2]], cross([nd[3], nd[4], nd[5]], r)), add(cross(omg[b], vel[b]), cross(omg[b], cross(omg[b], r))));
-            let ay = body_to_heading(b, acc)[1];
+            let ay = body_to_heading(b, point_accel(&nudot[b], omg[b], vel[b], r))[1];
             let (rc_above_axle, roll_m) = axle_link[i];
             dx[lay.axle(i) + 3] = (roll_m - rc_above_axle * a.unsprung_mass * ay) / a.roll_inertia;
         }
 
         // --- cargo loop filter: actual tank-origin kinematic acceleration (tank frame)
-        let rt = self.tank_origin;
-        let nd = nudot[1];
-        let tank_accel = add(
-            add([nd[0], nd[1], nd[2]], cross([nd[3], nd[4], nd[5]], rt)),
-            add(cross(omg[1], vel[1]), cross(omg[1], cross(omg[1], rt))),
-        );
+        let tank_accel = point_accel(&nudot[1], omg[1], vel[1], self.tank_origin);
         let tau_f = p.tank.loop_filter_time_constant;
         for k in 0..3 {
             dx[cf + k] = (tank_accel[k] - x[cf + k]) / tau_f;
