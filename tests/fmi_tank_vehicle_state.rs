@@ -31,6 +31,19 @@ fn run(c: Fmi2Component, t0: f64, t1: f64, h: f64) -> Vec<Vec<u64>> {
     rows
 }
 
+/// Setup, the Real parameters `reals` (value reference, value), enter and exit
+/// initialization mode.
+fn initialize(c: Fmi2Component, reals: &[(u32, f64)]) {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        for &(r, v) in reals {
+            assert_eq!(fmi2SetReal(c, [r].as_ptr(), 1, [v].as_ptr()), 0);
+        }
+        assert_eq!(fmi2EnterInitializationMode(c), 0);
+        assert_eq!(fmi2ExitInitializationMode(c), 0);
+    }
+}
+
 /// The serialized bytes of FMU state `s` of instance `c`.
 fn serialize(c: Fmi2Component, s: Fmi2FmuState) -> Vec<u8> {
     let mut n = 0usize;
@@ -56,12 +69,7 @@ fn restore_in_new_instance(bytes: &[u8]) -> (Fmi2Component, Fmi2FmuState) {
 #[test]
 fn tank_vehicle_state_round_trip() {
     let c = inst();
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(fmi2SetReal(c, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
-        assert_eq!(fmi2EnterInitializationMode(c), 0);
-        assert_eq!(fmi2ExitInitializationMode(c), 0);
-    }
+    initialize(c, &[(vr::ROAD_MU, 0.5)]);
     let h = 0.01;
     run(c, 0.0, 2.0, h);
     let mut s: Fmi2FmuState = std::ptr::null_mut();
@@ -75,21 +83,11 @@ fn tank_vehicle_state_round_trip() {
     assert!(first == run(fresh, 2.0, 5.0, h), "new instance");
     println!("TankVehicle state: {} bytes", bytes.len());
     // reset rerun
-    unsafe {
-        assert_eq!(fmi2Reset(c), 0);
-        assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(fmi2SetReal(c, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
-        assert_eq!(fmi2EnterInitializationMode(c), 0);
-        assert_eq!(fmi2ExitInitializationMode(c), 0);
-    }
+    unsafe { assert_eq!(fmi2Reset(c), 0) };
+    initialize(c, &[(vr::ROAD_MU, 0.5)]);
     let r1 = run(c, 0.0, 2.0, h);
     let c3 = inst();
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(c3, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(fmi2SetReal(c3, [vr::ROAD_MU].as_ptr(), 1, [0.5].as_ptr()), 0);
-        assert_eq!(fmi2EnterInitializationMode(c3), 0);
-        assert_eq!(fmi2ExitInitializationMode(c3), 0);
-    }
+    initialize(c3, &[(vr::ROAD_MU, 0.5)]);
     assert!(r1 == run(c3, 0.0, 2.0, h), "reset = fresh");
     unsafe {
         fmi2FreeInstance(c);
@@ -129,11 +127,7 @@ fn tank_vehicle_state_does_not_need_the_data_files_again() {
     let first = run(c, 1.5, 3.0, h);
     // the defaults' continuation differs (the file's trailer is 1.5 t heavier, the tank a hexagon)
     let d = inst();
-    unsafe {
-        assert_eq!(fmi2SetupExperiment(d, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(fmi2EnterInitializationMode(d), 0);
-        assert_eq!(fmi2ExitInitializationMode(d), 0);
-    }
+    initialize(d, &[]);
     run(d, 0.0, 1.5, h);
     assert!(run(d, 1.5, 3.0, h) != first, "the file's vehicle must differ from the defaults");
     std::fs::remove_dir_all(&dir).unwrap();
