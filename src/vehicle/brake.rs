@@ -293,9 +293,9 @@ impl BrakeSystem {
         next
     }
 
-    /// The chamber command of wheel end `k`: the ABS override where given (it acts downstream
-    /// of the transport delay, at the wheel end's modulator), else the axle's delayed treadle
-    /// `axle_command`; limited to the supply pressure, Pa.
+    /// A wheel end's chamber command: its ABS `pressure_override` where given (it acts
+    /// downstream of the transport delay, at the wheel end's modulator), else its axle's
+    /// delayed treadle `axle_command`; limited to the supply pressure, Pa.
     pub fn wheel_end_command(&self, axle_command: f64, pressure_override: Option<f64>) -> Result<f64, BrakeError> {
         Ok(match pressure_override {
             Some(p) => check_input("pressure override", p)?.min(self.params.supply_pressure),
@@ -303,11 +303,10 @@ impl BrakeSystem {
         })
     }
 
-    /// dp/dt of wheel end `k`'s chamber at pressure `p` under `command`, Pa/s (the
-    /// first-order fill / exhaust lag).
-    pub fn chamber_rate(&self, wheel_end: usize, command: f64, p: f64) -> f64 {
-        let axle = self.axle_of(wheel_end).unwrap_or(0);
-        (command - p) / self.params.axles[axle].time_constant
+    /// dp/dt of a chamber on axle `axle` at pressure `p` under `command`, Pa/s (the
+    /// first-order fill / exhaust lag); NaN for an axle the system does not have.
+    pub fn chamber_rate(&self, axle: usize, command: f64, p: f64) -> f64 {
+        self.params.axles.get(axle).map_or(f64::NAN, |a| (command - p) / a.time_constant)
     }
 
     /// Chamber-pressure derivatives dp_k/dt (Pa/s) into `rates`, at time `t`.
@@ -329,7 +328,7 @@ impl BrakeSystem {
             if !p.is_finite() {
                 return Err(BrakeError::InvalidInput { name: "chamber pressure state", value: p, reason: "must be finite" });
             }
-            rates[k] = self.chamber_rate(k, command, p);
+            rates[k] = self.chamber_rate(axle, command, p);
         }
         Ok(())
     }

@@ -478,7 +478,7 @@ impl<T: TireForceModel> VehicleModel<T> {
                 // negative (gauge) commands act as 0
                 let over = inputs.pressure_override.get(k).copied().flatten().map(|p| p.max(0.0));
                 let cmd = self.brakes.wheel_end_command(axle_command.max(0.0), over)?;
-                dx[ob] = self.brakes.chamber_rate(k, cmd, p_ch);
+                dx[ob] = self.brakes.chamber_rate(i, cmd, p_ch);
             }
             // Suspension forces in the axle frame, as the static roll model (Kang 2001 eqs.
             // 3.1, 3.6-3.7): each spring pushes along the axle normal n = (0, -sin, cos)
