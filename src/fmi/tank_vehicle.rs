@@ -568,7 +568,7 @@ impl Model for TankVehicle {
                 1 => ShapeSource::File { path: r.string("tank shape path")?, ext: r.string("tank shape extension")?, text: r.string("tank shape file")? },
                 k => return Err(StateBytesError::Invalid { what: "tank shape source", value: k.to_string() }.into()),
             };
-            let sources = ModelSources { vehicle, shape };
+            let sources = ModelSources::from_read(vehicle, shape).map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
             let model = build_vehicle_from(&m.parameters, sources.clone())?;
             if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
                 return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());

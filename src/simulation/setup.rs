@@ -29,7 +29,7 @@ pub enum SetupError {
 
 /// Catalogue name (data/tank_catalog.csv) or a custom section file.
 pub fn section(shape: &str) -> Result<Section, SetupError> {
-    ShapeSource::read(shape)?.section()
+    Ok(ShapeSource::read(shape)?.1)
 }
 
 /// Where a tank section comes from, as read: a catalogue name, or a custom section file's
@@ -42,21 +42,22 @@ pub enum ShapeSource {
 }
 
 impl ShapeSource {
-    /// A catalogue name, else the file at `shape` read once.
-    pub fn read(shape: &str) -> Result<Self, SetupError> {
+    /// A catalogue name, else the file at `shape` read once; with the section it gives
+    /// (built once: a catalogue row may need a reconstruction from printed dimensions).
+    pub fn read(shape: &str) -> Result<(Self, Section), SetupError> {
         let e1 = match catalog::section(shape) {
-            Ok(_) => return Ok(Self::Catalog(shape.to_string())),
+            Ok(section) => return Ok((Self::Catalog(shape.to_string()), section)),
             Err(e) => e.to_string(),
         };
         let path = Path::new(shape);
         let text = std::fs::read_to_string(path).map_err(|e| SetupError::Shape(shape.into(), e1.clone(), format!("{}: {e}", path.display())))?;
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
         let source = Self::File { path: shape.to_string(), ext, text };
-        source.section().map_err(|e| match e {
+        let section = source.section().map_err(|e| match e {
             SetupError::Shape(_, _, e2) => SetupError::Shape(shape.into(), e1, e2),
             other => other,
         })?;
-        Ok(source)
+        Ok((source, section))
     }
 
     pub fn section(&self) -> Result<Section, SetupError> {
@@ -72,12 +73,13 @@ impl ShapeSource {
     }
 }
 
-/// The external data a vehicle model is built from, read once: the vehicle parameter set and
-/// the tank section's source.
+/// The external data a vehicle model is built from, read once: the vehicle parameter set,
+/// the tank section's source and the section it gives.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelSources {
     pub vehicle: VehicleParams,
     pub shape: ShapeSource,
+    pub section: Section,
 }
 
 impl ModelSources {
@@ -87,7 +89,14 @@ impl ModelSources {
             Some(p) => VehicleParams::from_toml_file(p)?,
             None => VehicleParams::default(),
         };
-        Ok(Self { vehicle, shape: ShapeSource::read(shape)? })
+        let (shape, section) = ShapeSource::read(shape)?;
+        Ok(Self { vehicle, shape, section })
+    }
+
+    /// From data already read (an FMU state): the section is built from its source.
+    pub fn from_read(vehicle: VehicleParams, shape: ShapeSource) -> Result<Self, SetupError> {
+        let section = shape.section()?;
+        Ok(Self { vehicle, shape, section })
     }
 }
 
@@ -110,7 +119,7 @@ pub fn build_model(
     speed_mode: SpeedMode,
 ) -> Result<VehicleModel<MagicFormula>, SetupError> {
     let params = sources.vehicle;
-    let tank = Tank::cleanbore(sources.shape.section()?, TANK_LENGTH, fill)?;
+    let tank = Tank::cleanbore(sources.section, TANK_LENGTH, fill)?;
     let cargo = Cargo::new(tank, density, mode)?;
     Ok(VehicleModel::new(params, MagicFormula::default_tire(), Box::new(cargo), mu, speed_mode)?)
 }
