@@ -124,3 +124,69 @@ fn third_moments_closed_forms_and_dense_polygon() {
         }
     }
 }
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n; Golub-Welsch-free).
+fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    (0..n)
+        .map(|i| {
+            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+            let mut dp = 0.0;
+            for _ in 0..100 {
+                let (mut p0, mut p1) = (1.0, x);
+                for k in 2..=n {
+                    let kf = k as f64;
+                    (p0, p1) = (p1, ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf);
+                }
+                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                let dx = p1 / dp;
+                x -= dx;
+                if dx.abs() < 1e-16 {
+                    break;
+                }
+            }
+            (x, 2.0 / ((1.0 - x * x) * dp * dp))
+        })
+        .collect()
+}
+
+/// The Green's-theorem path integrals of an arc (the forms whose sum round a closed boundary
+/// gives the region's moments: area ∮y dz, ∫y dA = ∮y²/2 dz, ∫z dA = -∮z²/2 dy,
+/// ∫y² dA = ∮y³/3 dz, ∫z² dA = -∮z³/3 dy, ∫yz dA = ∮y²z/2 dz) hold to 1e-13 of their scale
+/// (arc length × the largest |coordinate| on the arc to the power of the integrand) against
+/// 40-point Gauss-Legendre quadrature along the arc, for flat arcs far from their centre too
+/// (radius 50 and 400 m, a few degrees, as the optimiser's shapes have). Expanded about the
+/// centre, those integrals cancelled terms of order R³ (errors 1e-11 and more).
+#[test]
+fn arc_green_integrals_keep_full_precision_on_flat_arcs() {
+    let gl = gauss_legendre(40);
+    // (centre, radius, start angle, sweep): ordinary, flat bottom, flat side, near-full
+    let arcs = [
+        (Vec2::new(0.0, 1.0), 1.0, -2.0, 3.0),
+        (Vec2::new(0.1, 50.0), 50.0, -PI / 2.0 - 0.02, 0.04),
+        (Vec2::new(-48.9, 0.9), 50.0, -0.015, 0.03),
+        (Vec2::new(0.0, 400.2), 400.0, -PI / 2.0 + 0.001, 0.003),
+        (Vec2::new(0.3, 0.8), 0.39, 0.2, 6.0),
+    ];
+    for (c, r, t0, sweep) in arcs {
+        let seg = Segment::circular_arc(c, r, t0, sweep);
+        let got = seg.green(t0, t0 + sweep);
+        let mut want = [0.0f64; 6];
+        let mut largest = 0.0f64;
+        for &(x, w) in &gl {
+            let t = t0 + 0.5 * sweep * (x + 1.0);
+            let (y, z) = (c.y + r * t.cos(), c.z + r * t.sin());
+            let (dy, dz) = (-r * t.sin() * 0.5 * sweep, r * t.cos() * 0.5 * sweep);
+            let terms = [y * dz, y * y / 2.0 * dz, -z * z / 2.0 * dy, y * y * y / 3.0 * dz, -z * z * z / 3.0 * dy, y * y * z / 2.0 * dz];
+            for k in 0..6 {
+                want[k] += w * terms[k];
+            }
+            largest = largest.max(y.abs()).max(z.abs());
+        }
+        let length = r * sweep;
+        let size: Vec<f64> = [1, 2, 2, 3, 3, 3].iter().map(|&p| length * largest.powi(p)).collect();
+        let got = [got.area, got.first_y, got.first_z, got.second_yy, got.second_zz, got.second_yz];
+        for k in 0..6 {
+            assert!((got[k] - want[k]).abs() <= 1e-13 * size[k], "arc R {r} sweep {sweep}: moment {k}: {} vs {} (size {})", got[k], want[k], size[k]);
+        }
+    }
+}

@@ -225,7 +225,7 @@ impl Segment {
     pub fn area_between(&self, a: Station, b: Station) -> f64 {
         match *self {
             Segment::Line { .. } => line_area(self.point(a.t), self.point(b.t)),
-            Segment::Arc { center, semi_y, semi_z, .. } => arc_area(center.y, semi_y, semi_z, a, b),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_area(center, semi_y, semi_z, a, b),
         }
     }
 
@@ -353,12 +353,96 @@ pub(crate) fn line_area(p0: Vec2, p1: Vec2) -> f64 {
     0.5 * (p0.y + p1.y) * (p1.z - p0.z)
 }
 
-/// `∮ y dz` along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t`:
-/// `b (cy J_10 + a J_20)` (the area term of [`arc_green`]).
-fn arc_area(cy: f64, a: f64, b: f64, st0: Station, st1: Station) -> f64 {
-    let j10 = st1.sin - st0.sin;
-    let j20 = 0.5 * ((st1.t - st0.t) + (st1.sin * st1.cos - st0.sin * st0.cos));
-    b * (cy * j10 + a * j20)
+/// `∮ y dz` along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t` from `st0` to `st1`:
+/// the chord's [`line_area`] plus the signed area `a b (x - sin x cos x)` of the elliptic
+/// segment between arc and chord (x = half the angle swept), see [`arc_green`].
+fn arc_area(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> f64 {
+    let (p0, p1) = (arc_point(center, a, b, st0), arc_point(center, a, b, st1));
+    line_area(p0, p1) + a * b * UnitCircleSegment::area_of(0.5 * (st1.t - st0.t))
+}
+
+fn arc_point(center: Vec2, a: f64, b: f64, st: Station) -> Vec2 {
+    Vec2::new(center.y + a * st.cos, center.z + b * st.sin)
+}
+
+/// Half angle below which [`UnitCircleSegment`] sums its power series (above it, the closed
+/// forms lose at most ~1e-13 relative to cancellation).
+const SEGMENT_SERIES_BELOW: f64 = 0.3;
+
+/// Power-series coefficients in the half angle x (odd powers, from the first nonzero one, in
+/// steps of x²) of the unit-circle segment moments of [`UnitCircleSegment`]; exact fractions
+/// from the closed forms below (A = 2/3 x³ - 2/15 x⁵ + …, W₁ = 2/15 x⁵ - 11/315 x⁷ + …,
+/// W₂ = 4/105 x⁷ - 4/315 x⁹ + …, V₂ = 2/15 x⁵ - 4/63 x⁷ + …), rounded to f64.
+const SEGMENT_AREA_SERIES: [f64; 10] = [0.6666666666666666, -0.13333333333333333, 0.012698412698412698, -0.0007054673721340388, 2.565335898669232e-05, -6.577784355562133e-07, 1.2529113058213587e-08, -1.8425166262078804e-10, 2.1549902060910882e-12, -2.0523716248486557e-14];
+const SEGMENT_FIRST_SERIES: [f64; 10] = [0.13333333333333333, -0.03492063492063492, 0.004497354497354497, -0.00036956870290203624, 2.133411855634078e-05, -9.143927794721446e-07, 3.0255958321629034e-08, -7.962104817578651e-10, 1.7061655999029194e-11, -3.0346819589512514e-13];
+const SEGMENT_ALONG_SERIES: [f64; 10] = [0.0380952380952381, -0.012698412698412698, 0.002077922077922078, -0.00022101355434688767, 1.7027064646112266e-05, -1.004908567933778e-06, 4.705852113041109e-08, -1.7931981360627673e-09, 5.670629790189548e-11, -1.5122003926137848e-12];
+const SEGMENT_ACROSS_SERIES: [f64; 10] = [0.13333333333333333, -0.06349206349206349, 0.014814814814814815, -0.002180535513868847, 0.00022430244652466876, -1.7102239324461548e-05, 1.0061983295721235e-06, -4.707576105205983e-08, 1.7933828495090037e-09, -5.670792033005742e-11];
+
+/// `x^first * Σ c_k x^(2k)` by Horner.
+fn odd_series(c: &[f64; 10], x: f64, x_first: f64) -> f64 {
+    let x2 = x * x;
+    x_first * c.iter().rev().fold(0.0, |acc, &ck| acc * x2 + ck)
+}
+
+/// The segment of the unit disc cut off by the chord between angles m - x and m + x
+/// (signed: negative for x < 0, the arc run clockwise), with moments in the frame at the
+/// chord midpoint with w along the bisector (cos m, sin m) and v across it:
+/// `area = ∫dA = x - sin x cos x`, `first = ∫w dA = ⅔ sin³x - cos x · area`,
+/// `along = ∫w² dA`, `across = ∫v² dA` (∫v dA = ∫wv dA = 0 by symmetry). Each is O(x³)..O(x⁷)
+/// while its closed form is a difference of O(x) terms, so small |x| sums the series.
+#[derive(Debug, Clone, Copy)]
+struct UnitCircleSegment {
+    area: f64,
+    first: f64,
+    along: f64,
+    across: f64,
+    sin_x: f64,
+    cos_x: f64,
+}
+
+impl UnitCircleSegment {
+    fn area_of(x: f64) -> f64 {
+        if x.abs() < SEGMENT_SERIES_BELOW {
+            odd_series(&SEGMENT_AREA_SERIES, x, x * x * x)
+        } else {
+            let (s, c) = x.sin_cos();
+            x - s * c
+        }
+    }
+
+    fn new(x: f64) -> Self {
+        if x.abs() < SEGMENT_SERIES_BELOW {
+            let x2 = x * x;
+            let x3 = x2 * x;
+            let x5 = x3 * x2;
+            // sin and cos by their Taylor series (|x| < 0.3: 9 terms reach the last bit)
+            let sin_x = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0 * (1.0 - x2 / 110.0 * (1.0 - x2 / 156.0 * (1.0 - x2 / 210.0)))))));
+            let cos_x = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0 * (1.0 - x2 / 132.0 * (1.0 - x2 / 182.0))))));
+            Self {
+                area: odd_series(&SEGMENT_AREA_SERIES, x, x3),
+                first: odd_series(&SEGMENT_FIRST_SERIES, x, x5),
+                along: odd_series(&SEGMENT_ALONG_SERIES, x, x5 * x2),
+                across: odd_series(&SEGMENT_ACROSS_SERIES, x, x5),
+                sin_x,
+                cos_x,
+            }
+        } else {
+            let (s, c) = x.sin_cos();
+            let (s2, c2) = (2.0 * s * c, c * c - s * s); // sin 2x, cos 2x
+            let s4 = 2.0 * s2 * c2;
+            let area = x - s * c;
+            let first_about_centre = 2.0 / 3.0 * s * s * s; // ∫w dA with w from the centre
+            let along_about_centre = 0.25 * x - s4 / 16.0; // ∫w² dA
+            Self {
+                area,
+                first: first_about_centre - c * area,
+                along: along_about_centre - 2.0 * c * first_about_centre + c * c * area,
+                across: 0.25 * x - s2 / 6.0 + s4 / 48.0,
+                sin_x: s,
+                cos_x: c,
+            }
+        }
+    }
 }
 
 /// Exact Green's integrals along the straight line p0 → p1.
@@ -378,43 +462,38 @@ pub(crate) fn line_green(p0: Vec2, p1: Vec2) -> AreaMoments {
     m
 }
 
-/// Exact Green's integrals along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t`.
+/// Exact Green's integrals along an elliptic arc `y = cy + a cos t`, `z = cz + b sin t` from
+/// `st0` to `st1`: those of the chord p0 → p1 ([`line_green`]) plus the moments of the
+/// closed elliptic segment between arc and chord (arc out, chord back), the affine image
+/// `p = c + diag(a, b) u` of a unit-circle segment ([`UnitCircleSegment`]) taken about the
+/// chord midpoint and moved to the origin by the parallel-axis rule.
 ///
-/// Expanding the integrands gives the trigonometric moments `J_mn = ∫cosᵐt sinⁿt dt`
-/// (m + n ≤ 4), taken here in closed form.
+/// Nothing here is of the size of the centre or a power of the radius: a flat arc (radius
+/// 50 m, a few degrees) keeps full relative precision, where expanding the integrands about
+/// the centre (`∫cosᵐt sinⁿt dt`, the earlier form) cancelled terms of order R³ and left
+/// rounding noise of ~1e-10 in an optimiser's objective.
 fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMoments {
-    let (s0, c0) = (st0.sin, st0.cos);
-    let (s1, c1) = (st1.sin, st1.cos);
-    let dt = st1.t - st0.t;
-    let ds = s1 - s0;
-    let dc = c1 - c0;
-    let dsc = s1 * c1 - s0 * c0; // [sin t cos t] = [sin 2t]/2
-    let d_s3 = s1 * s1 * s1 - s0 * s0 * s0;
-    let d_c3 = c1 * c1 * c1 - c0 * c0 * c0;
-    // [sin 4t] = [4 sin t cos t (cos²t - sin²t)]
-    let d_sin4 = 4.0 * (s1 * c1 * (c1 * c1 - s1 * s1) - s0 * c0 * (c0 * c0 - s0 * s0));
-    let j10 = ds;
-    let j20 = 0.5 * (dt + dsc);
-    let j30 = ds - d_s3 / 3.0;
-    let j40 = 0.375 * dt + 0.5 * dsc + d_sin4 / 32.0;
-    let j01 = -dc;
-    let j02 = 0.5 * (dt - dsc);
-    let j03 = -dc + d_c3 / 3.0;
-    let j04 = 0.375 * dt - 0.5 * dsc + d_sin4 / 32.0;
-    let j11 = 0.5 * (s1 * s1 - s0 * s0);
-    let j21 = -d_c3 / 3.0;
-    let j31 = -0.25 * (c1.powi(4) - c0.powi(4));
-    let (cy, cz) = (center.y, center.z);
-    AreaMoments {
-        area: arc_area(cy, a, b, st0, st1),
-        first_y: 0.5 * b * (cy * cy * j10 + 2.0 * cy * a * j20 + a * a * j30),
-        first_z: 0.5 * a * (cz * cz * j01 + 2.0 * cz * b * j02 + b * b * j03),
-        second_yy: b * (cy * cy * cy * j10 + 3.0 * cy * cy * a * j20 + 3.0 * cy * a * a * j30 + a * a * a * j40) / 3.0,
-        second_zz: a * (cz * cz * cz * j01 + 3.0 * cz * cz * b * j02 + 3.0 * cz * b * b * j03 + b * b * b * j04) / 3.0,
-        second_yz: 0.5
-            * b
-            * (cy * cy * cz * j10 + cy * cy * b * j11 + 2.0 * cy * a * cz * j20 + 2.0 * cy * a * b * j21 + a * a * cz * j30 + a * a * b * j31),
-    }
+    let (p0, p1) = (arc_point(center, a, b, st0), arc_point(center, a, b, st1));
+    let seg = UnitCircleSegment::new(0.5 * (st1.t - st0.t));
+    // bisector e = u0 turned by x, in the unit-circle frame
+    let e = Vec2::new(st0.cos * seg.cos_x - st0.sin * seg.sin_x, st0.sin * seg.cos_x + st0.cos * seg.sin_x);
+    let ab = a * b;
+    let area = ab * seg.area;
+    // about the chord midpoint q: F = ab diag(a,b) e W1, S = ab D (W2 e eᵀ + V2 e⊥ e⊥ᵀ) D
+    let (fy, fz) = (ab * seg.first * a * e.y, ab * seg.first * b * e.z);
+    let syy = ab * a * a * (seg.along * e.y * e.y + seg.across * e.z * e.z);
+    let szz = ab * b * b * (seg.along * e.z * e.z + seg.across * e.y * e.y);
+    let syz = ab * ab * (seg.along - seg.across) * e.y * e.z;
+    let q = (p0 + p1) * 0.5;
+    let sliver = AreaMoments {
+        area,
+        first_y: fy + area * q.y,
+        first_z: fz + area * q.z,
+        second_yy: syy + 2.0 * q.y * fy + area * q.y * q.y,
+        second_zz: szz + 2.0 * q.z * fz + area * q.z * q.z,
+        second_yz: syz + q.y * fz + q.z * fy + area * q.y * q.z,
+    };
+    line_green(p0, p1) + sliver
 }
 
 const GAUSS3: [(f64, f64); 3] = [

@@ -41,6 +41,9 @@ const MIN_TOP_ANGLE: f64 = 1e-3;
 const MIN_BOTTOM_ANGLE: f64 = 1e-3;
 /// Raw radius bounds, m (the true limits are nonlinear constraints on the scaled radii).
 const RAW_RADIUS_BOUNDS: (f64, f64) = (0.02, 400.0);
+/// Bounds of the raw radii relative to the first (the scaled radii span 0.39..50 m, a ratio
+/// of 128 either way, at the thesis' limits).
+const RADIUS_RATIO_BOUNDS: (f64, f64) = (-6.907755278982137, 6.907755278982137);
 /// Normalised objective returned at an invalid (non-closing) raw vector.
 const INVALID_OBJECTIVE: f64 = 1e3;
 /// Constraint value returned at an invalid raw vector (violated).
@@ -121,15 +124,45 @@ impl Family {
         }
     }
 
-    fn bounds(self) -> Vec<(f64, f64)> {
-        let nr = match self {
+    /// Number of raw radii at the head of the raw vector.
+    fn radius_count(self) -> usize {
+        match self {
             Family::General => 4,
             Family::Symmetric => 3,
-        };
+        }
+    }
+
+    fn bounds(self) -> Vec<(f64, f64)> {
+        let nr = self.radius_count();
         let na = self.dimension() - nr;
         let mut b = vec![RAW_RADIUS_BOUNDS; nr];
         b.push((MIN_BOTTOM_ANGLE, PI));
         b.extend(std::iter::repeat_n((0.0, PI), na - 1));
+        b
+    }
+
+    /// The raw vector with its scale removed: the radii after the first divided by it, the
+    /// first dropped. Raw radii multiplied by any k > 0 give the same shape (the area is set
+    /// by similarity), so the raw vector has a direction along which nothing changes; the
+    /// local solvers work on this reduced vector instead (with that direction in, BFGS
+    /// drifted along it and OPT1 of Table 2.3 needed 20000 evaluations instead of 2000).
+    fn reduce(self, x: &[f64]) -> Vec<f64> {
+        let nr = self.radius_count();
+        x[1..nr].iter().map(|r| (r / x[0]).ln()).chain(x[nr..].iter().copied()).collect()
+    }
+
+    /// Inverse of [`Self::reduce`] with the first raw radius 1.
+    fn expand(self, z: &[f64]) -> Vec<f64> {
+        let nr = self.radius_count();
+        std::iter::once(1.0).chain(z[..nr - 1].iter().map(|l| l.exp())).chain(z[nr - 1..].iter().copied()).collect()
+    }
+
+    /// Bounds of the reduced vector ([`Self::reduce`]).
+    fn reduced_bounds(self) -> Vec<(f64, f64)> {
+        let mut b = self.bounds();
+        let nr = self.radius_count();
+        b.remove(0);
+        b[..nr - 1].fill(RADIUS_RATIO_BOUNDS);
         b
     }
 
@@ -196,8 +229,18 @@ impl Default for SolverOptions {
 
 /// Largest constraint violation (m) of a local result still worth polishing: SLSQP with
 /// forward-difference gradients often stops (RoundoffLimited) a few 1e-6 m outside an active
-/// constraint at the best optimum; a restart from there lands feasible.
-pub const POLISH_MAX_VIOLATION: f64 = 1e-3;
+/// constraint at the best optimum, or at its evaluation limit still ~1e-2 m outside while
+/// approaching the best basin (OPT1 of Table 2.3: two starts of 16 stopped at 9e-3 m with
+/// U_y 8.79e-2, the others in a basin at 8.95e-2); a restart from there lands feasible.
+pub const POLISH_MAX_VIOLATION: f64 = 2e-2;
+/// Below this violation (m) a polish restarts with every limit tightened by twice the
+/// violation (a point just outside an active limit, where SLSQP accepts the scaled limits to
+/// ~1e-7 relative); above it SLSQP restores feasibility itself from the untightened limits.
+const POLISH_TIGHTEN_BELOW: f64 = 1e-4;
+/// Rounds of a polish ([`Evaluator::polish`]) and the first box half width, relative to
+/// each reduced coordinate (at least 0.05).
+const POLISH_ROUNDS: usize = 8;
+const POLISH_TRUST: f64 = 0.1;
 
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -268,9 +311,11 @@ impl<'a> Evaluator<'a> {
         let m = self.margin.get();
         let mut g = vec![c.width - l.max_width + m, c.height - l.max_height + m];
         for &i in self.family.constrained_radii() {
-            g.push(l.min_radius - p.radii[i] + m);
-            // Upper radius limits are scaled to O(1) like the others.
-            g.push((p.radii[i] - l.max_radius[i] + m) / l.max_radius[i].max(1.0));
+            // In logarithms: the solvers work on log radius ratios (Family::reduce), in which
+            // these are nearly linear (a limit on R itself, linearised by SLSQP, let steps
+            // overshoot R3 <= 50 m by 8 m and stalled OPT1 of Table 2.3).
+            g.push((l.min_radius + m).ln() - p.radii[i].ln());
+            g.push((p.radii[i] + m).ln() - l.max_radius[i].ln());
         }
         g.push(self.family.angle_constraint(x));
         if let Some(pm) = l.max_perimeter {
@@ -300,12 +345,13 @@ impl<'a> Evaluator<'a> {
         1e-7 * x.abs().max(1.0)
     }
 
-    /// Constraint i and its forward-difference gradient (cached per x).
+    /// Constraint i and its forward-difference gradient at the reduced vector `x` (cached
+    /// per x).
     fn constraint(&self, x: &[f64], i: usize, grad: Option<&mut [f64]>) -> f64 {
         let hit = matches!(&*self.cache.borrow(), Some((cx, _, _)) if cx.as_slice() == x);
         if !hit {
             let m = self.constraint_count();
-            let g0 = self.constraint_vector(x);
+            let g0 = self.constraint_vector(&self.family.expand(x));
             let (g, jac) = match g0 {
                 None => (vec![INVALID_CONSTRAINT; m], vec![vec![0.0; x.len()]; m]),
                 Some(g) => {
@@ -314,7 +360,7 @@ impl<'a> Evaluator<'a> {
                     for k in 0..x.len() {
                         let h = Self::step(x[k]);
                         xp[k] = x[k] + h;
-                        if let Some(gp) = self.constraint_vector(&xp) {
+                        if let Some(gp) = self.constraint_vector(&self.family.expand(&xp)) {
                             for j in 0..m {
                                 jac[j][k] = (gp[j] - g[j]) / h;
                             }
@@ -334,9 +380,9 @@ impl<'a> Evaluator<'a> {
         g[i]
     }
 
-    /// Normalised objective and its forward-difference gradient.
+    /// Normalised objective and its forward-difference gradient at the reduced vector `x`.
     fn scaled_objective(&self, x: &[f64], grad: Option<&mut [f64]>, scale: f64) -> f64 {
-        let f0 = match self.raw_objective(x) {
+        let f0 = match self.raw_objective(&self.family.expand(x)) {
             Some(v) => v / scale,
             None => {
                 if let Some(g) = grad {
@@ -350,12 +396,12 @@ impl<'a> Evaluator<'a> {
             for k in 0..x.len() {
                 let h = Self::step(x[k]);
                 xp[k] = x[k] + h;
-                g[k] = match self.raw_objective(&xp) {
+                g[k] = match self.raw_objective(&self.family.expand(&xp)) {
                     Some(v) => (v / scale - f0) / h,
                     None => {
                         // Backward difference at the edge of the valid region.
                         xp[k] = x[k] - h;
-                        self.raw_objective(&xp).map_or(0.0, |v| (f0 - v / scale) / h)
+                        self.raw_objective(&self.family.expand(&xp)).map_or(0.0, |v| (f0 - v / scale) / h)
                     }
                 };
                 xp[k] = x[k];
@@ -370,13 +416,28 @@ impl<'a> Evaluator<'a> {
         LocalRun { solver: solver.into(), start, objective, max_violation, feasible: max_violation <= FEASIBILITY_TOLERANCE, status, evaluations, x }
     }
 
-    fn clamp(&self, x: &[f64]) -> Vec<f64> {
-        x.iter().zip(self.family.bounds()).map(|(&v, (lo, hi))| v.clamp(lo, hi)).collect()
+    /// The reduced vector ([`Family::reduce`]) of the raw vector `x`, within its bounds.
+    fn reduced_start(&self, x: &[f64]) -> Vec<f64> {
+        self.family.reduce(x).iter().zip(self.family.reduced_bounds()).map(|(&v, (lo, hi))| v.clamp(lo, hi)).collect()
     }
 
+    /// SLSQP from the raw vector `x0` (solving on the reduced vector).
     fn slsqp(&self, start: usize, x0: &[f64], max_evaluations: usize) -> LocalRun {
-        let x0 = self.clamp(x0);
-        let scale = self.raw_objective(&x0).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        self.slsqp_in(start, x0, max_evaluations, None)
+    }
+
+    /// [`Self::slsqp`] within a box of half width `trust × max(|z_k|, 0.05)` about the
+    /// reduced start z if `trust` is given.
+    fn slsqp_in(&self, start: usize, x0: &[f64], max_evaluations: usize, trust: Option<f64>) -> LocalRun {
+        let x0 = self.reduced_start(x0);
+        let mut bounds = self.family.reduced_bounds();
+        if let Some(t) = trust {
+            for (b, &z) in bounds.iter_mut().zip(&x0) {
+                let h = t * z.abs().max(0.05);
+                *b = (b.0.max(z - h), b.1.min(z + h));
+            }
+        }
+        let scale = self.raw_objective(&self.family.expand(&x0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
         let before = self.evaluations.get();
         let m = self.constraint_count();
         let closures: Vec<Box<dyn slsqp::Func<()> + '_>> =
@@ -387,32 +448,66 @@ impl<'a> Evaluator<'a> {
         // maxeval counts callback calls (one per iterate; the FD gradient is n more objective
         // evaluations inside the call).
         let calls = (max_evaluations / (n + 1)).max(10);
-        let out = slsqp::minimize(|x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.scaled_objective(x, g, scale), &x0, &self.family.bounds(), &cons, (), calls, Some(tols));
+        let out = slsqp::minimize(|x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.scaled_objective(x, g, scale), &x0, &bounds, &cons, (), calls, Some(tols));
         let (x, status) = match out {
             Ok((s, x, _)) => (x, format!("{s:?}")),
             Err((s, x, _)) => (x, format!("{s:?}")),
         };
         let evals = self.evaluations.get() - before;
-        self.summarise("SLSQP", start, x, status, evals)
+        self.summarise("SLSQP", start, self.family.expand(&x), status, evals)
     }
 
+    /// Polish: SLSQP rounds of `max_evaluations / POLISH_ROUNDS` evaluations each within a
+    /// box about the best point so far ([`Self::slsqp_in`]), doubling the box after a round
+    /// that improved (by [`better`]) and quartering it after one that did not; every
+    /// metre-valued limit tightened by `margin`. Unboxed SLSQP from a point ~1e-2 m outside
+    /// the limits crept along them with line searches cutting each step to ~1 % (its linear
+    /// models of the scaled-radius constraints overshoot); in a box it lands feasible within a
+    /// round or two.
+    fn polish(&self, start: usize, x0: &[f64], max_evaluations: usize, margin: f64) -> LocalRun {
+        self.set_margin(margin);
+        let budget = (max_evaluations / POLISH_ROUNDS).max(10 * (x0.len() + 1));
+        // an unboxed restart first (it reaches further when it converges), then the boxes
+        let free = self.slsqp(start, x0, max_evaluations);
+        let mut evaluations = free.evaluations;
+        let mut from = if free.feasible { free.x.clone() } else { x0.to_vec() };
+        let mut best = Some(free);
+        let mut trust = POLISH_TRUST;
+        for _ in 0..POLISH_ROUNDS {
+            let run = self.slsqp_in(start, &from, budget, Some(trust));
+            evaluations += run.evaluations;
+            if best.as_ref().is_none_or(|b| better(&run, b)) {
+                from = run.x.clone();
+                best = Some(run);
+                trust *= 2.0;
+            } else {
+                trust *= 0.25;
+            }
+        }
+        self.set_margin(0.0);
+        let mut best = best.expect("at least one round");
+        best.evaluations = evaluations;
+        best
+    }
+
+    /// COBYLA from the raw vector `x0` (solving on the reduced vector).
     fn cobyla(&self, start: usize, x0: &[f64], max_evaluations: usize) -> LocalRun {
-        let x0 = self.clamp(x0);
-        let scale = self.raw_objective(&x0).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        let x0 = self.reduced_start(x0);
+        let scale = self.raw_objective(&self.family.expand(&x0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
         let before = self.evaluations.get();
         let m = self.constraint_count();
         // COBYLA wants c(x) >= 0.
         let closures: Vec<Box<dyn cobyla::Func<()> + '_>> =
-            (0..m).map(|i| Box::new(move |x: &[f64], _: &mut ()| -self.constraint_vector(x).map_or(INVALID_CONSTRAINT, |g| g[i])) as Box<dyn cobyla::Func<()> + '_>).collect();
+            (0..m).map(|i| Box::new(move |x: &[f64], _: &mut ()| -self.constraint_vector(&self.family.expand(x)).map_or(INVALID_CONSTRAINT, |g| g[i])) as Box<dyn cobyla::Func<()> + '_>).collect();
         let cons: Vec<&dyn cobyla::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
-        let nr = self.family.constrained_radii().len().min(self.family.dimension() - 2);
-        let nr = if self.family == Family::General { 4 } else { nr };
-        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, &v)| if k < nr { 0.2 * v.abs().max(0.39) } else { 0.1 }).collect();
+        // initial steps: 20 % of each radius ratio, 0.1 rad of each angle
+        let ratios = self.family.radius_count() - 1;
+        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, _)| if k < ratios { 0.2 } else { 0.1 }).collect();
         let tols = cobyla::StopTols { ftol_rel: 1e-11, xtol_rel: 1e-10, ..Default::default() };
         let out = cobyla::minimize(
-            |x: &[f64], _: &mut ()| self.raw_objective(x).map_or(INVALID_OBJECTIVE, |v| v / scale),
+            |x: &[f64], _: &mut ()| self.raw_objective(&self.family.expand(x)).map_or(INVALID_OBJECTIVE, |v| v / scale),
             &x0,
-            &self.family.bounds(),
+            &self.family.reduced_bounds(),
             &cons,
             (),
             max_evaluations,
@@ -424,7 +519,7 @@ impl<'a> Evaluator<'a> {
             Err((s, x, _)) => (x, format!("{s:?}")),
         };
         let evals = self.evaluations.get() - before;
-        self.summarise("COBYLA", start, x, status, evals)
+        self.summarise("COBYLA", start, self.family.expand(&x), status, evals)
     }
 }
 
@@ -545,12 +640,6 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         indicatif::ProgressBar::hidden()
     };
     let mut runs = Vec::with_capacity(starts.len() + 1);
-    let better = |a: &LocalRun, b: &LocalRun| match (a.feasible, b.feasible) {
-        (true, false) => true,
-        (false, true) => false,
-        (true, true) => a.objective < b.objective,
-        (false, false) => a.max_violation < b.max_violation,
-    };
     let mut best: Option<LocalRun> = None;
     for (k, x0) in starts.iter().enumerate() {
         let run = ev.slsqp(k, x0, opts.max_evaluations);
@@ -567,15 +656,18 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
     // Polish: restart SLSQP (fresh BFGS Hessian) from the best few distinct local results,
     // near-feasible ones included: the best basin is often reached by one start only, and
     // that start may stop slightly outside an active constraint or at its evaluation limit.
-    // A slightly infeasible point is restarted with every limit tightened by twice its
-    // violation: SLSQP accepts the scaled upper-radius limits to ~1e-7 relative, i.e. a few
-    // 1e-6 m at R = 50 m, beyond FEASIBILITY_TOLERANCE.
-    let polish_starts: Vec<(usize, Vec<f64>, f64)> =
-        polish_points(&runs, opts.polish_count).into_iter().map(|r| (r.start, r.x.clone(), if r.feasible { 0.0 } else { 2.0 * r.max_violation })).collect();
-    for (start, x0, margin) in polish_starts {
-        ev.set_margin(margin);
-        let polish = ev.slsqp(start, &x0, opts.max_evaluations);
-        ev.set_margin(0.0);
+    // A point just outside (≤ POLISH_TIGHTEN_BELOW) is restarted with every limit tightened
+    // by twice its violation: SLSQP accepts the scaled upper-radius limits to ~1e-7 relative,
+    // i.e. a few 1e-6 m at R = 50 m, beyond FEASIBILITY_TOLERANCE. One further outside is
+    // restarted on the plain limits, and once more tightened if it lands just outside.
+    let polish_starts: Vec<(usize, Vec<f64>, f64)> = polish_points(&runs, opts.polish_count).into_iter().map(|r| (r.start, r.x.clone(), if r.feasible { 0.0 } else { r.max_violation })).collect();
+    for (start, x0, violation) in polish_starts {
+        let mut polish = ev.polish(start, &x0, opts.max_evaluations, polish_margin(violation));
+        if !polish.feasible && polish.max_violation <= POLISH_TIGHTEN_BELOW && violation > POLISH_TIGHTEN_BELOW {
+            // restored to just outside an active limit: once more, tightened
+            runs.push(polish.clone());
+            polish = ev.polish(start, &polish.x, opts.max_evaluations, polish_margin(polish.max_violation));
+        }
         if better(&polish, &best) {
             best = polish.clone();
             best.status = format!("{} (polished)", polish.status);
@@ -616,6 +708,26 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         evaluations: ev.evaluations.get(),
         elapsed_s: t0.elapsed().as_secs_f64(),
     })
+}
+
+/// Whether local result `a` beats `b`: feasible before infeasible, then the lower objective,
+/// or among infeasible ones the smaller violation.
+fn better(a: &LocalRun, b: &LocalRun) -> bool {
+    match (a.feasible, b.feasible) {
+        (true, false) => true,
+        (false, true) => false,
+        (true, true) => a.objective < b.objective,
+        (false, false) => a.max_violation < b.max_violation,
+    }
+}
+
+/// Limit tightening of a polish from a point `violation` (m) outside the limits.
+fn polish_margin(violation: f64) -> f64 {
+    if violation > 0.0 && violation <= POLISH_TIGHTEN_BELOW {
+        2.0 * violation
+    } else {
+        0.0
+    }
 }
 
 /// The starting points of the polish: up to `count` local results with violation at most
