@@ -78,6 +78,72 @@ pub struct Section {
     perimeter: f64,
     y_range: (f64, f64),
     z_range: (f64, f64),
+    /// Level (horizontal) surfaces at evenly spaced heights: the start of every static
+    /// solve ([`LevelTable`]). Rebuilt, not stored, by serde.
+    #[serde(skip)]
+    levels: LevelTable,
+}
+
+/// Number of height intervals of the [`LevelTable`].
+const LEVEL_INTERVALS: usize = 32;
+
+/// Wetted area and free-surface chord length of level surfaces at `LEVEL_INTERVALS + 1`
+/// heights spaced evenly over the section's height, built once with the section. A level
+/// surface holding a given area starts from the inverse of the cubic Hermite interpolant of
+/// area against height through the two nodes around it (A' = chord length): within ~1e-6 m
+/// of the answer, so that the search ends after one clip and a strip correction (measured:
+/// three clips from the fill-linear start). Only the start changes; the result is the same
+/// exact solve. The two end intervals, where the area grows like depth^(3/2), are not used.
+#[derive(Debug, Clone, PartialEq, Default)]
+struct LevelTable {
+    areas: Vec<f64>,
+    lengths: Vec<f64>,
+    crossing_segments: Vec<Option<(usize, usize)>>,
+}
+
+impl LevelTable {
+    fn build(section: &Section) -> Self {
+        let (zlo, zhi) = section.z_range;
+        let up = Vec2::new(0.0, 1.0);
+        let mut table = LevelTable::default();
+        let mut near = None;
+        for k in 0..=LEVEL_INTERVALS {
+            let z = zlo + (zhi - zlo) * k as f64 / LEVEL_INTERVALS as f64;
+            let r = section.clip_near::<AreaOnly>(HalfPlane { normal: up, offset: z }, near);
+            near = r.clip.crossing_segments.or(near);
+            table.areas.push(r.clip.moments.area);
+            table.lengths.push(r.clip.surface_length);
+            table.crossing_segments.push(r.clip.crossing_segments);
+        }
+        table
+    }
+
+    /// The start of a level surface holding `area` in `section` (None in the end intervals,
+    /// or without a table).
+    fn start(&self, section: &Section, area: f64) -> Option<SurfaceSearchStart> {
+        let n = self.areas.len().checked_sub(1)?;
+        let k = self.areas.partition_point(|&a| a <= area).checked_sub(1)?;
+        if k == 0 || k + 1 >= n {
+            return None;
+        }
+        let (zlo, zhi) = section.z_range;
+        let dz = (zhi - zlo) / n as f64;
+        let (a0, a1) = (self.areas[k], self.areas[k + 1]);
+        let (m0, m1) = (self.lengths[k] * dz, self.lengths[k + 1] * dz);
+        // Hermite A(t) on [0, 1]; Newton from the secant estimate (A monotone, A' > 0 inside)
+        let mut t = ((area - a0) / (a1 - a0)).clamp(0.0, 1.0);
+        for _ in 0..4 {
+            let (t2, t3) = (t * t, t * t * t);
+            let value = (2.0 * t3 - 3.0 * t2 + 1.0) * a0 + (t3 - 2.0 * t2 + t) * m0 + (-2.0 * t3 + 3.0 * t2) * a1 + (t3 - t2) * m1;
+            let slope = (6.0 * t2 - 6.0 * t) * a0 + (3.0 * t2 - 4.0 * t + 1.0) * m0 + (6.0 * t - 6.0 * t2) * a1 + (3.0 * t2 - 2.0 * t) * m1;
+            if !(slope > 0.0) {
+                break;
+            }
+            t = (t - (value - area) / slope).clamp(0.0, 1.0);
+        }
+        let nearest = if t < 0.5 { k } else { k + 1 };
+        Some(SurfaceSearchStart { offset: zlo + (k as f64 + t) * dz, crossing_segments: self.crossing_segments[nearest], close: true })
+    }
 }
 
 impl Section {
@@ -142,11 +208,12 @@ impl Section {
         let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
         let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
-        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0) };
+        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0), levels: LevelTable::default() };
         let (ylo, yhi) = sec.support_of_segments(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support_of_segments(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
         sec.z_range = (zlo, zhi);
+        sec.levels = LevelTable::build(&sec);
         Ok(sec)
     }
 
@@ -619,6 +686,7 @@ impl Section {
         // bisection needs it or there is no guess.
         let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
         let mut support_known = false;
+        let guess = guess.or_else(|| if normal == Vec2::new(0.0, 1.0) { self.levels.start(self, target_area) } else { None });
         let mut d = match guess {
             Some(g) if g.offset.is_finite() => g.offset,
             _ => {

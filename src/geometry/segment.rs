@@ -358,7 +358,7 @@ pub(crate) fn line_area(p0: Vec2, p1: Vec2) -> f64 {
 /// segment between arc and chord (x = half the angle swept), see [`arc_green`].
 fn arc_area(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> f64 {
     let (p0, p1) = (arc_point(center, a, b, st0), arc_point(center, a, b, st1));
-    line_area(p0, p1) + a * b * UnitCircleSegment::area_of(0.5 * (st1.t - st0.t))
+    line_area(p0, p1) + a * b * UnitCircleSegment::area_between(st0, st1)
 }
 
 fn arc_point(center: Vec2, a: f64, b: f64, st: Station) -> Vec2 {
@@ -378,10 +378,18 @@ const SEGMENT_FIRST_SERIES: [f64; 10] = [0.13333333333333333, -0.034920634920634
 const SEGMENT_ALONG_SERIES: [f64; 10] = [0.0380952380952381, -0.012698412698412698, 0.002077922077922078, -0.00022101355434688767, 1.7027064646112266e-05, -1.004908567933778e-06, 4.705852113041109e-08, -1.7931981360627673e-09, 5.670629790189548e-11, -1.5122003926137848e-12];
 const SEGMENT_ACROSS_SERIES: [f64; 10] = [0.13333333333333333, -0.06349206349206349, 0.014814814814814815, -0.002180535513868847, 0.00022430244652466876, -1.7102239324461548e-05, 1.0061983295721235e-06, -4.707576105205983e-08, 1.7933828495090037e-09, -5.670792033005742e-11];
 
+/// Taylor coefficients of sin x / x and cos x in powers of x² (1/(2k+1)!, 1/(2k)!, signed).
+const SIN_SERIES: [f64; 8] = [1.0, -1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362880.0, -1.0 / 39916800.0, 1.0 / 6227020800.0, -1.0 / 1307674368000.0];
+const COS_SERIES: [f64; 8] = [1.0, -0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40320.0, -1.0 / 3628800.0, 1.0 / 479001600.0, -1.0 / 87178291200.0];
+
+/// `Σ c_k x2^k` by Horner (multiplications only).
+fn even_series<const N: usize>(c: &[f64; N], x2: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &ck| acc * x2 + ck)
+}
+
 /// `x^first * Σ c_k x^(2k)` by Horner.
 fn odd_series(c: &[f64; 10], x: f64, x_first: f64) -> f64 {
-    let x2 = x * x;
-    x_first * c.iter().rev().fold(0.0, |acc, &ck| acc * x2 + ck)
+    x_first * even_series(c, x * x)
 }
 
 /// The segment of the unit disc cut off by the chord between angles m - x and m + x
@@ -401,23 +409,27 @@ struct UnitCircleSegment {
 }
 
 impl UnitCircleSegment {
-    fn area_of(x: f64) -> f64 {
+    /// The signed area of the segment between stations `st0` and `st1` (x = half the angle
+    /// from st0 to st1; sin 2x from the stations, no trigonometric call).
+    fn area_between(st0: Station, st1: Station) -> f64 {
+        let x = 0.5 * (st1.t - st0.t);
         if x.abs() < SEGMENT_SERIES_BELOW {
             odd_series(&SEGMENT_AREA_SERIES, x, x * x * x)
         } else {
-            let (s, c) = x.sin_cos();
-            x - s * c
+            x - 0.5 * (st1.sin * st0.cos - st1.cos * st0.sin)
         }
     }
 
-    fn new(x: f64) -> Self {
+    /// The segment between stations `st0` and `st1`.
+    fn between(st0: Station, st1: Station) -> Self {
+        let x = 0.5 * (st1.t - st0.t);
         if x.abs() < SEGMENT_SERIES_BELOW {
             let x2 = x * x;
             let x3 = x2 * x;
             let x5 = x3 * x2;
-            // sin and cos by their Taylor series (|x| < 0.3: 9 terms reach the last bit)
-            let sin_x = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0 * (1.0 - x2 / 110.0 * (1.0 - x2 / 156.0 * (1.0 - x2 / 210.0)))))));
-            let cos_x = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0 * (1.0 - x2 / 90.0 * (1.0 - x2 / 132.0 * (1.0 - x2 / 182.0))))));
+            // sin and cos by their Taylor series (|x| < 0.3: 8 terms reach the last bit)
+            let sin_x = x * even_series(&SIN_SERIES, x2);
+            let cos_x = even_series(&COS_SERIES, x2);
             Self {
                 area: odd_series(&SEGMENT_AREA_SERIES, x, x3),
                 first: odd_series(&SEGMENT_FIRST_SERIES, x, x5),
@@ -427,8 +439,18 @@ impl UnitCircleSegment {
                 cos_x,
             }
         } else {
-            let (s, c) = x.sin_cos();
-            let (s2, c2) = (2.0 * s * c, c * c - s * s); // sin 2x, cos 2x
+            // sin 2x, cos 2x from the stations; sin x, cos x by the better-conditioned
+            // half-angle formula (|x| <= π: sin x has the sign of x, cos x is negative
+            // beyond π/2)
+            let s2 = st1.sin * st0.cos - st1.cos * st0.sin;
+            let c2 = st1.cos * st0.cos + st1.sin * st0.sin;
+            let (s, c) = if c2 > 0.0 {
+                let c = (0.5 * (1.0 + c2)).sqrt().copysign(std::f64::consts::FRAC_PI_2 - x.abs());
+                (0.5 * s2 / c, c)
+            } else {
+                let s = (0.5 * (1.0 - c2)).sqrt().copysign(x);
+                (s, 0.5 * s2 / s)
+            };
             let s4 = 2.0 * s2 * c2;
             let area = x - s * c;
             let first_about_centre = 2.0 / 3.0 * s * s * s; // ∫w dA with w from the centre
@@ -474,7 +496,7 @@ pub(crate) fn line_green(p0: Vec2, p1: Vec2) -> AreaMoments {
 /// rounding noise of ~1e-10 in an optimiser's objective.
 fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMoments {
     let (p0, p1) = (arc_point(center, a, b, st0), arc_point(center, a, b, st1));
-    let seg = UnitCircleSegment::new(0.5 * (st1.t - st0.t));
+    let seg = UnitCircleSegment::between(st0, st1);
     // bisector e = u0 turned by x, in the unit-circle frame
     let e = Vec2::new(st0.cos * seg.cos_x - st0.sin * seg.sin_x, st0.sin * seg.cos_x + st0.cos * seg.sin_x);
     let ab = a * b;
