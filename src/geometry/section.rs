@@ -89,15 +89,22 @@ const LEVEL_INTERVALS: usize = 32;
 
 /// Wetted area and free-surface chord length of level surfaces at `LEVEL_INTERVALS + 1`
 /// heights spaced evenly over the section's height, built once with the section. A level
-/// surface holding a given area starts from the inverse of the cubic Hermite interpolant of
-/// area against height through the two nodes around it (A' = chord length): within ~1e-6 m
-/// of the answer, so that the search ends after one clip and a strip correction (measured:
-/// three clips from the fill-linear start). Only the start changes; the result is the same
-/// exact solve. The two end intervals, where the area grows like depth^(3/2), are not used.
+/// surface holding a given area starts from the cubic Hermite interpolation of height
+/// against area through the two nodes around it (dz/dA = 1 / chord length): within 3e-6 m
+/// of the answer for fills 0.1-0.9 on the catalogue sections (1e-9 m near fill 0.6), so
+/// that the search mostly ends after one clip and a strip correction (three clips from the
+/// fill-linear start). Only the start changes; the
+/// result is the same exact solve. The two end intervals, where the area grows like
+/// depth^(3/2) and the inverse is not smooth, are not used.
 #[derive(Debug, Clone, PartialEq, Default)]
 struct LevelTable {
+    /// Wetted area under each node's level, m².
     areas: Vec<f64>,
-    lengths: Vec<f64>,
+    /// Hermite tangents at each node in unit parameters (interval area / (chord length x
+    /// node spacing)), for the interval from the node up and the one below: (up, down).
+    tangents: Vec<(f64, f64)>,
+    /// 1 / (area of the interval from each node up), 1/m².
+    inverse_interval_areas: Vec<f64>,
     crossing_segments: Vec<Option<(usize, usize)>>,
 }
 
@@ -105,17 +112,23 @@ impl LevelTable {
     fn build(section: &Section) -> Self {
         let (zlo, zhi) = section.z_range;
         let up = Vec2::new(0.0, 1.0);
-        let mut table = LevelTable::default();
+        let mut areas = Vec::with_capacity(LEVEL_INTERVALS + 1);
+        let mut lengths = Vec::with_capacity(LEVEL_INTERVALS + 1);
+        let mut crossing_segments = Vec::with_capacity(LEVEL_INTERVALS + 1);
         let mut near = None;
         for k in 0..=LEVEL_INTERVALS {
             let z = zlo + (zhi - zlo) * k as f64 / LEVEL_INTERVALS as f64;
             let r = section.clip_near::<AreaOnly>(HalfPlane { normal: up, offset: z }, near);
             near = r.clip.crossing_segments.or(near);
-            table.areas.push(r.clip.moments.area);
-            table.lengths.push(r.clip.surface_length);
-            table.crossing_segments.push(r.clip.crossing_segments);
+            areas.push(r.clip.moments.area);
+            lengths.push(r.clip.surface_length);
+            crossing_segments.push(r.clip.crossing_segments);
         }
-        table
+        let interval = |k: usize| if k < LEVEL_INTERVALS { areas[k + 1] - areas[k] } else { 0.0 };
+        let dz = (zhi - zlo) / LEVEL_INTERVALS as f64;
+        let tangents = (0..=LEVEL_INTERVALS).map(|k| (interval(k) / (lengths[k] * dz), if k > 0 { interval(k - 1) / (lengths[k] * dz) } else { 0.0 })).collect();
+        let inverse_interval_areas = (0..=LEVEL_INTERVALS).map(|k| 1.0 / interval(k)).collect();
+        LevelTable { areas, tangents, inverse_interval_areas, crossing_segments }
     }
 
     /// The start of a level surface holding `area` in `section` (None in the end intervals,
@@ -128,21 +141,13 @@ impl LevelTable {
         }
         let (zlo, zhi) = section.z_range;
         let dz = (zhi - zlo) / n as f64;
-        let (a0, a1) = (self.areas[k], self.areas[k + 1]);
-        let (m0, m1) = (self.lengths[k] * dz, self.lengths[k + 1] * dz);
-        // Hermite A(t) on [0, 1]; Newton from the secant estimate (A monotone, A' > 0 inside)
-        let mut t = ((area - a0) / (a1 - a0)).clamp(0.0, 1.0);
-        for _ in 0..4 {
-            let (t2, t3) = (t * t, t * t * t);
-            let value = (2.0 * t3 - 3.0 * t2 + 1.0) * a0 + (t3 - 2.0 * t2 + t) * m0 + (-2.0 * t3 + 3.0 * t2) * a1 + (t3 - t2) * m1;
-            let slope = (6.0 * t2 - 6.0 * t) * a0 + (3.0 * t2 - 4.0 * t + 1.0) * m0 + (6.0 * t - 6.0 * t2) * a1 + (3.0 * t2 - 2.0 * t) * m1;
-            if !(slope > 0.0) {
-                break;
-            }
-            t = (t - (value - area) / slope).clamp(0.0, 1.0);
-        }
-        let nearest = if t < 0.5 { k } else { k + 1 };
-        Some(SurfaceSearchStart { offset: zlo + (k as f64 + t) * dz, crossing_segments: self.crossing_segments[nearest], close: true })
+        // Hermite in u = (A - A_k) / (A_k+1 - A_k): z = z_k + dz (h01 + h10 m0 + h11 m1)
+        let u = (area - self.areas[k]) * self.inverse_interval_areas[k];
+        let (m0, m1) = (self.tangents[k].0, self.tangents[k + 1].1);
+        let (u2, u3) = (u * u, u * u * u);
+        let fraction = (-2.0 * u3 + 3.0 * u2) + (u3 - 2.0 * u2 + u) * m0 + (u3 - u2) * m1;
+        let nearest = if u < 0.5 { k } else { k + 1 };
+        fraction.is_finite().then(|| SurfaceSearchStart { offset: zlo + (k as f64 + fraction) * dz, crossing_segments: self.crossing_segments[nearest], close: true })
     }
 }
 
@@ -1002,5 +1007,34 @@ fn chord_deviation_bound(seg: &Segment) -> f64 {
                 r * (1.0 - (0.5 * sweep).cos()) * (1.0 + 1e-9) + 1e-12 * r
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{catalog, shapes};
+
+    /// The level table's start lies within 1e-5 m of the exact level for fills 0.1..0.9 (the
+    /// interior intervals; measured at most 2.9e-6 m), so that the static solve can end after
+    /// one clip (its strip correction accepts steps up to 1e-5 x the chord and x the wall's
+    /// tightest radius).
+    #[test]
+    fn level_table_start_is_close_to_the_exact_level() {
+        let sections = [("circle", shapes::circle(1.015).unwrap()), ("ellipse", shapes::ellipse(2.4, 1.6).unwrap()), ("box", shapes::rounded_rectangle(2.2, 1.5, 0.3).unwrap()), ("modified_oval", catalog::section("modified_oval").unwrap()), ("OPT1", catalog::section("OPT1").unwrap())];
+        let up = Vec2::new(0.0, 1.0);
+        let mut worst: f64 = 0.0;
+        for (name, s) in &sections {
+            for i in 0..=80 {
+                let fill = 0.1 + 0.8 * i as f64 / 80.0;
+                let area = fill * s.area();
+                let exact = s.offset_for_area_near(up, area, Some(SurfaceSearchStart { offset: s.z_range().0 + fill * s.height(), crossing_segments: None, close: false })).unwrap().0;
+                let start = s.levels.start(s, area).expect("interior fill");
+                let err = (start.offset - exact).abs();
+                assert!(err < 1e-5, "{name} fill {fill}: start {} exact {exact} error {err:.2e}", start.offset);
+                worst = worst.max(err);
+            }
+        }
+        println!("level table start: worst error {worst:.2e} m");
     }
 }

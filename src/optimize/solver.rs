@@ -241,6 +241,10 @@ const POLISH_TIGHTEN_BELOW: f64 = 1e-4;
 /// each reduced coordinate (at least 0.05).
 const POLISH_ROUNDS: usize = 8;
 const POLISH_TRUST: f64 = 0.1;
+/// Further polishes of the best result, while each lowers its objective by more than
+/// `REPOLISH_MIN_GAIN` relative.
+const REPOLISH_ROUNDS: usize = 6;
+const REPOLISH_MIN_GAIN: f64 = 1e-9;
 
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -341,8 +345,12 @@ impl<'a> Evaluator<'a> {
         self.constraint_vector(x).map_or(f64::INFINITY, |g| g.iter().fold(0.0f64, |m, &v| m.max(v)))
     }
 
+    /// Central-difference step: (3 ε / M)^(1/3) for an objective whose rounding noise ε is
+    /// ~3e-14 relative (measured on 50 m arcs, see segment::arc_green) balances noise and
+    /// truncation near 1e-5. (Forward differences at 1e-7 carried truncation errors of
+    /// ~h f''/2 that stopped SLSQP RoundoffLimited along narrow curved valleys.)
     fn step(x: f64) -> f64 {
-        1e-7 * x.abs().max(1.0)
+        1e-5 * x.abs().max(1.0)
     }
 
     /// Constraint i and its forward-difference gradient at the reduced vector `x` (cached
@@ -360,12 +368,19 @@ impl<'a> Evaluator<'a> {
                     for k in 0..x.len() {
                         let h = Self::step(x[k]);
                         xp[k] = x[k] + h;
-                        if let Some(gp) = self.constraint_vector(&self.family.expand(&xp)) {
-                            for j in 0..m {
-                                jac[j][k] = (gp[j] - g[j]) / h;
-                            }
-                        }
+                        let plus = self.constraint_vector(&self.family.expand(&xp));
+                        xp[k] = x[k] - h;
+                        let minus = self.constraint_vector(&self.family.expand(&xp));
                         xp[k] = x[k];
+                        let (hi, lo, width) = match (&plus, &minus) {
+                            (Some(p), Some(mn)) => (p, mn, 2.0 * h),
+                            (Some(p), None) => (p, &g, h),
+                            (None, Some(mn)) => (&g, mn, h),
+                            (None, None) => continue,
+                        };
+                        for j in 0..m {
+                            jac[j][k] = (hi[j] - lo[j]) / width;
+                        }
                     }
                     (g, jac)
                 }
@@ -396,13 +411,15 @@ impl<'a> Evaluator<'a> {
             for k in 0..x.len() {
                 let h = Self::step(x[k]);
                 xp[k] = x[k] + h;
-                g[k] = match self.raw_objective(&self.family.expand(&xp)) {
-                    Some(v) => (v / scale - f0) / h,
-                    None => {
-                        // Backward difference at the edge of the valid region.
-                        xp[k] = x[k] - h;
-                        self.raw_objective(&self.family.expand(&xp)).map_or(0.0, |v| (f0 - v / scale) / h)
-                    }
+                let plus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
+                xp[k] = x[k] - h;
+                let minus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
+                // central, or one-sided at the edge of the valid region
+                g[k] = match (plus, minus) {
+                    (Some(p), Some(m)) => (p - m) / (2.0 * h),
+                    (Some(p), None) => (p - f0) / h,
+                    (None, Some(m)) => (f0 - m) / h,
+                    (None, None) => 0.0,
                 };
                 xp[k] = x[k];
             }
@@ -674,6 +691,20 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         }
         runs.push(polish);
         bar.inc(1);
+    }
+    // The best result polished again while that still improves it (SLSQP often stops
+    // RoundoffLimited short of the optimum of a narrow curved valley: table2.4_zcg0_0.96 went
+    // 7.961e-2 -> 7.861e-2 in one polish, 7.849e-2 after more).
+    for _ in 0..REPOLISH_ROUNDS {
+        let violation = if best.feasible { 0.0 } else { best.max_violation };
+        let polish = ev.polish(best.start, &best.x, opts.max_evaluations, polish_margin(violation));
+        let improved = better(&polish, &best) && (!best.feasible || polish.objective < best.objective - REPOLISH_MIN_GAIN * best.objective.abs());
+        runs.push(polish.clone());
+        if !improved {
+            break;
+        }
+        best = polish;
+        best.status = format!("{} (polished)", best.status);
     }
     let mut solver = String::from("SLSQP");
     let cobyla = if opts.cobyla_check {
