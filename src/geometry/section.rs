@@ -430,7 +430,9 @@ impl Section {
         let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
         // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
         let surface_length_rate = if surface_length > 0.0 {
-            chord.dot(entry.tangent * (1.0 / normal.dot(entry.tangent)) - exit.tangent * (1.0 / normal.dot(exit.tangent))) / surface_length
+            // chord·(t_e / (n·t_e) - t_x / (n·t_x)) / L with one division
+            let (ne, nx) = (normal.dot(entry.tangent), normal.dot(exit.tangent));
+            (chord.dot(entry.tangent) * nx - chord.dot(exit.tangent) * ne) / (ne * nx * surface_length)
         } else {
             0.0
         };
@@ -745,10 +747,11 @@ impl Section {
             }
             let length = clip.surface_length;
             let step = if length > 0.0 {
-                let newton = f / length;
-                // Halley's correction; plain Newton when it is not a modest one.
-                let halley = 1.0 - 0.5 * newton * length_rate / length;
-                if halley > 0.5 && halley < 2.0 { newton / halley } else { newton }
+                // Halley: (f / L) / (1 - f A'' / (2 L²)) = f L / (L² - f A'' / 2); plain
+                // Newton f / L when the correction is not a modest one
+                let l2 = length * length;
+                let denominator = l2 - 0.5 * f * length_rate;
+                if denominator > 0.5 * l2 && denominator < 2.0 * l2 { f * length / denominator } else { f / length }
             } else {
                 f64::NAN
             };
@@ -804,7 +807,7 @@ impl Section {
                     (start_angle, end_angle, max_slide.min(STRIP_MAX_STEP * tightest))
                 }
             };
-            if !(dt.abs() * c.tangent.dot(c.tangent).sqrt() <= limit) {
+            if !(dt * dt * c.tangent.dot(c.tangent) <= limit * limit) {
                 return None;
             }
             let t = c.station.t + dt;

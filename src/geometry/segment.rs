@@ -170,11 +170,14 @@ impl Segment {
                 let a = normal.y * semi_y;
                 let b = normal.z * semi_z;
                 let c = offset - normal.dot(center);
-                let rho = (a * a + b * b).sqrt();
+                // rho = |(a, b)|; on a circular arc under a unit normal it is the radius (no
+                // square root or division on the clip's critical path)
+                let circular_unit = semi_y == semi_z && (normal.dot(normal) - 1.0).abs() < 4.0 * f64::EPSILON;
+                let rho = if circular_unit { semi_y } else { (a * a + b * b).sqrt() };
                 // |c| = rho is a tangency (touching, not crossing): no sign change, no crossing.
                 if rho > 0.0 && c.abs() < rho {
-                    let inv_rho = 1.0 / rho;
-                    let (cos_phi, sin_phi) = (a * inv_rho, b * inv_rho);
+                    let inv_rho = if circular_unit { 1.0 / semi_y } else { 1.0 / rho };
+                    let (cos_phi, sin_phi) = if circular_unit { (normal.y, normal.z) } else { (a * inv_rho, b * inv_rho) };
                     let cos_d = (c * inv_rho).clamp(-1.0, 1.0);
                     let sin_d = (1.0 - cos_d * cos_d).max(0.0).sqrt();
                     let sweep = end_angle - start_angle;
