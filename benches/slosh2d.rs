@@ -57,6 +57,8 @@ fn main() {
     let shapes = ["circular", "modified_oval", "OPT1", "modified_square"];
     let mut c = Criterion::default().configure_from_args();
     println!("shape            polygon step   vertices  brute err (m)   exact (us)   brute (us)   ratio");
+    println!("(exact: one-shot roll_plane_shift, static and tilted surfaces solved from scratch on a built");
+    println!(" Section; the Section's construction, which includes its 33-node level table, is timed apart)");
     for name in shapes {
         let s = catalog::section(name).unwrap();
         let (step, poly, err) = calibrate(&s);
@@ -72,7 +74,14 @@ fn main() {
         // searches start from their interpolation and end with the same exact solve).
         let rt = RollPlane::with_start_table(&s, FILL).unwrap();
         let tt = time_per_call(|| { black_box(rt.shift(black_box(ACCEL_G), ROLL).unwrap()); }, 0.3);
-        println!("{name:<16} {step:>10.2e} m {:>9}  {err:>12.2e}  {:>11.3}  {:>11.1}  {:>7.0}x  | fixed fill: {:>7.3} us vs {:>8.1} us {:>6.0}x | start table: {:>7.3} us {:>6.0}x", poly.len(), te * 1e6, tb * 1e6, tb / te, tw * 1e6, tbw * 1e6, tbw / tw, tt * 1e6, tbw / tt);
+        let tc = time_per_call(|| { black_box(Section::from_segments(black_box(s.segments().to_vec()), false).unwrap()); }, 0.3);
+        println!("{name:<16} {step:>10.2e} m {:>9}  {err:>12.2e}  {:>11.3}  {:>11.1}  {:>7.0}x  | fixed fill: {:>7.3} us vs {:>8.1} us {:>6.0}x | start table: {:>7.3} us {:>6.0}x | Section construction {:.1} us", poly.len(), te * 1e6, tb * 1e6, tb / te, tw * 1e6, tbw * 1e6, tbw / tw, tt * 1e6, tbw / tt, tc * 1e6);
+        // One-shot over a sweep (fills 0.1..0.9, a_y 0.1/0.3/0.5 g, roll 0.05 rad) against the
+        // brute force at the same 27 cases (same polygon).
+        let cases: Vec<(f64, f64)> = (1..=9).flat_map(|k| [0.1, 0.3, 0.5].map(|a| (0.1 * k as f64, a))).collect();
+        let tse = time_per_call(|| { for &(f, a) in &cases { black_box(roll_plane_shift(black_box(&s), f, a, ROLL).unwrap()); } }, 0.3);
+        let tsb = time_per_call(|| { for &(f, a) in &cases { let phi = f64::atan(a) + ROLL; black_box(brute_force_cg(black_box(&poly), f, phi)); black_box(brute_force_cg(black_box(&poly), f, 0.0)); } }, 1.0);
+        println!("{name:<16} one-shot sweep of {} cases (fill 0.1-0.9, a_y 0.1-0.5 g): {:.3} us vs {:.1} us per case, {:.0}x", cases.len(), tse * 1e6 / cases.len() as f64, tsb * 1e6 / cases.len() as f64, tsb / tse);
         let mut g = c.benchmark_group(format!("slosh2d/{name}"));
         g.bench_function("roll_plane_shift", |b| b.iter(|| roll_plane_shift(black_box(&s), black_box(FILL), ACCEL_G, ROLL).unwrap()));
         g.bench_function("brute_force_polygon", |b| b.iter(|| brute(black_box(&poly), phi)));

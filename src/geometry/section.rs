@@ -22,7 +22,8 @@ pub struct HalfPlane {
 /// section area (earlier iterates take the area alone).
 const FULL_PASS_BELOW: f64 = 5e-2;
 /// Below this fraction of the wetted (or the dry, if smaller) area, and with both chord ends
-/// sliding less than `STRIP_MAX_STEP` x the chord length along the wall, a full-moment iterate
+/// sliding less than `STRIP_MAX_STEP` x the chord length along the wall (and, on an arc, less
+/// than its curvature limit `segment_strip_slide`), a full-moment iterate
 /// finishes with the strip correction ([`Section::strip_shifted`]) instead of another clip.
 const STRIP_BELOW: f64 = 1e-4;
 const STRIP_MAX_STEP: f64 = 1e-5;
@@ -41,6 +42,10 @@ pub struct Clip {
     /// (`None` when the clip did not resolve them: empty, full, or the general clip); a
     /// start of [`Section::offset_for_area_near`] for a nearby surface.
     pub crossing_segments: Option<(usize, usize)>,
+    /// Wall tangent directions (not normalised) at the `surface` points, in the same order
+    /// (`None` with `surface`, or from the general clip).
+    #[serde(default)]
+    pub surface_tangents: Option<(Vec2, Vec2)>,
 }
 
 /// Where [`Section::offset_for_area_near`] starts: an offset and, if known, the segments
@@ -73,6 +78,12 @@ pub struct Section {
     /// sweeping more than pi): a segment whose two ends lie farther than this on the same
     /// side of a line cannot cross it, and the clip skips its crossing computation.
     segment_sagitta: Vec<f64>,
+    /// Longest slide of a chord end along each segment that the strip correction
+    /// ([`Section::strip_shifted`]) may take: on an arc of tightest radius of curvature r the
+    /// straight strip edge misses the wall by an area s³/(12 r), kept below 1e-16 x the
+    /// section area (s = (1.2e-15 A r)^(1/3), 1.2e-5 m for r = 0.39 m in the modified oval);
+    /// infinite on a line (exact there; the chord-length limit still applies).
+    segment_strip_slide: Vec<f64>,
     full: AreaMoments,
     full3: ThirdMoments,
     perimeter: f64,
@@ -213,7 +224,14 @@ impl Section {
         let segment_green3: Vec<ThirdMoments> = segments.iter().map(|s| s.green3_full()).collect();
         let segment_sagitta = segments.iter().map(chord_deviation_bound).collect();
         let full3 = segment_green3.iter().fold(ThirdMoments::default(), |acc, m| acc + *m);
-        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0), levels: LevelTable::default() };
+        let segment_strip_slide = segments
+            .iter()
+            .map(|s| match *s {
+                Segment::Line { .. } => f64::INFINITY,
+                Segment::Arc { semi_y, semi_z, .. } => (1.2e-15 * full.area * semi_y.min(semi_z).powi(2) / semi_y.max(semi_z)).cbrt(),
+            })
+            .collect();
+        let mut sec = Section { segments, segment_green, segment_green_prefix, segment_green3, segment_ends, segment_stations, segment_sagitta, segment_strip_slide, full, full3, perimeter, y_range: (0.0, 0.0), z_range: (0.0, 0.0), levels: LevelTable::default() };
         let (ylo, yhi) = sec.support_of_segments(Vec2::new(1.0, 0.0));
         let (zlo, zhi) = sec.support_of_segments(Vec2::new(0.0, 1.0));
         sec.y_range = (ylo, yhi);
@@ -414,7 +432,7 @@ impl Section {
         }
         match (entry, exit) {
             (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
-            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, acc: A::whole_section(self), surface_length_rate: 0.0, ends: None }),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }, acc: A::whole_section(self), surface_length_rate: 0.0, ends: None }),
             (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0, ends: None }),
             _ => None,
         }
@@ -427,7 +445,8 @@ impl Section {
         let surface_length = chord.dot(chord).sqrt();
         // Surface direction (n_z, -n_y): report the chord ends in that order.
         let dir = Vec2::new(normal.z, -normal.y);
-        let surface = if dir.dot(chord) >= 0.0 { (exit.point, entry.point) } else { (entry.point, exit.point) };
+        let first_is_exit = dir.dot(chord) >= 0.0;
+        let (surface, surface_tangents) = if first_is_exit { ((exit.point, entry.point), (exit.tangent, entry.tangent)) } else { ((entry.point, exit.point), (entry.tangent, exit.tangent)) };
         // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
         let surface_length_rate = if surface_length > 0.0 {
             // chord·(t_e / (n·t_e) - t_x / (n·t_x)) / L with one division
@@ -436,7 +455,7 @@ impl Section {
         } else {
             0.0
         };
-        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)) }, acc, surface_length_rate, ends: Some((entry, exit)) }
+        WettedRegion { clip: Clip { moments: acc.area_moments(), surface: Some(surface), surface_length, crossing_segments: Some((entry.segment, exit.segment)), surface_tangents: Some(surface_tangents) }, acc, surface_length_rate, ends: Some((entry, exit)) }
     }
 
     /// From segment `from`, the nearest segment whose ends lie on either side of the line in
@@ -605,7 +624,7 @@ impl Section {
         }
         if n_trans == 0 {
             return if state == Some(true) {
-                (Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }, A::whole_section(self))
+                (Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }, A::whole_section(self))
             } else {
                 (Clip::default(), A::default())
             };
@@ -644,7 +663,7 @@ impl Section {
                 }
             });
         }
-        (Clip { moments: acc.area_moments(), surface, surface_length, crossing_segments: None }, acc)
+        (Clip { moments: acc.area_moments(), surface, surface_length, crossing_segments: None, surface_tangents: None }, acc)
     }
 
     /// Find the offset of a free surface with unit `normal` such that the wetted area equals
@@ -676,7 +695,7 @@ impl Section {
         if target_area >= self.full.area {
             // Full: the whole section (clipping exactly at the support line can report a
             // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None }));
+            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }));
         }
         if target_area <= 0.0 {
             return Ok((self.support(normal).0, Clip::default()));
@@ -799,13 +818,11 @@ impl Section {
         let moved = |c: SurfaceCrossing| -> Option<Vec2> {
             let dt = delta / normal.dot(c.tangent);
             // the slide along the wall (long where the wall runs nearly along the surface);
-            // on an arc also small against its tightest radius of curvature b^2 / a
-            let (t0, t1, limit) = match self.segments[c.segment] {
-                Segment::Line { .. } => (0.0, 1.0, max_slide),
-                Segment::Arc { start_angle, end_angle, semi_y, semi_z, .. } => {
-                    let tightest = semi_y.min(semi_z).powi(2) / semi_y.max(semi_z);
-                    (start_angle, end_angle, max_slide.min(STRIP_MAX_STEP * tightest))
-                }
+            // on an arc also within its curvature limit (segment_strip_slide)
+            let limit = max_slide.min(self.segment_strip_slide[c.segment]);
+            let (t0, t1) = match self.segments[c.segment] {
+                Segment::Line { .. } => (0.0, 1.0),
+                Segment::Arc { start_angle, end_angle, .. } => (start_angle, end_angle),
             };
             if !(dt * dt * c.tangent.dot(c.tangent) <= limit * limit) {
                 return None;
@@ -821,8 +838,9 @@ impl Section {
         strip.add_chord(entry.point, exit.point);
         let chord = entry2 - exit2;
         let dir = Vec2::new(normal.z, -normal.y);
-        let surface = if dir.dot(chord) >= 0.0 { (exit2, entry2) } else { (entry2, exit2) };
-        Some(Clip { moments: clip.moments + strip, surface: Some(surface), surface_length: chord.dot(chord).sqrt(), crossing_segments: clip.crossing_segments })
+        // (the tangents at the slid ends differ from these by O(slide / radius) <= 1e-5)
+        let (surface, surface_tangents) = if dir.dot(chord) >= 0.0 { ((exit2, entry2), (exit.tangent, entry.tangent)) } else { ((entry2, exit2), (entry.tangent, exit.tangent)) };
+        Some(Clip { moments: clip.moments + strip, surface: Some(surface), surface_length: chord.dot(chord).sqrt(), crossing_segments: clip.crossing_segments, surface_tangents: Some(surface_tangents) })
     }
 
     /// Green's integrals of the `count` whole segments from index `from` on (cyclic), from

@@ -78,6 +78,13 @@ pub struct StaticLiquid {
     chord_midpoint: Option<Vec2>,
     /// Segments crossed by the static surface (the tilted one crosses them or nearby ones).
     crossing_segments: Option<(usize, usize)>,
+    /// Second-order rise k of the pivot start, m: a surface turned by δ about the chord
+    /// midpoint M changes the wetted area by A''δ²/2, A'' = -ℓ² (cot-like wall terms), so the
+    /// tilted search starts at `normal·M + k δ²`, k = (ℓ/4) (t₋y/t₋z - t₊y/t₊z) with ℓ the
+    /// half chord and t∓ the wall tangents at the chord ends (first, second). For a circle
+    /// k = (height of M above the centre)/2: the start keeps the surface's distance from the
+    /// centre to second order. 0 when the walls are nearly level at a chord end.
+    pivot_rise: f64,
 }
 
 impl StaticLiquid {
@@ -87,7 +94,15 @@ impl StaticLiquid {
         let target_area = fill * section.area();
         let (level, clip) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
         let cg = clip.moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
-        Ok(Self { fill, target_area, cg, level, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments })
+        let pivot_rise = match (clip.surface, clip.surface_tangents) {
+            (Some((first, second)), Some((t_first, t_second))) => {
+                let half_chord = 0.5 * (second - first).norm();
+                let k = 0.25 * half_chord * (t_first.y / t_first.z - t_second.y / t_second.z);
+                if k.is_finite() && k.abs() < half_chord { k } else { 0.0 }
+            }
+            _ => 0.0,
+        };
+        Ok(Self { fill, target_area, cg, level, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments, pivot_rise })
     }
     pub fn fill(&self) -> f64 {
         self.fill
@@ -104,8 +119,15 @@ impl StaticLiquid {
     /// Wetted region of `section` (the one solved) under the free-surface unit normal
     /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
     pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
-        let start = self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: self.crossing_segments, close: false });
-        self.tilted_from(section, normal, start)
+        self.tilted_from(section, normal, self.pivot_start(normal))
+    }
+
+    /// The start of the tilted search: the static chord midpoint turned to `normal` (unit),
+    /// raised by the second-order [`Self::pivot_rise`] when the surface turns by less than
+    /// 60 deg (δ² taken as 2 (1 - cos δ)).
+    fn pivot_start(&self, normal: Vec2) -> Option<SurfaceSearchStart> {
+        let rise = if normal.z > 0.5 { self.pivot_rise * 2.0 * (1.0 - normal.z) } else { 0.0 };
+        self.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m) + rise, crossing_segments: self.crossing_segments, close: false })
     }
 
     fn tilted_from(&self, section: &Section, normal: Vec2, start: Option<SurfaceSearchStart>) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
@@ -139,7 +161,7 @@ impl StartTable {
             let (sa, ca) = angle.sin_cos();
             let normal = Vec2::new(sa, ca);
             // from the static midpoint, or from the neighbour's crossing segments
-            let guess = liquid.chord_midpoint.map(|m| SurfaceSearchStart { offset: normal.dot(m), crossing_segments: start.or(liquid.crossing_segments), close: false });
+            let guess = liquid.pivot_start(normal).map(|g| SurfaceSearchStart { crossing_segments: start.or(g.crossing_segments), ..g });
             let (offset, clip) = wetted(section, liquid.target_area, normal, guess)?;
             start = clip.crossing_segments;
             offsets.push(offset);
