@@ -245,6 +245,13 @@ const POLISH_TRUST: f64 = 0.1;
 /// `REPOLISH_MIN_GAIN` relative.
 const REPOLISH_ROUNDS: usize = 6;
 const REPOLISH_MIN_GAIN: f64 = 1e-9;
+/// Forward-difference step of the preconditioner's Hessian ([`Evaluator::preconditioner`]),
+/// relative to max(|z_k|, 1): rounding noise 3e-14 of the objective gives ~1e-7 absolute
+/// error on the normalised Hessian, truncation ~1e-3 relative; enough for a preconditioner.
+const HESSIAN_STEP: f64 = 1e-3;
+/// Smallest eigenvalue of the preconditioner's Hessian relative to the largest (the
+/// condition number of T is at most 1e3).
+const HESSIAN_FLOOR: f64 = 1e-6;
 
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -445,33 +452,159 @@ impl<'a> Evaluator<'a> {
 
     /// [`Self::slsqp`] within a box of half width `trust × max(|z_k|, 0.05)` about the
     /// reduced start z if `trust` is given.
+    ///
+    /// SLSQP runs on preconditioned coordinates w, z = z0 + T w ([`Preconditioner`]): T
+    /// maps the unit ball onto the ellipsoid of the finite-difference Hessian of the
+    /// objective at z0, so that SLSQP's initial (unit) BFGS matrix is the local Hessian and
+    /// its first QP step a Newton step. On the raw reduced vector the unit matrix is far off
+    /// the Hessian of the narrow curved valleys of the U_y range problems (condition numbers
+    /// ~1e6): the QP steps overshot, line searches cut them to ~1 %, and after five BFGS
+    /// resets SLSQP stopped RoundoffLimited short of the optimum, at points that moved with
+    /// the last digits of the objective (table2.4_zcg0_0.96 reached its best value from
+    /// 5 of 8 start sets with the FD step at 5e-6 or 2e-5 instead of 1e-5).
+    /// The box about z0 becomes 2n linear constraints on w (an oblique T does not map boxes
+    /// to boxes); points outside it are evaluated at their projection onto it.
     fn slsqp_in(&self, start: usize, x0: &[f64], max_evaluations: usize, trust: Option<f64>) -> LocalRun {
-        let x0 = self.reduced_start(x0);
+        let z0 = self.reduced_start(x0);
         let mut bounds = self.family.reduced_bounds();
         if let Some(t) = trust {
-            for (b, &z) in bounds.iter_mut().zip(&x0) {
+            for (b, &z) in bounds.iter_mut().zip(&z0) {
                 let h = t * z.abs().max(0.05);
                 *b = (b.0.max(z - h), b.1.min(z + h));
             }
         }
-        let scale = self.raw_objective(&self.family.expand(&x0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        let scale = self.raw_objective(&self.family.expand(&z0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
         let before = self.evaluations.get();
+        let pre = self.preconditioner(&z0, scale, &bounds);
+        let n = z0.len();
         let m = self.constraint_count();
-        let closures: Vec<Box<dyn slsqp::Func<()> + '_>> =
-            (0..m).map(|i| Box::new(move |x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.constraint(x, i, g)) as Box<dyn slsqp::Func<()> + '_>).collect();
+        let w_bounds = pre.w_bounds(&bounds);
+        let pre = &pre;
+        let bounds_ref = &bounds;
+        let mut closures: Vec<Box<dyn slsqp::Func<()> + '_>> = Vec::with_capacity(m + 2 * n);
+        for i in 0..m {
+            closures.push(Box::new(move |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+                let z = pre.z(w, bounds_ref);
+                match g {
+                    Some(g) => {
+                        let mut gz = vec![0.0; n];
+                        let v = self.constraint(&z, i, Some(&mut gz));
+                        pre.pull_back(&gz, g);
+                        v
+                    }
+                    None => self.constraint(&z, i, None),
+                }
+            }));
+        }
+        for k in 0..n {
+            for upper in [false, true] {
+                closures.push(Box::new(move |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+                    let zk = pre.origin[k] + (0..n).map(|j| pre.t[k][j] * w[j]).sum::<f64>();
+                    let sign = if upper { 1.0 } else { -1.0 };
+                    if let Some(g) = g {
+                        for (gj, tkj) in g.iter_mut().zip(&pre.t[k]) {
+                            *gj = sign * tkj;
+                        }
+                    }
+                    if upper {
+                        zk - bounds_ref[k].1
+                    } else {
+                        bounds_ref[k].0 - zk
+                    }
+                }));
+            }
+        }
         let cons: Vec<&dyn slsqp::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
-        let n = x0.len();
         let tols = slsqp::StopTols { ftol_rel: 1e-10, xtol_rel: 1e-9, ..Default::default() };
-        // maxeval counts callback calls (one per iterate; the FD gradient is n more objective
-        // evaluations inside the call).
+        // maxeval counts callback calls (one per iterate; the FD gradient is 2n more
+        // objective evaluations inside the call).
         let calls = (max_evaluations / (n + 1)).max(10);
-        let out = slsqp::minimize(|x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.scaled_objective(x, g, scale), &x0, &bounds, &cons, (), calls, Some(tols));
-        let (x, status) = match out {
-            Ok((s, x, _)) => (x, format!("{s:?}")),
-            Err((s, x, _)) => (x, format!("{s:?}")),
+        let objective = |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+            let z = pre.z(w, bounds_ref);
+            match g {
+                Some(g) => {
+                    let mut gz = vec![0.0; n];
+                    let v = self.scaled_objective(&z, Some(&mut gz), scale);
+                    pre.pull_back(&gz, g);
+                    v
+                }
+                None => self.scaled_objective(&z, None, scale),
+            }
+        };
+        let w0 = vec![0.0; n];
+        let out = slsqp::minimize(objective, &w0, &w_bounds, &cons, (), calls, Some(tols));
+        let (w, status) = match out {
+            Ok((s, w, _)) => (w, format!("{s:?}")),
+            Err((s, w, _)) => (w, format!("{s:?}")),
         };
         let evals = self.evaluations.get() - before;
-        self.summarise("SLSQP", start, self.family.expand(&x), status, evals)
+        self.summarise("SLSQP", start, self.family.expand(&pre.z(&w, &bounds)), status, evals)
+    }
+
+    /// The preconditioner of an SLSQP run from the reduced vector `z0` ([`Self::slsqp_in`]):
+    /// forward-difference Hessian H of the objective (divided by `scale`) at z0, steps
+    /// [`HESSIAN_STEP`] pointing into `bounds`; eigenvalues replaced by their absolute values
+    /// (a negative curvature direction gets a descent step of the same length as a positive
+    /// one), floored at [`HESSIAN_FLOOR`] times the largest; T = V |Λ|^(-1/2). The identity if
+    /// an evaluation fails (no closed section) or H is not finite.
+    fn preconditioner(&self, z0: &[f64], scale: f64, bounds: &[(f64, f64)]) -> Preconditioner {
+        let n = z0.len();
+        let identity = Preconditioner::identity(z0);
+        let f = |z: &[f64]| self.raw_objective(&self.family.expand(z)).map(|v| v / scale);
+        let Some(f0) = f(z0) else { return identity };
+        let h: Vec<f64> = (0..n)
+            .map(|k| {
+                let h = HESSIAN_STEP * z0[k].abs().max(1.0);
+                if z0[k] + h > bounds[k].1 && z0[k] - h >= bounds[k].0 {
+                    -h
+                } else {
+                    h
+                }
+            })
+            .collect();
+        let mut single = vec![0.0; n];
+        let mut z = z0.to_vec();
+        for k in 0..n {
+            z[k] += h[k];
+            let Some(v) = f(&z) else { return identity };
+            single[k] = v;
+            z[k] = z0[k];
+        }
+        let mut hess = vec![vec![0.0; n]; n];
+        for i in 0..n {
+            for j in i..n {
+                z[i] += h[i];
+                z[j] += h[j];
+                let Some(v) = f(&z) else { return identity };
+                z[i] = z0[i];
+                z[j] = z0[j];
+                let d = if i == j {
+                    // f(z + 2h) - 2 f(z + h) + f(z)
+                    (v - 2.0 * single[i] + f0) / (h[i] * h[i])
+                } else {
+                    (v - single[i] - single[j] + f0) / (h[i] * h[j])
+                };
+                hess[i][j] = d;
+                hess[j][i] = d;
+            }
+        }
+        if hess.iter().flatten().any(|v| !v.is_finite()) {
+            return identity;
+        }
+        let (values, vectors) = symmetric_eigen(hess);
+        let top = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(top > 0.0) {
+            return identity;
+        }
+        let floor = HESSIAN_FLOOR * top;
+        let mut t = vec![vec![0.0; n]; n];
+        for (c, lambda) in values.iter().enumerate() {
+            let s = 1.0 / lambda.abs().max(floor).sqrt();
+            for r in 0..n {
+                t[r][c] = vectors[r][c] * s;
+            }
+        }
+        Preconditioner { origin: z0.to_vec(), t }
     }
 
     /// Polish: SLSQP rounds of `max_evaluations / POLISH_ROUNDS` evaluations each within a
@@ -538,6 +671,88 @@ impl<'a> Evaluator<'a> {
         let evals = self.evaluations.get() - before;
         self.summarise("COBYLA", start, self.family.expand(&x), status, evals)
     }
+}
+
+/// Affine change of the reduced coordinates of one SLSQP run: z = origin + T w.
+struct Preconditioner {
+    origin: Vec<f64>,
+    /// n × n, row-major (t[r][c]).
+    t: Vec<Vec<f64>>,
+}
+
+impl Preconditioner {
+    fn identity(z0: &[f64]) -> Self {
+        let n = z0.len();
+        Self { origin: z0.to_vec(), t: (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect() }
+    }
+
+    /// z = origin + T w, projected onto `bounds`.
+    fn z(&self, w: &[f64], bounds: &[(f64, f64)]) -> Vec<f64> {
+        self.origin.iter().zip(&self.t).zip(bounds).map(|((o, row), b)| (o + row.iter().zip(w).map(|(a, x)| a * x).sum::<f64>()).clamp(b.0, b.1)).collect()
+    }
+
+    /// Gradient in w from the gradient in z: Tᵀ g_z.
+    fn pull_back(&self, gz: &[f64], gw: &mut [f64]) {
+        for (c, out) in gw.iter_mut().enumerate() {
+            *out = self.t.iter().zip(gz).map(|(row, g)| row[c] * g).sum();
+        }
+    }
+
+    /// A box in w containing the preimage of the z box `bounds` (|w_c| ≤ ‖column c of T⁻¹‖
+    /// times the box diameter; T⁻¹ = |Λ|^(1/2) Vᵀ has rows of norm 1 / ‖column c of T‖).
+    fn w_bounds(&self, bounds: &[(f64, f64)]) -> Vec<(f64, f64)> {
+        let diameter = bounds.iter().map(|b| (b.1 - b.0).powi(2)).sum::<f64>().sqrt();
+        let n = self.origin.len();
+        (0..n)
+            .map(|c| {
+                let norm = self.t.iter().map(|row| row[c] * row[c]).sum::<f64>().sqrt();
+                let r = if norm > 0.0 { diameter / norm } else { f64::MAX };
+                (-r, r)
+            })
+            .collect()
+    }
+}
+
+/// Eigen decomposition of a symmetric matrix by cyclic Jacobi rotations: (eigenvalues,
+/// eigenvectors as the columns of a row-major matrix).
+fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let n = a.len();
+    let mut v: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect();
+    for _sweep in 0..100 {
+        let off: f64 = (0..n).flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| a[i][j] * a[i][j]).sum();
+        let diag: f64 = (0..n).map(|i| a[i][i] * a[i][i]).sum();
+        if off <= 1e-30 * diag || off == 0.0 {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..n {
+                    let (akp, akq) = (a[k][p], a[k][q]);
+                    a[k][p] = c * akp - s * akq;
+                    a[k][q] = s * akp + c * akq;
+                }
+                for k in 0..n {
+                    let (apk, aqk) = (a[p][k], a[q][k]);
+                    a[p][k] = c * apk - s * aqk;
+                    a[q][k] = s * apk + c * aqk;
+                }
+                for row in v.iter_mut() {
+                    let (vp, vq) = (row[p], row[q]);
+                    row[p] = c * vp - s * vq;
+                    row[q] = s * vp + c * vq;
+                }
+            }
+        }
+    }
+    ((0..n).map(|i| a[i][i]).collect(), v)
 }
 
 /// Radical inverse in base `b` (Halton sequence).
