@@ -8,7 +8,8 @@
 //!   constraint set no convex section can satisfy.
 //! * [`solver`]: the design families (general 8-arc, and the modified-oval family symmetric
 //!   about both axes of section 2.6.2), multi-start SQP (Kraft's SLSQP, `slsqp` crate) with
-//!   forward-difference gradients and a derivative-free COBYLA cross-check (`cobyla` crate).
+//!   central-difference gradients on Hessian-preconditioned coordinates, and a
+//!   derivative-free COBYLA cross-check (`cobyla` crate).
 //! * [`problems`]: the thesis problems (Opt.1-5 of Table 2.2, Tables 2.3 and 2.4, the
 //!   optimal oval of Figure 2.17) and their printed reference shapes in the catalogue.
 //!

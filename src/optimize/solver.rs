@@ -17,8 +17,12 @@
 //!
 //! **Solvers.** Kraft's SLSQP (sequential quadratic programming with a BFGS Hessian and an
 //! L1 merit line search; the `slsqp` crate, a pure-Rust translation of NLopt 2.7.1) with
-//! forward-difference gradients, from several deterministic (Halton, optionally shifted)
-//! starting shapes. The best few distinct local results, near-feasible ones included, are
+//! central-difference gradients, from several deterministic (Halton, optionally shifted)
+//! starting shapes. Each SLSQP run works on coordinates preconditioned by the
+//! finite-difference Hessian at its start (`Preconditioner`), so that SLSQP's unit initial
+//! BFGS matrix is the local Hessian: without it the runs stopped RoundoffLimited short of
+//! the optimum of narrow curved valleys, at points that moved with the objective's last
+//! digits. The best few distinct local results, near-feasible ones included, are
 //! polished by a restart each (a slightly infeasible one with its limits tightened by twice
 //! its violation), so that a best basin reached by a single start, possibly stopped just
 //! outside an active radius limit, is not lost. A derivative-free cross-check runs Powell's
@@ -296,7 +300,7 @@ struct Evaluator<'a> {
     /// Safety margin, m, by which the metre-valued limits are tightened for SLSQP (0 except
     /// in the polish of a slightly infeasible point; see [`Evaluator::slsqp`]).
     margin: Cell<f64>,
-    /// Cached constraint values and forward-difference Jacobian at the last x.
+    /// Cached constraint values and central-difference Jacobian at the last x.
     cache: RefCell<Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>>,
 }
 
@@ -360,7 +364,7 @@ impl<'a> Evaluator<'a> {
         1e-5 * x.abs().max(1.0)
     }
 
-    /// Constraint i and its forward-difference gradient at the reduced vector `x` (cached
+    /// Constraint i and its central-difference gradient at the reduced vector `x` (cached
     /// per x).
     fn constraint(&self, x: &[f64], i: usize, grad: Option<&mut [f64]>) -> f64 {
         let hit = matches!(&*self.cache.borrow(), Some((cx, _, _)) if cx.as_slice() == x);
@@ -402,7 +406,7 @@ impl<'a> Evaluator<'a> {
         g[i]
     }
 
-    /// Normalised objective and its forward-difference gradient at the reduced vector `x`.
+    /// Normalised objective and its central-difference gradient at the reduced vector `x`.
     fn scaled_objective(&self, x: &[f64], grad: Option<&mut [f64]>, scale: f64) -> f64 {
         let f0 = match self.raw_objective(&self.family.expand(x)) {
             Some(v) => v / scale,
@@ -542,11 +546,15 @@ impl<'a> Evaluator<'a> {
     }
 
     /// The preconditioner of an SLSQP run from the reduced vector `z0` ([`Self::slsqp_in`]):
-    /// forward-difference Hessian H of the objective (divided by `scale`) at z0, steps
-    /// [`HESSIAN_STEP`] pointing into `bounds`; eigenvalues replaced by their absolute values
-    /// (a negative curvature direction gets a descent step of the same length as a positive
-    /// one), floored at [`HESSIAN_FLOOR`] times the largest; T = V |Λ|^(-1/2). The identity if
-    /// an evaluation fails (no closed section) or H is not finite.
+    /// forward-difference Hessian H of the objective divided by `scale` at z0, steps
+    /// [`HESSIAN_STEP`] pointing into `bounds`, then [`Preconditioner::from_hessian`]; the
+    /// identity if an evaluation fails (no closed section) or H is not finite. Costs
+    /// n + n(n + 1)/2 objective evaluations (35 for the general family, ~1 % of a run).
+    /// (The Hessian of the Lagrangian, with least-squares multipliers of the nearly active
+    /// constraints, was tried: it made table2.3_zcg0_0.84 more consistent over start sets
+    /// but, estimated at the near-feasible starts of OPT1, lost its best basin: 8.951e-2
+    /// instead of 8.791e-2; restricted to points within 1e-4 m of feasibility it was no
+    /// better than the objective's Hessian.)
     fn preconditioner(&self, z0: &[f64], scale: f64, bounds: &[(f64, f64)]) -> Preconditioner {
         let n = z0.len();
         let identity = Preconditioner::identity(z0);
@@ -591,20 +599,7 @@ impl<'a> Evaluator<'a> {
         if hess.iter().flatten().any(|v| !v.is_finite()) {
             return identity;
         }
-        let (values, vectors) = symmetric_eigen(hess);
-        let top = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if !(top > 0.0) {
-            return identity;
-        }
-        let floor = HESSIAN_FLOOR * top;
-        let mut t = vec![vec![0.0; n]; n];
-        for (c, lambda) in values.iter().enumerate() {
-            let s = 1.0 / lambda.abs().max(floor).sqrt();
-            for r in 0..n {
-                t[r][c] = vectors[r][c] * s;
-            }
-        }
-        Preconditioner { origin: z0.to_vec(), t }
+        Preconditioner::from_hessian(z0, hess).unwrap_or(identity)
     }
 
     /// Polish: SLSQP rounds of `max_evaluations / POLISH_ROUNDS` evaluations each within a
@@ -684,6 +679,30 @@ impl Preconditioner {
     fn identity(z0: &[f64]) -> Self {
         let n = z0.len();
         Self { origin: z0.to_vec(), t: (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect() }
+    }
+
+    /// T = V |Λ|^(-1/2) of the symmetric `hess` = V Λ Vᵀ, |λ| floored at [`HESSIAN_FLOOR`]
+    /// times the largest (None if `hess` is not finite or zero): Tᵀ H T = diag(±1) for the
+    /// unfloored eigenvalues.
+    fn from_hessian(z0: &[f64], hess: Vec<Vec<f64>>) -> Option<Self> {
+        let n = z0.len();
+        if hess.len() != n || hess.iter().any(|r| r.len() != n || r.iter().any(|v| !v.is_finite())) {
+            return None;
+        }
+        let (values, vectors) = symmetric_eigen(hess);
+        let top = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(top > 0.0 && top.is_finite()) {
+            return None;
+        }
+        let floor = HESSIAN_FLOOR * top;
+        let mut t = vec![vec![0.0; n]; n];
+        for (c, lambda) in values.iter().enumerate() {
+            let s = 1.0 / lambda.abs().max(floor).sqrt();
+            for r in 0..n {
+                t[r][c] = vectors[r][c] * s;
+            }
+        }
+        Some(Self { origin: z0.to_vec(), t })
     }
 
     /// z = origin + T w, projected onto `bounds`.
@@ -998,4 +1017,145 @@ fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
 pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
     let ev = Evaluator::new(family, objective, limits);
     ev.slsqp(0, &family.encode(start), max_evaluations)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Solution of the dense system a x = b by Gaussian elimination with partial pivoting (None
+    /// if a pivot is below 1e-12 times the largest entry).
+    fn solve_dense(a: &mut [Vec<f64>], b: &mut [f64]) -> Option<Vec<f64>> {
+        let n = b.len();
+        let big = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(big > 0.0 && big.is_finite()) {
+            return None;
+        }
+        for col in 0..n {
+            let p = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+            if a[p][col].abs() < 1e-12 * big {
+                return None;
+            }
+            a.swap(col, p);
+            b.swap(col, p);
+            for r in col + 1..n {
+                let f = a[r][col] / a[col][col];
+                for c in col..n {
+                    a[r][c] -= f * a[col][c];
+                }
+                b[r] -= f * b[col];
+            }
+        }
+        let mut x = vec![0.0; n];
+        for r in (0..n).rev() {
+            x[r] = (b[r] - (r + 1..n).map(|c| a[r][c] * x[c]).sum::<f64>()) / a[r][r];
+        }
+        Some(x)
+    }
+
+    fn matmul(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let n = a.len();
+        (0..n).map(|r| (0..n).map(|c| (0..n).map(|k| a[r][k] * b[k][c]).sum()).collect()).collect()
+    }
+
+    fn transpose(a: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let n = a.len();
+        (0..n).map(|r| (0..n).map(|c| a[c][r]).collect()).collect()
+    }
+
+    /// A symmetric 7 × 7 test matrix Q diag(d) Qᵀ with a Householder Q and the given spectrum.
+    fn with_spectrum(d: &[f64]) -> Vec<Vec<f64>> {
+        let n = d.len();
+        let v: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 1.7).sin()).collect();
+        let vv: f64 = v.iter().map(|x| x * x).sum();
+        let q: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 } - 2.0 * v[r] * v[c] / vv).collect()).collect();
+        let qd: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| q[r][c] * d[c]).collect()).collect();
+        matmul(&qd, &transpose(&q))
+    }
+
+    #[test]
+    fn jacobi_eigen_decomposition_reproduces_the_matrix() {
+        let d = [1613.0, 10.7, 1.4, 0.083, 0.003, -0.085, -0.0115];
+        let a = with_spectrum(&d);
+        let (values, v) = symmetric_eigen(a.clone());
+        let mut got = values.clone();
+        got.sort_by(f64::total_cmp);
+        let mut want = d.to_vec();
+        want.sort_by(f64::total_cmp);
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-10 * 1613.0, "eigenvalues {got:?} vs {want:?}");
+        }
+        // V orthogonal and A V = V Λ
+        let vtv = matmul(&transpose(&v), &v);
+        let av = matmul(&a, &v);
+        for r in 0..7 {
+            for c in 0..7 {
+                assert!((vtv[r][c] - if r == c { 1.0 } else { 0.0 }).abs() < 1e-12, "VᵀV[{r}][{c}] = {}", vtv[r][c]);
+                assert!((av[r][c] - v[r][c] * values[c]).abs() < 1e-10 * 1613.0, "AV[{r}][{c}]");
+            }
+        }
+    }
+
+    #[test]
+    fn preconditioner_whitens_the_hessian_up_to_sign_and_floor() {
+        let d = [1613.0, 10.7, 1.4, 0.083, 1e-7, -0.085, -0.0115];
+        let h = with_spectrum(&d);
+        let p = Preconditioner::from_hessian(&[0.5; 7], h.clone()).unwrap();
+        let m = matmul(&matmul(&transpose(&p.t), &h), &p.t);
+        // columns of T follow the eigenvalue order of symmetric_eigen: recover it
+        let (values, _) = symmetric_eigen(h);
+        for r in 0..7 {
+            for c in 0..7 {
+                let floor = HESSIAN_FLOOR * 1613.0;
+                let want = if r != c { 0.0 } else { values[c] / values[c].abs().max(floor) };
+                assert!((m[r][c] - want).abs() < 1e-8, "TᵀHT[{r}][{c}] = {} vs {want}", m[r][c]);
+            }
+        }
+        // the floored eigenvalue (1e-7 < 1e-6 × 1613) gives 1e-7 / 1.6e-3, not 1
+        assert!(values.iter().any(|v| (v - 1e-7).abs() < 1e-9));
+        assert!(Preconditioner::from_hessian(&[0.0; 2], vec![vec![f64::NAN, 0.0], vec![0.0, 1.0]]).is_none());
+        assert!(Preconditioner::from_hessian(&[0.0; 2], vec![vec![0.0; 2]; 2]).is_none());
+    }
+
+    #[test]
+    fn preconditioner_maps_and_pulls_back_consistently() {
+        let h = with_spectrum(&[4.0, 1.0, 0.25, 9.0, 2.0, 1.0, 1.0]);
+        let z0 = [0.1, -0.2, 0.3, 0.4, 0.5, 0.6, 0.7];
+        let p = Preconditioner::from_hessian(&z0, h).unwrap();
+        let wide = vec![(-100.0, 100.0); 7];
+        let w = [0.3, -0.1, 0.2, 0.05, -0.4, 0.1, 0.0];
+        let z = p.z(&w, &wide);
+        // directional derivative of a linear function a·z: a·(T w) = (Tᵀ a)·w
+        let a = [1.0, 2.0, -1.0, 0.5, 0.0, 3.0, -2.0];
+        let mut gw = [0.0; 7];
+        p.pull_back(&a, &mut gw);
+        let lhs: f64 = a.iter().zip(z.iter().zip(&z0)).map(|(ai, (zi, z0i))| ai * (zi - z0i)).sum();
+        let rhs: f64 = gw.iter().zip(&w).map(|(g, wi)| g * wi).sum();
+        assert!((lhs - rhs).abs() < 1e-12, "{lhs} vs {rhs}");
+        // projection onto the box, and a w box that contains the preimage of the z box
+        // (a box about z0, as in every SLSQP run)
+        let tight: Vec<(f64, f64)> = z0.iter().map(|z| (z - 0.05, z + 0.15)).collect();
+        assert!(p.z(&w, &tight).iter().zip(&tight).all(|(v, b)| (b.0..=b.1).contains(v)));
+        let wb = p.w_bounds(&tight);
+        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0), by solving T w = z - z0
+        let mut t = p.t.clone();
+        let mut rhs = vec![0.15; 7];
+        let wc = solve_dense(&mut t, &mut rhs).unwrap();
+        for (v, b) in wc.iter().zip(&wb) {
+            assert!(*v >= b.0 && *v <= b.1, "{v} outside {b:?}");
+        }
+    }
+
+    #[test]
+    fn dense_solve_matches_a_known_solution_and_refuses_singular_systems() {
+        let mut a = vec![vec![2.0, 1.0, 0.0], vec![1.0, 3.0, 1.0], vec![0.0, 1.0, 4.0]];
+        let x = [1.0, -2.0, 0.5];
+        let mut b: Vec<f64> = a.iter().map(|r| r.iter().zip(&x).map(|(p, q)| p * q).sum()).collect();
+        let got = solve_dense(&mut a, &mut b).unwrap();
+        for (g, w) in got.iter().zip(&x) {
+            assert!((g - w).abs() < 1e-14);
+        }
+        let mut s = vec![vec![1.0, 2.0], vec![2.0, 4.0]];
+        assert!(solve_dense(&mut s, &mut [1.0, 2.0]).is_none());
+    }
 }
