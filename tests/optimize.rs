@@ -139,6 +139,11 @@ fn bad_input_gets_typed_errors_naming_the_value() {
     let obj = Objective::new(ObjectiveKind::LateralShift, FillSet::single(0.5).unwrap(), load(), CargoParams::default(), area).unwrap();
     let limits = DesignLimits { max_perimeter: Some(6.3), ..DesignLimits::default() };
     assert!(matches!(optimise("x", Family::General, &obj, &limits, &SolverOptions::default()), Err(OptimizeError::InfeasibleConstraints { value, .. }) if value == 6.3));
+    for bad_step in [0.0, -1e-5, f64::NAN, 0.5] {
+        let opts = SolverOptions { fd_step: bad_step, ..SolverOptions::default() };
+        let err = optimise("x", Family::General, &obj, &DesignLimits::default(), &opts).unwrap_err();
+        assert!(matches!(err, OptimizeError::InvalidParameter { value, .. } if value == bad_step || (value.is_nan() && bad_step.is_nan())), "{bad_step}: {err}");
+    }
     assert!(matches!(problems::named("opt9", load(), CargoParams::default()), Err(OptimizeError::UnknownProblem { .. })));
     let nan_load = LoadCase { lateral_accel_g: f64::NAN, roll: 0.1 };
     assert!(matches!(Objective::new(ObjectiveKind::LateralShift, FillSet::single(0.5).unwrap(), nan_load, CargoParams::default(), area), Err(OptimizeError::InvalidParameter { .. })));
@@ -210,11 +215,29 @@ fn every_thesis_problem_is_reproduced() {
 /// best value found within 1e-4 relative, and beat the thesis shape by more than 3 %.
 #[test]
 fn multi_start_reaches_the_best_basin_from_shifted_start_sets() {
+    best_basin_from_shifted_start_sets(SolverOptions::default().fd_step);
+}
+
+/// The same with the finite-difference step halved and doubled: a rounding-level change of
+/// the gradients must not move the result to another local optimum. Before SLSQP ran on
+/// Hessian-preconditioned coordinates, 5 of 8 start sets missed the best value by up to
+/// 6e-3 relative at either step (3 in another local optimum at 7.896e-2, 2 stopped
+/// RoundoffLimited short of the best in its valley). Ignored: 16 solves, ~16 s in release;
+/// run with `cargo test --release --test optimize -- --ignored`.
+#[test]
+#[ignore = "16 solves, ~16 s in release (the default-step case runs unignored)"]
+fn multi_start_result_does_not_depend_on_the_finite_difference_step() {
+    for h in [5e-6, 2e-5] {
+        best_basin_from_shifted_start_sets(h);
+    }
+}
+
+fn best_basin_from_shifted_start_sets(fd_step: f64) {
     let p = &problems::named("table2.4_zcg0_0.96", load(), CargoParams::default()).unwrap()[0];
     let thesis = problems::evaluate_reference(p).unwrap().unwrap().objective;
     let values: Vec<f64> = (0..8)
         .map(|seed| {
-            let opts = SolverOptions { start_shift_seed: seed, cobyla_check: false, ..SolverOptions::default() };
+            let opts = SolverOptions { start_shift_seed: seed, cobyla_check: false, fd_step, ..SolverOptions::default() };
             let r = problems::solve(p, &opts).unwrap();
             assert!(all_satisfied(&r.optimum.constraints, FEASIBILITY_TOLERANCE), "seed {seed}: {:?}", r.optimum.constraints);
             r.optimum.objective
@@ -222,9 +245,9 @@ fn multi_start_reaches_the_best_basin_from_shifted_start_sets() {
         .collect();
     let best = values.iter().copied().fold(f64::INFINITY, f64::min);
     let worst = values.iter().copied().fold(0.0, f64::max);
-    println!("table2.4_zcg0_0.96 over 8 start sets: best {best:.7e} worst {worst:.7e} spread {:.2e} relative; thesis {thesis:.6e}", worst / best - 1.0);
-    assert!(best < 0.97 * thesis, "best {best} vs thesis {thesis}");
+    println!("table2.4_zcg0_0.96 over 8 start sets, FD step {fd_step:e}: best {best:.7e} worst {worst:.7e} spread {:.2e} relative; thesis {thesis:.6e}", worst / best - 1.0);
+    assert!(best < 0.97 * thesis, "FD step {fd_step:e}: best {best} vs thesis {thesis}");
     for (seed, v) in values.iter().enumerate() {
-        assert!(*v <= best * (1.0 + 1e-4), "start set {seed}: {v} vs best {best} (all: {values:?})");
+        assert!(*v <= best * (1.0 + 1e-4), "FD step {fd_step:e}, start set {seed}: {v} vs best {best} (all: {values:?})");
     }
 }

@@ -210,6 +210,18 @@ pub struct SolverOptions {
     pub cobyla_max_evaluations: usize,
     /// Show a progress bar on stderr.
     pub progress: bool,
+    /// Relative step h / max(|z_k|, 1) of the central-difference gradients on the reduced
+    /// vector. Default 1e-5: (3 ε / M)^(1/3) for an objective whose rounding noise ε is
+    /// ~3e-14 relative (measured on 50 m arcs, see segment::arc_green) balances noise and
+    /// truncation near 1e-5. (Forward differences at 1e-7 carried truncation errors of
+    /// ~h f''/2 that stopped SLSQP RoundoffLimited along narrow curved valleys.) The
+    /// robustness tests also solve at 5e-6 and 2e-5.
+    #[serde(default = "default_fd_step")]
+    pub fd_step: f64,
+}
+
+fn default_fd_step() -> f64 {
+    1e-5
 }
 
 fn default_polish_count() -> usize {
@@ -227,6 +239,7 @@ impl Default for SolverOptions {
             cobyla_check: true,
             cobyla_max_evaluations: 4000,
             progress: false,
+            fd_step: default_fd_step(),
         }
     }
 }
@@ -300,13 +313,15 @@ struct Evaluator<'a> {
     /// Safety margin, m, by which the metre-valued limits are tightened for SLSQP (0 except
     /// in the polish of a slightly infeasible point; see [`Evaluator::slsqp`]).
     margin: Cell<f64>,
+    /// Relative central-difference step ([`SolverOptions::fd_step`]).
+    fd_step: f64,
     /// Cached constraint values and central-difference Jacobian at the last x.
     cache: RefCell<Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>>,
 }
 
 impl<'a> Evaluator<'a> {
-    fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits) -> Self {
-        Self { family, objective, limits, evaluations: Cell::new(0), margin: Cell::new(0.0), cache: RefCell::new(None) }
+    fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits, fd_step: f64) -> Self {
+        Self { family, objective, limits, evaluations: Cell::new(0), margin: Cell::new(0.0), fd_step, cache: RefCell::new(None) }
     }
 
     /// Objective value (own unit) or None at an invalid point.
@@ -356,12 +371,10 @@ impl<'a> Evaluator<'a> {
         self.constraint_vector(x).map_or(f64::INFINITY, |g| g.iter().fold(0.0f64, |m, &v| m.max(v)))
     }
 
-    /// Central-difference step: (3 ε / M)^(1/3) for an objective whose rounding noise ε is
-    /// ~3e-14 relative (measured on 50 m arcs, see segment::arc_green) balances noise and
-    /// truncation near 1e-5. (Forward differences at 1e-7 carried truncation errors of
-    /// ~h f''/2 that stopped SLSQP RoundoffLimited along narrow curved valleys.)
-    fn step(x: f64) -> f64 {
-        1e-5 * x.abs().max(1.0)
+    /// Central-difference step of a reduced coordinate `x`: [`SolverOptions::fd_step`]
+    /// times max(|x|, 1).
+    fn step(&self, x: f64) -> f64 {
+        self.fd_step * x.abs().max(1.0)
     }
 
     /// Constraint i and its central-difference gradient at the reduced vector `x` (cached
@@ -377,7 +390,7 @@ impl<'a> Evaluator<'a> {
                     let mut jac = vec![vec![0.0; x.len()]; m];
                     let mut xp = x.to_vec();
                     for k in 0..x.len() {
-                        let h = Self::step(x[k]);
+                        let h = self.step(x[k]);
                         xp[k] = x[k] + h;
                         let plus = self.constraint_vector(&self.family.expand(&xp));
                         xp[k] = x[k] - h;
@@ -420,7 +433,7 @@ impl<'a> Evaluator<'a> {
         if let Some(g) = grad {
             let mut xp = x.to_vec();
             for k in 0..x.len() {
-                let h = Self::step(x[k]);
+                let h = self.step(x[k]);
                 xp[k] = x[k] + h;
                 let plus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
                 xp[k] = x[k] - h;
@@ -867,7 +880,10 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         return Err(OptimizeError::InvalidParameter { what: "number of starts", value: 0.0, reason: "must be >= 1" });
     }
     let t0 = Instant::now();
-    let ev = Evaluator::new(family, objective, limits);
+    if !(opts.fd_step > 0.0 && opts.fd_step < 0.1) {
+        return Err(OptimizeError::InvalidParameter { what: "relative finite-difference step", value: opts.fd_step, reason: "must be in (0, 0.1)" });
+    }
+    let ev = Evaluator::new(family, objective, limits, opts.fd_step);
     // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
     // f / f_median + 10 × (largest constraint violation in m).
     let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
@@ -1015,7 +1031,7 @@ fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
 
 /// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
 pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
-    let ev = Evaluator::new(family, objective, limits);
+    let ev = Evaluator::new(family, objective, limits, default_fd_step());
     ev.slsqp(0, &family.encode(start), max_evaluations)
 }
 
