@@ -17,8 +17,12 @@
 //!
 //! **Solvers.** Kraft's SLSQP (sequential quadratic programming with a BFGS Hessian and an
 //! L1 merit line search; the `slsqp` crate, a pure-Rust translation of NLopt 2.7.1) with
-//! forward-difference gradients, from several deterministic (Halton, optionally shifted)
-//! starting shapes. The best few distinct local results, near-feasible ones included, are
+//! central-difference gradients, from several deterministic (Halton, optionally shifted)
+//! starting shapes. Each SLSQP run works on coordinates preconditioned by the
+//! finite-difference Hessian at its start (`Preconditioner`), so that SLSQP's unit initial
+//! BFGS matrix is the local Hessian: without it the runs stopped RoundoffLimited short of
+//! the optimum of narrow curved valleys, at points that moved with the objective's last
+//! digits. The best few distinct local results, near-feasible ones included, are
 //! polished by a restart each (a slightly infeasible one with its limits tightened by twice
 //! its violation), so that a best basin reached by a single start, possibly stopped just
 //! outside an active radius limit, is not lost. A derivative-free cross-check runs Powell's
@@ -206,6 +210,18 @@ pub struct SolverOptions {
     pub cobyla_max_evaluations: usize,
     /// Show a progress bar on stderr.
     pub progress: bool,
+    /// Relative step h / max(|z_k|, 1) of the central-difference gradients on the reduced
+    /// vector. Default 1e-5: (3 ε / M)^(1/3) for an objective whose rounding noise ε is
+    /// ~3e-14 relative (measured on 50 m arcs, see segment::arc_green) balances noise and
+    /// truncation near 1e-5. (Forward differences at 1e-7 carried truncation errors of
+    /// ~h f''/2 that stopped SLSQP RoundoffLimited along narrow curved valleys.) The
+    /// robustness tests also solve at 5e-6 and 2e-5.
+    #[serde(default = "default_fd_step")]
+    pub fd_step: f64,
+}
+
+fn default_fd_step() -> f64 {
+    1e-5
 }
 
 fn default_polish_count() -> usize {
@@ -223,6 +239,7 @@ impl Default for SolverOptions {
             cobyla_check: true,
             cobyla_max_evaluations: 4000,
             progress: false,
+            fd_step: default_fd_step(),
         }
     }
 }
@@ -245,6 +262,13 @@ const POLISH_TRUST: f64 = 0.1;
 /// `REPOLISH_MIN_GAIN` relative.
 const REPOLISH_ROUNDS: usize = 6;
 const REPOLISH_MIN_GAIN: f64 = 1e-9;
+/// Forward-difference step of the preconditioner's Hessian ([`Evaluator::preconditioner`]),
+/// relative to max(|z_k|, 1): rounding noise 3e-14 of the objective gives ~1e-7 absolute
+/// error on the normalised Hessian, truncation ~1e-3 relative; enough for a preconditioner.
+const HESSIAN_STEP: f64 = 1e-3;
+/// Smallest eigenvalue of the preconditioner's Hessian relative to the largest (the
+/// condition number of T is at most 1e3).
+const HESSIAN_FLOOR: f64 = 1e-6;
 
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -289,13 +313,15 @@ struct Evaluator<'a> {
     /// Safety margin, m, by which the metre-valued limits are tightened for SLSQP (0 except
     /// in the polish of a slightly infeasible point; see [`Evaluator::slsqp`]).
     margin: Cell<f64>,
-    /// Cached constraint values and forward-difference Jacobian at the last x.
+    /// Relative central-difference step ([`SolverOptions::fd_step`]).
+    fd_step: f64,
+    /// Cached constraint values and central-difference Jacobian at the last x.
     cache: RefCell<Option<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)>>,
 }
 
 impl<'a> Evaluator<'a> {
-    fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits) -> Self {
-        Self { family, objective, limits, evaluations: Cell::new(0), margin: Cell::new(0.0), cache: RefCell::new(None) }
+    fn new(family: Family, objective: &'a Objective, limits: &'a DesignLimits, fd_step: f64) -> Self {
+        Self { family, objective, limits, evaluations: Cell::new(0), margin: Cell::new(0.0), fd_step, cache: RefCell::new(None) }
     }
 
     /// Objective value (own unit) or None at an invalid point.
@@ -345,15 +371,13 @@ impl<'a> Evaluator<'a> {
         self.constraint_vector(x).map_or(f64::INFINITY, |g| g.iter().fold(0.0f64, |m, &v| m.max(v)))
     }
 
-    /// Central-difference step: (3 ε / M)^(1/3) for an objective whose rounding noise ε is
-    /// ~3e-14 relative (measured on 50 m arcs, see segment::arc_green) balances noise and
-    /// truncation near 1e-5. (Forward differences at 1e-7 carried truncation errors of
-    /// ~h f''/2 that stopped SLSQP RoundoffLimited along narrow curved valleys.)
-    fn step(x: f64) -> f64 {
-        1e-5 * x.abs().max(1.0)
+    /// Central-difference step of a reduced coordinate `x`: [`SolverOptions::fd_step`]
+    /// times max(|x|, 1).
+    fn step(&self, x: f64) -> f64 {
+        self.fd_step * x.abs().max(1.0)
     }
 
-    /// Constraint i and its forward-difference gradient at the reduced vector `x` (cached
+    /// Constraint i and its central-difference gradient at the reduced vector `x` (cached
     /// per x).
     fn constraint(&self, x: &[f64], i: usize, grad: Option<&mut [f64]>) -> f64 {
         let hit = matches!(&*self.cache.borrow(), Some((cx, _, _)) if cx.as_slice() == x);
@@ -366,7 +390,7 @@ impl<'a> Evaluator<'a> {
                     let mut jac = vec![vec![0.0; x.len()]; m];
                     let mut xp = x.to_vec();
                     for k in 0..x.len() {
-                        let h = Self::step(x[k]);
+                        let h = self.step(x[k]);
                         xp[k] = x[k] + h;
                         let plus = self.constraint_vector(&self.family.expand(&xp));
                         xp[k] = x[k] - h;
@@ -395,7 +419,7 @@ impl<'a> Evaluator<'a> {
         g[i]
     }
 
-    /// Normalised objective and its forward-difference gradient at the reduced vector `x`.
+    /// Normalised objective and its central-difference gradient at the reduced vector `x`.
     fn scaled_objective(&self, x: &[f64], grad: Option<&mut [f64]>, scale: f64) -> f64 {
         let f0 = match self.raw_objective(&self.family.expand(x)) {
             Some(v) => v / scale,
@@ -409,7 +433,7 @@ impl<'a> Evaluator<'a> {
         if let Some(g) = grad {
             let mut xp = x.to_vec();
             for k in 0..x.len() {
-                let h = Self::step(x[k]);
+                let h = self.step(x[k]);
                 xp[k] = x[k] + h;
                 let plus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
                 xp[k] = x[k] - h;
@@ -445,33 +469,150 @@ impl<'a> Evaluator<'a> {
 
     /// [`Self::slsqp`] within a box of half width `trust × max(|z_k|, 0.05)` about the
     /// reduced start z if `trust` is given.
+    ///
+    /// SLSQP runs on preconditioned coordinates w, z = z0 + T w ([`Preconditioner`]): T
+    /// maps the unit ball onto the ellipsoid of the finite-difference Hessian of the
+    /// objective at z0, so that SLSQP's initial (unit) BFGS matrix is the local Hessian and
+    /// its first QP step a Newton step. On the raw reduced vector the unit matrix is far off
+    /// the Hessian of the narrow curved valleys of the U_y range problems (condition numbers
+    /// ~1e6): the QP steps overshot, line searches cut them to ~1 %, and after five BFGS
+    /// resets SLSQP stopped RoundoffLimited short of the optimum, at points that moved with
+    /// the last digits of the objective (table2.4_zcg0_0.96 reached its best value from
+    /// 5 of 8 start sets with the FD step at 5e-6 or 2e-5 instead of 1e-5).
+    /// The box about z0 becomes 2n linear constraints on w (an oblique T does not map boxes
+    /// to boxes); points outside it are evaluated at their projection onto it.
     fn slsqp_in(&self, start: usize, x0: &[f64], max_evaluations: usize, trust: Option<f64>) -> LocalRun {
-        let x0 = self.reduced_start(x0);
+        let z0 = self.reduced_start(x0);
         let mut bounds = self.family.reduced_bounds();
         if let Some(t) = trust {
-            for (b, &z) in bounds.iter_mut().zip(&x0) {
+            for (b, &z) in bounds.iter_mut().zip(&z0) {
                 let h = t * z.abs().max(0.05);
                 *b = (b.0.max(z - h), b.1.min(z + h));
             }
         }
-        let scale = self.raw_objective(&self.family.expand(&x0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
+        let scale = self.raw_objective(&self.family.expand(&z0)).map(f64::abs).filter(|v| *v > 0.0).unwrap_or(1.0);
         let before = self.evaluations.get();
+        let pre = self.preconditioner(&z0, scale, &bounds);
+        let n = z0.len();
         let m = self.constraint_count();
-        let closures: Vec<Box<dyn slsqp::Func<()> + '_>> =
-            (0..m).map(|i| Box::new(move |x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.constraint(x, i, g)) as Box<dyn slsqp::Func<()> + '_>).collect();
+        let w_bounds = pre.w_bounds(&bounds);
+        let pre = &pre;
+        let bounds_ref = &bounds;
+        let mut closures: Vec<Box<dyn slsqp::Func<()> + '_>> = Vec::with_capacity(m + 2 * n);
+        for i in 0..m {
+            closures.push(Box::new(move |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+                let z = pre.z(w, bounds_ref);
+                match g {
+                    Some(g) => {
+                        let mut gz = vec![0.0; n];
+                        let v = self.constraint(&z, i, Some(&mut gz));
+                        pre.pull_back(&gz, g);
+                        v
+                    }
+                    None => self.constraint(&z, i, None),
+                }
+            }));
+        }
+        for k in 0..n {
+            for upper in [false, true] {
+                closures.push(Box::new(move |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+                    let zk = pre.origin[k] + (0..n).map(|j| pre.t[k][j] * w[j]).sum::<f64>();
+                    let sign = if upper { 1.0 } else { -1.0 };
+                    if let Some(g) = g {
+                        for (gj, tkj) in g.iter_mut().zip(&pre.t[k]) {
+                            *gj = sign * tkj;
+                        }
+                    }
+                    if upper {
+                        zk - bounds_ref[k].1
+                    } else {
+                        bounds_ref[k].0 - zk
+                    }
+                }));
+            }
+        }
         let cons: Vec<&dyn slsqp::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
-        let n = x0.len();
         let tols = slsqp::StopTols { ftol_rel: 1e-10, xtol_rel: 1e-9, ..Default::default() };
-        // maxeval counts callback calls (one per iterate; the FD gradient is n more objective
-        // evaluations inside the call).
+        // maxeval counts callback calls (one per iterate; the FD gradient is 2n more
+        // objective evaluations inside the call).
         let calls = (max_evaluations / (n + 1)).max(10);
-        let out = slsqp::minimize(|x: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.scaled_objective(x, g, scale), &x0, &bounds, &cons, (), calls, Some(tols));
-        let (x, status) = match out {
-            Ok((s, x, _)) => (x, format!("{s:?}")),
-            Err((s, x, _)) => (x, format!("{s:?}")),
+        let objective = |w: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+            let z = pre.z(w, bounds_ref);
+            match g {
+                Some(g) => {
+                    let mut gz = vec![0.0; n];
+                    let v = self.scaled_objective(&z, Some(&mut gz), scale);
+                    pre.pull_back(&gz, g);
+                    v
+                }
+                None => self.scaled_objective(&z, None, scale),
+            }
+        };
+        let w0 = vec![0.0; n];
+        let out = slsqp::minimize(objective, &w0, &w_bounds, &cons, (), calls, Some(tols));
+        let (w, status) = match out {
+            Ok((s, w, _)) => (w, format!("{s:?}")),
+            Err((s, w, _)) => (w, format!("{s:?}")),
         };
         let evals = self.evaluations.get() - before;
-        self.summarise("SLSQP", start, self.family.expand(&x), status, evals)
+        self.summarise("SLSQP", start, self.family.expand(&pre.z(&w, &bounds)), status, evals)
+    }
+
+    /// The preconditioner of an SLSQP run from the reduced vector `z0` ([`Self::slsqp_in`]):
+    /// forward-difference Hessian H of the objective divided by `scale` at z0, steps
+    /// [`HESSIAN_STEP`] pointing into `bounds`, then [`Preconditioner::from_hessian`]; the
+    /// identity if an evaluation fails (no closed section) or H is not finite. Costs
+    /// n + n(n + 1)/2 objective evaluations (35 for the general family, ~1 % of a run).
+    /// (The Hessian of the Lagrangian, with least-squares multipliers of the nearly active
+    /// constraints, was tried: it made table2.3_zcg0_0.84 more consistent over start sets
+    /// but, estimated at the near-feasible starts of OPT1, lost its best basin: 8.951e-2
+    /// instead of 8.791e-2; restricted to points within 1e-4 m of feasibility it was no
+    /// better than the objective's Hessian.)
+    fn preconditioner(&self, z0: &[f64], scale: f64, bounds: &[(f64, f64)]) -> Preconditioner {
+        let n = z0.len();
+        let identity = Preconditioner::identity(z0);
+        let f = |z: &[f64]| self.raw_objective(&self.family.expand(z)).map(|v| v / scale);
+        let Some(f0) = f(z0) else { return identity };
+        let h: Vec<f64> = (0..n)
+            .map(|k| {
+                let h = HESSIAN_STEP * z0[k].abs().max(1.0);
+                if z0[k] + h > bounds[k].1 && z0[k] - h >= bounds[k].0 {
+                    -h
+                } else {
+                    h
+                }
+            })
+            .collect();
+        let mut single = vec![0.0; n];
+        let mut z = z0.to_vec();
+        for k in 0..n {
+            z[k] += h[k];
+            let Some(v) = f(&z) else { return identity };
+            single[k] = v;
+            z[k] = z0[k];
+        }
+        let mut hess = vec![vec![0.0; n]; n];
+        for i in 0..n {
+            for j in i..n {
+                z[i] += h[i];
+                z[j] += h[j];
+                let Some(v) = f(&z) else { return identity };
+                z[i] = z0[i];
+                z[j] = z0[j];
+                let d = if i == j {
+                    // f(z + 2h) - 2 f(z + h) + f(z)
+                    (v - 2.0 * single[i] + f0) / (h[i] * h[i])
+                } else {
+                    (v - single[i] - single[j] + f0) / (h[i] * h[j])
+                };
+                hess[i][j] = d;
+                hess[j][i] = d;
+            }
+        }
+        if hess.iter().flatten().any(|v| !v.is_finite()) {
+            return identity;
+        }
+        Preconditioner::from_hessian(z0, hess).unwrap_or(identity)
     }
 
     /// Polish: SLSQP rounds of `max_evaluations / POLISH_ROUNDS` evaluations each within a
@@ -538,6 +679,112 @@ impl<'a> Evaluator<'a> {
         let evals = self.evaluations.get() - before;
         self.summarise("COBYLA", start, self.family.expand(&x), status, evals)
     }
+}
+
+/// Affine change of the reduced coordinates of one SLSQP run: z = origin + T w.
+struct Preconditioner {
+    origin: Vec<f64>,
+    /// n × n, row-major (t[r][c]).
+    t: Vec<Vec<f64>>,
+}
+
+impl Preconditioner {
+    fn identity(z0: &[f64]) -> Self {
+        let n = z0.len();
+        Self { origin: z0.to_vec(), t: (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect() }
+    }
+
+    /// T = V |Λ|^(-1/2) of the symmetric `hess` = V Λ Vᵀ, |λ| floored at [`HESSIAN_FLOOR`]
+    /// times the largest (None if `hess` is not finite or zero): Tᵀ H T = diag(±1) for the
+    /// unfloored eigenvalues.
+    fn from_hessian(z0: &[f64], hess: Vec<Vec<f64>>) -> Option<Self> {
+        let n = z0.len();
+        if hess.len() != n || hess.iter().any(|r| r.len() != n || r.iter().any(|v| !v.is_finite())) {
+            return None;
+        }
+        let (values, vectors) = symmetric_eigen(hess);
+        let top = values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(top > 0.0 && top.is_finite()) {
+            return None;
+        }
+        let floor = HESSIAN_FLOOR * top;
+        let mut t = vec![vec![0.0; n]; n];
+        for (c, lambda) in values.iter().enumerate() {
+            let s = 1.0 / lambda.abs().max(floor).sqrt();
+            for r in 0..n {
+                t[r][c] = vectors[r][c] * s;
+            }
+        }
+        Some(Self { origin: z0.to_vec(), t })
+    }
+
+    /// z = origin + T w, projected onto `bounds`.
+    fn z(&self, w: &[f64], bounds: &[(f64, f64)]) -> Vec<f64> {
+        self.origin.iter().zip(&self.t).zip(bounds).map(|((o, row), b)| (o + row.iter().zip(w).map(|(a, x)| a * x).sum::<f64>()).clamp(b.0, b.1)).collect()
+    }
+
+    /// Gradient in w from the gradient in z: Tᵀ g_z.
+    fn pull_back(&self, gz: &[f64], gw: &mut [f64]) {
+        for (c, out) in gw.iter_mut().enumerate() {
+            *out = self.t.iter().zip(gz).map(|(row, g)| row[c] * g).sum();
+        }
+    }
+
+    /// A box in w containing the preimage of the z box `bounds` (|w_c| ≤ ‖column c of T⁻¹‖
+    /// times the box diameter; T⁻¹ = |Λ|^(1/2) Vᵀ has rows of norm 1 / ‖column c of T‖).
+    fn w_bounds(&self, bounds: &[(f64, f64)]) -> Vec<(f64, f64)> {
+        let diameter = bounds.iter().map(|b| (b.1 - b.0).powi(2)).sum::<f64>().sqrt();
+        let n = self.origin.len();
+        (0..n)
+            .map(|c| {
+                let norm = self.t.iter().map(|row| row[c] * row[c]).sum::<f64>().sqrt();
+                let r = if norm > 0.0 { diameter / norm } else { f64::MAX };
+                (-r, r)
+            })
+            .collect()
+    }
+}
+
+/// Eigen decomposition of a symmetric matrix by cyclic Jacobi rotations: (eigenvalues,
+/// eigenvectors as the columns of a row-major matrix).
+fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
+    let n = a.len();
+    let mut v: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect();
+    for _sweep in 0..100 {
+        let off: f64 = (0..n).flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| a[i][j] * a[i][j]).sum();
+        let diag: f64 = (0..n).map(|i| a[i][i] * a[i][i]).sum();
+        if off <= 1e-30 * diag || off == 0.0 {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..n {
+                    let (akp, akq) = (a[k][p], a[k][q]);
+                    a[k][p] = c * akp - s * akq;
+                    a[k][q] = s * akp + c * akq;
+                }
+                for k in 0..n {
+                    let (apk, aqk) = (a[p][k], a[q][k]);
+                    a[p][k] = c * apk - s * aqk;
+                    a[q][k] = s * apk + c * aqk;
+                }
+                for row in v.iter_mut() {
+                    let (vp, vq) = (row[p], row[q]);
+                    row[p] = c * vp - s * vq;
+                    row[q] = s * vp + c * vq;
+                }
+            }
+        }
+    }
+    ((0..n).map(|i| a[i][i]).collect(), v)
 }
 
 /// Radical inverse in base `b` (Halton sequence).
@@ -633,7 +880,10 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         return Err(OptimizeError::InvalidParameter { what: "number of starts", value: 0.0, reason: "must be >= 1" });
     }
     let t0 = Instant::now();
-    let ev = Evaluator::new(family, objective, limits);
+    if !(opts.fd_step > 0.0 && opts.fd_step < 0.1) {
+        return Err(OptimizeError::InvalidParameter { what: "relative finite-difference step", value: opts.fd_step, reason: "must be in (0, 0.1)" });
+    }
+    let ev = Evaluator::new(family, objective, limits, opts.fd_step);
     // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
     // f / f_median + 10 × (largest constraint violation in m).
     let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
@@ -781,6 +1031,147 @@ fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
 
 /// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
 pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
-    let ev = Evaluator::new(family, objective, limits);
+    let ev = Evaluator::new(family, objective, limits, default_fd_step());
     ev.slsqp(0, &family.encode(start), max_evaluations)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Solution of the dense system a x = b by Gaussian elimination with partial pivoting (None
+    /// if a pivot is below 1e-12 times the largest entry).
+    fn solve_dense(a: &mut [Vec<f64>], b: &mut [f64]) -> Option<Vec<f64>> {
+        let n = b.len();
+        let big = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(big > 0.0 && big.is_finite()) {
+            return None;
+        }
+        for col in 0..n {
+            let p = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+            if a[p][col].abs() < 1e-12 * big {
+                return None;
+            }
+            a.swap(col, p);
+            b.swap(col, p);
+            for r in col + 1..n {
+                let f = a[r][col] / a[col][col];
+                for c in col..n {
+                    a[r][c] -= f * a[col][c];
+                }
+                b[r] -= f * b[col];
+            }
+        }
+        let mut x = vec![0.0; n];
+        for r in (0..n).rev() {
+            x[r] = (b[r] - (r + 1..n).map(|c| a[r][c] * x[c]).sum::<f64>()) / a[r][r];
+        }
+        Some(x)
+    }
+
+    fn matmul(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let n = a.len();
+        (0..n).map(|r| (0..n).map(|c| (0..n).map(|k| a[r][k] * b[k][c]).sum()).collect()).collect()
+    }
+
+    fn transpose(a: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let n = a.len();
+        (0..n).map(|r| (0..n).map(|c| a[c][r]).collect()).collect()
+    }
+
+    /// A symmetric 7 × 7 test matrix Q diag(d) Qᵀ with a Householder Q and the given spectrum.
+    fn with_spectrum(d: &[f64]) -> Vec<Vec<f64>> {
+        let n = d.len();
+        let v: Vec<f64> = (0..n).map(|i| 1.0 + (i as f64 * 1.7).sin()).collect();
+        let vv: f64 = v.iter().map(|x| x * x).sum();
+        let q: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 } - 2.0 * v[r] * v[c] / vv).collect()).collect();
+        let qd: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| q[r][c] * d[c]).collect()).collect();
+        matmul(&qd, &transpose(&q))
+    }
+
+    #[test]
+    fn jacobi_eigen_decomposition_reproduces_the_matrix() {
+        let d = [1613.0, 10.7, 1.4, 0.083, 0.003, -0.085, -0.0115];
+        let a = with_spectrum(&d);
+        let (values, v) = symmetric_eigen(a.clone());
+        let mut got = values.clone();
+        got.sort_by(f64::total_cmp);
+        let mut want = d.to_vec();
+        want.sort_by(f64::total_cmp);
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g - w).abs() < 1e-10 * 1613.0, "eigenvalues {got:?} vs {want:?}");
+        }
+        // V orthogonal and A V = V Λ
+        let vtv = matmul(&transpose(&v), &v);
+        let av = matmul(&a, &v);
+        for r in 0..7 {
+            for c in 0..7 {
+                assert!((vtv[r][c] - if r == c { 1.0 } else { 0.0 }).abs() < 1e-12, "VᵀV[{r}][{c}] = {}", vtv[r][c]);
+                assert!((av[r][c] - v[r][c] * values[c]).abs() < 1e-10 * 1613.0, "AV[{r}][{c}]");
+            }
+        }
+    }
+
+    #[test]
+    fn preconditioner_whitens_the_hessian_up_to_sign_and_floor() {
+        let d = [1613.0, 10.7, 1.4, 0.083, 1e-7, -0.085, -0.0115];
+        let h = with_spectrum(&d);
+        let p = Preconditioner::from_hessian(&[0.5; 7], h.clone()).unwrap();
+        let m = matmul(&matmul(&transpose(&p.t), &h), &p.t);
+        // columns of T follow the eigenvalue order of symmetric_eigen: recover it
+        let (values, _) = symmetric_eigen(h);
+        for r in 0..7 {
+            for c in 0..7 {
+                let floor = HESSIAN_FLOOR * 1613.0;
+                let want = if r != c { 0.0 } else { values[c] / values[c].abs().max(floor) };
+                assert!((m[r][c] - want).abs() < 1e-8, "TᵀHT[{r}][{c}] = {} vs {want}", m[r][c]);
+            }
+        }
+        // the floored eigenvalue (1e-7 < 1e-6 × 1613) gives 1e-7 / 1.6e-3, not 1
+        assert!(values.iter().any(|v| (v - 1e-7).abs() < 1e-9));
+        assert!(Preconditioner::from_hessian(&[0.0; 2], vec![vec![f64::NAN, 0.0], vec![0.0, 1.0]]).is_none());
+        assert!(Preconditioner::from_hessian(&[0.0; 2], vec![vec![0.0; 2]; 2]).is_none());
+    }
+
+    #[test]
+    fn preconditioner_maps_and_pulls_back_consistently() {
+        let h = with_spectrum(&[4.0, 1.0, 0.25, 9.0, 2.0, 1.0, 1.0]);
+        let z0 = [0.1, -0.2, 0.3, 0.4, 0.5, 0.6, 0.7];
+        let p = Preconditioner::from_hessian(&z0, h).unwrap();
+        let wide = vec![(-100.0, 100.0); 7];
+        let w = [0.3, -0.1, 0.2, 0.05, -0.4, 0.1, 0.0];
+        let z = p.z(&w, &wide);
+        // directional derivative of a linear function a·z: a·(T w) = (Tᵀ a)·w
+        let a = [1.0, 2.0, -1.0, 0.5, 0.0, 3.0, -2.0];
+        let mut gw = [0.0; 7];
+        p.pull_back(&a, &mut gw);
+        let lhs: f64 = a.iter().zip(z.iter().zip(&z0)).map(|(ai, (zi, z0i))| ai * (zi - z0i)).sum();
+        let rhs: f64 = gw.iter().zip(&w).map(|(g, wi)| g * wi).sum();
+        assert!((lhs - rhs).abs() < 1e-12, "{lhs} vs {rhs}");
+        // projection onto the box, and a w box that contains the preimage of the z box
+        // (a box about z0, as in every SLSQP run)
+        let tight: Vec<(f64, f64)> = z0.iter().map(|z| (z - 0.05, z + 0.15)).collect();
+        assert!(p.z(&w, &tight).iter().zip(&tight).all(|(v, b)| (b.0..=b.1).contains(v)));
+        let wb = p.w_bounds(&tight);
+        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0), by solving T w = z - z0
+        let mut t = p.t.clone();
+        let mut rhs = vec![0.15; 7];
+        let wc = solve_dense(&mut t, &mut rhs).unwrap();
+        for (v, b) in wc.iter().zip(&wb) {
+            assert!(*v >= b.0 && *v <= b.1, "{v} outside {b:?}");
+        }
+    }
+
+    #[test]
+    fn dense_solve_matches_a_known_solution_and_refuses_singular_systems() {
+        let mut a = vec![vec![2.0, 1.0, 0.0], vec![1.0, 3.0, 1.0], vec![0.0, 1.0, 4.0]];
+        let x = [1.0, -2.0, 0.5];
+        let mut b: Vec<f64> = a.iter().map(|r| r.iter().zip(&x).map(|(p, q)| p * q).sum()).collect();
+        let got = solve_dense(&mut a, &mut b).unwrap();
+        for (g, w) in got.iter().zip(&x) {
+            assert!((g - w).abs() < 1e-14);
+        }
+        let mut s = vec![vec![1.0, 2.0], vec![2.0, 4.0]];
+        assert!(solve_dense(&mut s, &mut [1.0, 2.0]).is_none());
+    }
 }
