@@ -111,3 +111,19 @@ fn conventional_shapes_refuse_bad_dimensions() {
     assert!((s.area() - (w * h - (4.0 - PI) * r * r)).abs() < 1e-12);
     assert!((s.perimeter() - (2.0 * (w + h) - 8.0 * r + 2.0 * PI * r)).abs() < 1e-12);
 }
+
+/// An arc angle on its bound 0 up to rounding (COBYLA returned a3 = 3.6e-27 rad) still gives
+/// a section, the same as with the arc left out: its end - start rounds to a zero sweep,
+/// which a Section refuses as a degenerate arc.
+#[test]
+fn a_vanishing_arc_angle_still_builds_the_section() {
+    use tankdyn::optimize::solver::Family;
+    let x = [1.0, 0.05496765878805965, 0.34160530275429357, 0.20852933290490017, 0.09316878204094121, 1.6139763942867322, 3.6350710512584224e-27, 0.7590234769478181];
+    let p = Family::General.params(&x, 3.2586).unwrap();
+    let s = p.section().unwrap();
+    let mut x0 = x;
+    x0[6] = 0.0;
+    let s0 = Family::General.params(&x0, 3.2586).unwrap().section().unwrap();
+    assert!((s.area() - s0.area()).abs() < 1e-12 && (s.centroid() - s0.centroid()).norm() < 1e-12);
+    assert!((s.area() - 3.2586).abs() < 1e-9, "area {}", s.area());
+}

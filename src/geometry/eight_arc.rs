@@ -27,6 +27,8 @@ pub const MC306_AREA: f64 = 3.2586;
 pub const ANGLE_SUM_TOLERANCE: f64 = 1e-9;
 /// Tolerance on the lateral position of the end of arc 5 (it must end on the centre line), m.
 pub const CENTRE_LINE_TOLERANCE: f64 = 1e-9;
+/// Arcs 2-4 (and their mirrors) below this angle, rad, are left out of the section.
+const NEGLIGIBLE_ARC_ANGLE: f64 = 1e-12;
 
 /// Radii and arc angles of the generic section.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -170,7 +172,9 @@ impl EightArcParams {
         // Arc 1, whole (both halves), centre (0, R1).
         segs.push(Segment::circular_arc(Vec2::new(0.0, r[0]), r[0], -PI / 2.0 - a[0], 2.0 * a[0]));
         let right: Vec<Segment> = (1..4)
-            .filter(|&i| a[i] > 0.0)
+            // an arc below 1e-12 rad (COBYLA ends on the bound a = 0 at 4e-27) is left out: it
+            // adds nothing, and its end - start can round to a zero sweep, which a Section refuses
+            .filter(|&i| a[i] > NEGLIGIBLE_ARC_ANGLE)
             .map(|i| Segment::circular_arc(cp.centres[i], r[i], cp.tangent_angles[i] - PI / 2.0, a[i]))
             .collect();
         segs.extend(right.iter().copied());

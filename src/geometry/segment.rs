@@ -148,7 +148,7 @@ impl Segment {
 
     /// [`Segment::crossings`] with the segment's end stations given (cached by the section):
     /// an arc's candidate crossing directions come from the addition formulas, a cheap
-    /// cross-product test drops those outside the arc, and one `atan2` ([`angle_of`]; the angle from the
+    /// cross-product test drops those outside the arc, and one `atan2` (`angle_of`; the angle from the
     /// start) is taken per remaining crossing.
     pub fn crossings_from(&self, normal: Vec2, offset: f64, stations: (Station, Station)) -> ([Station; 2], usize) {
         let mut out = [Station::default(); 2];

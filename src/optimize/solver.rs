@@ -22,11 +22,13 @@
 //! finite-difference Hessian at its start (`Preconditioner`), so that SLSQP's unit initial
 //! BFGS matrix is the local Hessian: without it the runs stopped RoundoffLimited short of
 //! the optimum of narrow curved valleys, at points that moved with the objective's last
-//! digits. The best few distinct local results, near-feasible ones included, are
-//! polished by a restart each (a slightly infeasible one with its limits tightened by twice
-//! its violation), so that a best basin reached by a single start, possibly stopped just
-//! outside an active radius limit, is not lost. A derivative-free cross-check runs Powell's
-//! COBYLA (`cobyla` crate) from the best start.
+//! digits. The solvers work on the reduced vector of `Family::reduce` (scale removed, log
+//! radius ratios). The best few distinct local results, near-feasible ones included, are
+//! polished (`Evaluator::polish`: a free restart, then SLSQP rounds in a trust box; one
+//! just outside an active limit with its limits tightened by twice its violation), so that a
+//! best basin reached by a single start, possibly stopped outside an active radius limit,
+//! is not lost; the best result is polished again while that gains. A derivative-free
+//! cross-check runs Powell's COBYLA (`cobyla` crate) from the best start.
 #![forbid(unsafe_code)]
 
 use super::constraints::{all_satisfied, worst, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
@@ -454,7 +456,7 @@ impl<'a> Evaluator<'a> {
     fn summarise(&self, solver: &str, start: usize, x: Vec<f64>, status: String, evaluations: usize) -> LocalRun {
         let objective = self.raw_objective(&x).unwrap_or(f64::INFINITY);
         let max_violation = self.family.params(&x, self.limits.area).map_or(f64::INFINITY, |p| worst(&self.limits.evaluate(&p)).0.max(self.family.angle_constraint(&x).max(0.0)));
-        LocalRun { solver: solver.into(), start, objective, max_violation, feasible: max_violation <= FEASIBILITY_TOLERANCE, status, evaluations, x }
+        LocalRun { solver: solver.into(), start, objective, max_violation, feasible: max_violation <= FEASIBILITY_TOLERANCE && objective.is_finite(), status, evaluations, x }
     }
 
     /// The reduced vector ([`Family::reduce`]) of the raw vector `x`, within its bounds.
