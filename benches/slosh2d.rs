@@ -67,15 +67,16 @@ fn main() {
         let tb = time_per_call(|| { black_box(brute(black_box(&poly), phi)); }, 0.3);
         // Fixed fill: static liquid solved once (RollPlane), one solve per evaluation; the
         // brute force likewise solves only the dynamic surface.
-        let rp = RollPlane::new(&s, FILL).unwrap();
+        let rp = RollPlane::without_start_table(&s, FILL).unwrap();
         let tw = time_per_call(|| { black_box(rp.shift(black_box(ACCEL_G), ROLL).unwrap()); }, 0.3);
         let tbw = time_per_call(|| { black_box(brute_force_cg(black_box(&poly), FILL, phi)); }, 0.3);
         // Fixed fill with a start table (exact solves at 65 surface angles, built once; the
         // searches start from their interpolation and end with the same exact solve).
-        let rt = RollPlane::with_start_table(&s, FILL).unwrap();
+        let rt = RollPlane::new(&s, FILL).unwrap();
         let tt = time_per_call(|| { black_box(rt.shift(black_box(ACCEL_G), ROLL).unwrap()); }, 0.3);
+        let trc = time_per_call(|| { black_box(RollPlane::new(black_box(&s), FILL).unwrap()); }, 0.3);
         let tc = time_per_call(|| { black_box(Section::from_segments(black_box(s.segments().to_vec()), false).unwrap()); }, 0.3);
-        println!("{name:<16} {step:>10.2e} m {:>9}  {err:>12.2e}  {:>11.3}  {:>11.1}  {:>7.0}x  | fixed fill: {:>7.3} us vs {:>8.1} us {:>6.0}x | start table: {:>7.3} us {:>6.0}x | Section construction {:.1} us", poly.len(), te * 1e6, tb * 1e6, tb / te, tw * 1e6, tbw * 1e6, tbw / tw, tt * 1e6, tbw / tt, tc * 1e6);
+        println!("{name:<16} {step:>10.2e} m {:>9}  {err:>12.2e}  {:>11.3}  {:>11.1}  {:>7.0}x  | fixed fill, no start table: {:>7.3} us vs {:>8.1} us {:>6.0}x | RollPlane::new (start table): {:>7.3} us {:>6.0}x | Section construction {:.1} us, RollPlane::new {:.1} us", poly.len(), te * 1e6, tb * 1e6, tb / te, tw * 1e6, tbw * 1e6, tbw / tw, tt * 1e6, tbw / tt, tc * 1e6, trc * 1e6);
         // One-shot over a sweep (fills 0.1..0.9, a_y 0.1/0.3/0.5 g, roll 0.05 rad) against the
         // brute force at the same 27 cases (same polygon).
         let cases: Vec<(f64, f64)> = (1..=9).flat_map(|k| [0.1, 0.3, 0.5].map(|a| (0.1 * k as f64, a))).collect();
@@ -85,8 +86,8 @@ fn main() {
         let mut g = c.benchmark_group(format!("slosh2d/{name}"));
         g.bench_function("roll_plane_shift", |b| b.iter(|| roll_plane_shift(black_box(&s), black_box(FILL), ACCEL_G, ROLL).unwrap()));
         g.bench_function("brute_force_polygon", |b| b.iter(|| brute(black_box(&poly), phi)));
-        g.bench_function("RollPlane::shift (static cached)", |b| b.iter(|| rp.shift(black_box(ACCEL_G), ROLL).unwrap()));
-        g.bench_function("RollPlane::shift (start table)", |b| b.iter(|| rt.shift(black_box(ACCEL_G), ROLL).unwrap()));
+        g.bench_function("RollPlane::shift (without start table)", |b| b.iter(|| rp.shift(black_box(ACCEL_G), ROLL).unwrap()));
+        g.bench_function("RollPlane::shift (RollPlane::new, start table)", |b| b.iter(|| rt.shift(black_box(ACCEL_G), ROLL).unwrap()));
         g.finish();
     }
     c.final_summary();

@@ -219,7 +219,7 @@ fn bad_input_gives_typed_errors() {
 fn cached_static_solver_matches_one_shot() {
     use tankdyn::slosh::roll_plane::RollPlane;
     let s = catalog::section("modified_oval").unwrap();
-    let rp = RollPlane::new(&s, 0.7).unwrap();
+    let rp = RollPlane::without_start_table(&s, 0.7).unwrap();
     for (ay, roll) in [(0.0, 0.0), (0.25, 0.02), (-0.4, -0.1)] {
         let a = rp.shift(ay, roll).unwrap();
         let b = roll_plane_shift(&s, 0.7, ay, roll).unwrap();
@@ -309,8 +309,8 @@ fn start_table_gives_the_plain_results() {
     for name in ["circular", "modified_oval", "OPT1", "modified_square", "elliptic"] {
         let s = catalog::section(name).unwrap();
         for fill in [0.05, 0.3, 0.6, 0.95] {
-            let plain = tankdyn::slosh::roll_plane::RollPlane::new(&s, fill).unwrap();
-            let table = tankdyn::slosh::roll_plane::RollPlane::with_start_table(&s, fill).unwrap();
+            let plain = tankdyn::slosh::roll_plane::RollPlane::without_start_table(&s, fill).unwrap();
+            let table = tankdyn::slosh::roll_plane::RollPlane::new(&s, fill).unwrap();
             for k in 0..41 {
                 let (a, roll) = (-1.0 + 0.05 * k as f64, 0.1 * ((k % 5) as f64 - 2.0));
                 let (p, t) = (plain.shift(a, roll).unwrap(), table.shift(a, roll).unwrap());

@@ -139,7 +139,7 @@ impl StaticLiquid {
 /// Exact tilted-surface solutions of one section and fill at surface angles spaced
 /// `START_TABLE_STEP` over [-90, 90] deg: a cubic interpolation of them starts the search of
 /// any angle in between (the result stays the exact solve; only the iterations it takes
-/// change). Built once for a fixed fill ([`RollPlane::with_start_table`]).
+/// change). Built once for a fixed fill ([`RollPlane::new`]).
 #[derive(Debug, Clone)]
 struct StartTable {
     /// Free-surface offsets at the nodes, m.
@@ -187,8 +187,11 @@ impl StartTable {
     }
 }
 
-/// A section at a fixed fill ratio with its static liquid solved once, for repeated
-/// evaluations (the vehicle models keep the fill constant during a run).
+/// A section at a fixed fill ratio with its static liquid solved once and a start table of
+/// exact tilted solutions, for repeated evaluations (the vehicle models keep the fill
+/// constant during a run). Building it costs about 65 solves (measured 20-30 µs on the
+/// catalogue sections, `cargo bench --bench slosh2d`); [`Self::without_start_table`] skips the
+/// table, and [`roll_plane_shift`] (one evaluation) builds neither.
 #[derive(Debug, Clone)]
 pub struct RollPlane<'a> {
     section: &'a Section,
@@ -197,15 +200,19 @@ pub struct RollPlane<'a> {
 }
 
 impl<'a> RollPlane<'a> {
-    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
-    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]) once, without
+    /// the start table: every later tilted search starts from the static chord's pivot (two
+    /// clips), and the results are bit for bit those of [`roll_plane_shift`].
+    pub fn without_start_table(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
         Ok(Self { section, liquid: StaticLiquid::solve(section, fill)?, starts: None })
     }
 
-    /// [`Self::new`] plus exact solutions at 65 surface angles (about 65 solves, once) that
-    /// start every later search close to its answer: for many evaluations at this fill
-    /// (vehicle runs, rollover sweeps). Results are the same exact solves.
-    pub fn with_start_table(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
+    /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]) and the exact
+    /// solutions at 65 surface angles (about 65 solves, once) that start every later search
+    /// close to its answer (one clip and a strip correction). Results are the same exact
+    /// solves (they differ from [`Self::without_start_table`]'s in the last digits only:
+    /// tests/roll_plane.rs `start_table_gives_the_plain_results`).
+    pub fn new(section: &'a Section, fill: f64) -> Result<Self, SloshError> {
         let liquid = StaticLiquid::solve(section, fill)?;
         let starts = if liquid.chord_midpoint.is_some() { Some(StartTable::build(section, &liquid)?) } else { None };
         Ok(Self { section, liquid, starts })
@@ -267,5 +274,5 @@ pub fn roll_plane_shift(section: &Section, fill: f64, lateral_accel_g: f64, roll
     if !roll.is_finite() {
         return Err(SloshError::NonFinite { what: "roll angle (rad)", value: roll });
     }
-    RollPlane::new(section, fill)?.shift(lateral_accel_g, roll)
+    RollPlane::without_start_table(section, fill)?.shift(lateral_accel_g, roll)
 }
