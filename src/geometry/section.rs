@@ -48,6 +48,13 @@ pub struct Clip {
     pub surface_tangents: Option<(Vec2, Vec2)>,
 }
 
+impl Clip {
+    /// The whole section wetted (no free surface inside it).
+    pub fn whole(moments: AreaMoments) -> Self {
+        Clip { moments, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }
+    }
+}
+
 /// Where [`Section::offset_for_area_near`] starts: an offset and, if known, the segments
 /// whose crossings a nearby surface had ([`Clip::crossing_segments`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -111,10 +118,10 @@ const LEVEL_INTERVALS: usize = 32;
 struct LevelTable {
     /// Wetted area under each node's level, m².
     areas: Vec<f64>,
-    /// Hermite tangents at each node in unit parameters (interval area / (chord length x
-    /// node spacing)), for the interval from the node up and the one below: (up, down).
-    tangents: Vec<(f64, f64)>,
-    /// 1 / (area of the interval from each node up), 1/m².
+    /// Hermite tangents of each interval at its two ends in unit parameters: interval area
+    /// / (chord length at the end x node spacing).
+    interval_tangents: Vec<(f64, f64)>,
+    /// 1 / (area of each interval), 1/m².
     inverse_interval_areas: Vec<f64>,
     crossing_segments: Vec<Option<(usize, usize)>>,
 }
@@ -135,11 +142,11 @@ impl LevelTable {
             lengths.push(r.clip.surface_length);
             crossing_segments.push(r.clip.crossing_segments);
         }
-        let interval = |k: usize| if k < LEVEL_INTERVALS { areas[k + 1] - areas[k] } else { 0.0 };
         let dz = (zhi - zlo) / LEVEL_INTERVALS as f64;
-        let tangents = (0..=LEVEL_INTERVALS).map(|k| (interval(k) / (lengths[k] * dz), if k > 0 { interval(k - 1) / (lengths[k] * dz) } else { 0.0 })).collect();
-        let inverse_interval_areas = (0..=LEVEL_INTERVALS).map(|k| 1.0 / interval(k)).collect();
-        LevelTable { areas, tangents, inverse_interval_areas, crossing_segments }
+        let interval_areas: Vec<f64> = (0..LEVEL_INTERVALS).map(|k| areas[k + 1] - areas[k]).collect();
+        let interval_tangents = (0..LEVEL_INTERVALS).map(|k| (interval_areas[k] / (lengths[k] * dz), interval_areas[k] / (lengths[k + 1] * dz))).collect();
+        let inverse_interval_areas = interval_areas.iter().map(|a| 1.0 / a).collect();
+        LevelTable { areas, interval_tangents, inverse_interval_areas, crossing_segments }
     }
 
     /// The start of a level surface holding `area` in `section` (None in the end intervals,
@@ -154,7 +161,7 @@ impl LevelTable {
         let dz = (zhi - zlo) / n as f64;
         // Hermite in u = (A - A_k) / (A_k+1 - A_k): z = z_k + dz (h01 + h10 m0 + h11 m1)
         let u = (area - self.areas[k]) * self.inverse_interval_areas[k];
-        let (m0, m1) = (self.tangents[k].0, self.tangents[k + 1].1);
+        let (m0, m1) = self.interval_tangents[k];
         let (u2, u3) = (u * u, u * u * u);
         let fraction = (-2.0 * u3 + 3.0 * u2) + (u3 - 2.0 * u2 + u) * m0 + (u3 - u2) * m1;
         let nearest = if u < 0.5 { k } else { k + 1 };
@@ -432,7 +439,7 @@ impl Section {
         }
         match (entry, exit) {
             (Some(entry), Some(exit)) => Some(Self::closed_by_chord(acc, normal, entry, exit)),
-            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }, acc: A::whole_section(self), surface_length_rate: 0.0, ends: None }),
+            (None, None) if dry_whole == 0 => Some(WettedRegion { clip: Clip::whole(self.full), acc: A::whole_section(self), surface_length_rate: 0.0, ends: None }),
             (None, None) if wet_whole == 0 => Some(WettedRegion { clip: Clip::default(), acc: A::default(), surface_length_rate: 0.0, ends: None }),
             _ => None,
         }
@@ -443,10 +450,7 @@ impl Section {
         acc.add_chord(exit.point, entry.point);
         let chord = entry.point - exit.point;
         let surface_length = chord.dot(chord).sqrt();
-        // Surface direction (n_z, -n_y): report the chord ends in that order.
-        let dir = Vec2::new(normal.z, -normal.y);
-        let first_is_exit = dir.dot(chord) >= 0.0;
-        let (surface, surface_tangents) = if first_is_exit { ((exit.point, entry.point), (exit.tangent, entry.tangent)) } else { ((entry.point, exit.point), (entry.tangent, exit.tangent)) };
+        let (surface, surface_tangents) = surface_in_order(normal, (entry.point, entry.tangent), (exit.point, exit.tangent));
         // d(chord)/d(offset): each end slides along the wall by tangent / (n·tangent).
         let surface_length_rate = if surface_length > 0.0 {
             // chord·(t_e / (n·t_e) - t_x / (n·t_x)) / L with one division
@@ -624,7 +628,7 @@ impl Section {
         }
         if n_trans == 0 {
             return if state == Some(true) {
-                (Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }, A::whole_section(self))
+                (Clip::whole(self.full), A::whole_section(self))
             } else {
                 (Clip::default(), A::default())
             };
@@ -695,7 +699,7 @@ impl Section {
         if target_area >= self.full.area {
             // Full: the whole section (clipping exactly at the support line can report a
             // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((self.support(normal).1, Clip { moments: self.full, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }));
+            return Ok((self.support(normal).1, Clip::whole(self.full)));
         }
         if target_area <= 0.0 {
             return Ok((self.support(normal).0, Clip::default()));
@@ -837,9 +841,8 @@ impl Section {
         strip.add_chord(exit2, entry2);
         strip.add_chord(entry.point, exit.point);
         let chord = entry2 - exit2;
-        let dir = Vec2::new(normal.z, -normal.y);
         // (the tangents at the slid ends differ from these by O(slide / radius) <= 1e-5)
-        let (surface, surface_tangents) = if dir.dot(chord) >= 0.0 { ((exit2, entry2), (exit.tangent, entry.tangent)) } else { ((entry2, exit2), (entry.tangent, exit.tangent)) };
+        let (surface, surface_tangents) = surface_in_order(normal, (entry2, entry.tangent), (exit2, exit.tangent));
         Some(Clip { moments: clip.moments + strip, surface: Some(surface), surface_length: chord.dot(chord).sqrt(), crossing_segments: clip.crossing_segments, surface_tangents: Some(surface_tangents) })
     }
 
@@ -881,6 +884,15 @@ fn segments_intersect(a: Vec2, b: Vec2, c: Vec2, d: Vec2) -> bool {
     let o = |p: Vec2, q: Vec2, r: Vec2| (q - p).cross(r - p);
     let (d1, d2, d3, d4) = (o(c, d, a), o(c, d, b), o(a, b, c), o(a, b, d));
     ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+}
+
+/// The free-surface chord ends (entry, exit: point and wall tangent) in the order of the
+/// surface direction `(n_z, -n_y)`, as [`Clip::surface`] and [`Clip::surface_tangents`]
+/// report them.
+fn surface_in_order(normal: Vec2, entry: (Vec2, Vec2), exit: (Vec2, Vec2)) -> ((Vec2, Vec2), (Vec2, Vec2)) {
+    let dir = Vec2::new(normal.z, -normal.y);
+    let (first, second) = if dir.dot(entry.0 - exit.0) >= 0.0 { (exit, entry) } else { (entry, exit) };
+    ((first.0, second.0), (first.1, second.1))
 }
 
 /// A clip with what its accumulator integrated, and d(chord length)/d(offset) (0 when the

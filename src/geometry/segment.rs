@@ -217,7 +217,7 @@ impl Segment {
     pub fn point_at(&self, st: Station) -> Vec2 {
         match *self {
             Segment::Line { .. } => self.point(st.t),
-            Segment::Arc { center, semi_y, semi_z, .. } => Vec2::new(center.y + semi_y * st.cos, center.z + semi_z * st.sin),
+            Segment::Arc { center, semi_y, semi_z, .. } => arc_point(center, semi_y, semi_z, st),
         }
     }
 
@@ -269,27 +269,11 @@ impl Segment {
 
     /// Minimum and maximum of `n·p` over the segment.
     pub fn support(&self, normal: Vec2) -> (f64, f64) {
-        let (t0, t1) = self.range();
-        let (mut lo, mut hi) = {
-            let a = normal.dot(self.point(t0));
-            let b = normal.dot(self.point(t1));
-            (a.min(b), a.max(b))
-        };
-        if let Segment::Arc { semi_y, semi_z, start_angle, end_angle, .. } = *self {
-            let phi = angle_of(normal.z * semi_z, normal.y * semi_y);
-            for cand in [phi, phi + PI] {
-                let t = start_angle + (cand - start_angle).rem_euclid(2.0 * PI);
-                if t <= end_angle {
-                    let v = normal.dot(self.point(t));
-                    lo = lo.min(v);
-                    hi = hi.max(v);
-                }
-            }
-        }
-        (lo, hi)
+        self.support_cached(normal, self.end_stations(), (self.start(), self.end()))
     }
 
-    /// [`Segment::support`] without trigonometry, from the cached end stations and points.
+    /// [`Segment::support`] from the end stations and points (cached by the section), without
+    /// trigonometry.
     /// An arc's extremes of `n·p` lie where its parameter direction (cos t, sin t) is
     /// ±(a n_y, b n_z)/ρ, with values n·c ± ρ; they count when that direction lies in the arc.
     pub fn support_cached(&self, normal: Vec2, stations: (Station, Station), ends: (Vec2, Vec2)) -> (f64, f64) {

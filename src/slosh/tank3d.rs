@@ -442,7 +442,7 @@ impl Tank {
         // point; the wetted part there is O(tol^{3/2}) (curved) or O(tol) (flat) of the area.
         let tol = SUPPORT_SNAP * (dir.hi - dir.lo);
         if d >= dir.hi - tol {
-            return crate::geometry::Clip { moments: self.section.full_moments(), surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None };
+            return crate::geometry::Clip::whole(self.section.full_moments());
         }
         if d <= dir.lo + tol {
             return crate::geometry::Clip::default();
@@ -454,7 +454,7 @@ impl Tank {
     fn clip3_at(&self, dir: &Direction, d: f64) -> (crate::geometry::Clip, ThirdMoments) {
         let tol = SUPPORT_SNAP * (dir.hi - dir.lo);
         if d >= dir.hi - tol {
-            let full = crate::geometry::Clip { moments: self.section.full_moments(), surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None };
+            let full = crate::geometry::Clip::whole(self.section.full_moments());
             return (full, self.section.full_third_moments());
         }
         if d <= dir.lo + tol {
