@@ -460,7 +460,9 @@ impl UnitCircleSegment {
                 (s, 0.5 * s2 / s)
             };
             let s4 = 2.0 * s2 * c2;
-            let area = x - s * c;
+            // x - sin x cos x as area_between takes it (x - sin 2x / 2), so that the
+            // area-only and the full passes of a search agree on the area bit for bit
+            let area = x - 0.5 * s2;
             let first_about_centre = 2.0 / 3.0 * s * s * s; // ∫w dA with w from the centre
             let along_about_centre = 0.25 * x - s4 / 16.0; // ∫w² dA
             Self {
