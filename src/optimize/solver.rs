@@ -398,12 +398,7 @@ impl<'a> Evaluator<'a> {
                         xp[k] = x[k] - h;
                         let minus = self.constraint_vector(&self.family.expand(&xp));
                         xp[k] = x[k];
-                        let (hi, lo, width) = match (&plus, &minus) {
-                            (Some(p), Some(mn)) => (p, mn, 2.0 * h),
-                            (Some(p), None) => (p, &g, h),
-                            (None, Some(mn)) => (&g, mn, h),
-                            (None, None) => continue,
-                        };
+                        let Some((hi, lo, width)) = difference_ends(&plus, &minus, &g, h) else { continue };
                         for j in 0..m {
                             jac[j][k] = (hi[j] - lo[j]) / width;
                         }
@@ -440,13 +435,7 @@ impl<'a> Evaluator<'a> {
                 let plus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
                 xp[k] = x[k] - h;
                 let minus = self.raw_objective(&self.family.expand(&xp)).map(|v| v / scale);
-                // central, or one-sided at the edge of the valid region
-                g[k] = match (plus, minus) {
-                    (Some(p), Some(m)) => (p - m) / (2.0 * h),
-                    (Some(p), None) => (p - f0) / h,
-                    (None, Some(m)) => (f0 - m) / h,
-                    (None, None) => 0.0,
-                };
+                g[k] = difference_ends(&plus, &minus, &f0, h).map_or(0.0, |(p, m, width)| (p - m) / width);
                 xp[k] = x[k];
             }
         }
@@ -631,21 +620,20 @@ impl<'a> Evaluator<'a> {
         let free = self.slsqp(start, x0, max_evaluations);
         let mut evaluations = free.evaluations;
         let mut from = if free.feasible { free.x.clone() } else { x0.to_vec() };
-        let mut best = Some(free);
+        let mut best = free;
         let mut trust = POLISH_TRUST;
         for _ in 0..POLISH_ROUNDS {
             let run = self.slsqp_in(start, &from, budget, Some(trust));
             evaluations += run.evaluations;
-            if best.as_ref().is_none_or(|b| better(&run, b)) {
+            if better(&run, &best) {
                 from = run.x.clone();
-                best = Some(run);
+                best = run;
                 trust *= 2.0;
             } else {
                 trust *= 0.25;
             }
         }
         self.set_margin(0.0);
-        let mut best = best.expect("at least one round");
         best.evaluations = evaluations;
         best
     }
@@ -662,7 +650,7 @@ impl<'a> Evaluator<'a> {
         let cons: Vec<&dyn cobyla::Func<()>> = closures.iter().map(|c| c.as_ref()).collect();
         // initial steps: 20 % of each radius ratio, 0.1 rad of each angle
         let ratios = self.family.radius_count() - 1;
-        let rho: Vec<f64> = x0.iter().enumerate().map(|(k, _)| if k < ratios { 0.2 } else { 0.1 }).collect();
+        let rho: Vec<f64> = (0..x0.len()).map(|k| if k < ratios { 0.2 } else { 0.1 }).collect();
         let tols = cobyla::StopTols { ftol_rel: 1e-11, xtol_rel: 1e-10, ..Default::default() };
         let out = cobyla::minimize(
             |x: &[f64], _: &mut ()| self.raw_objective(&self.family.expand(x)).map_or(INVALID_OBJECTIVE, |v| v / scale),
@@ -693,7 +681,7 @@ struct Preconditioner {
 impl Preconditioner {
     fn identity(z0: &[f64]) -> Self {
         let n = z0.len();
-        Self { origin: z0.to_vec(), t: (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect() }
+        Self { origin: z0.to_vec(), t: identity_matrix(n) }
     }
 
     /// T = V |Λ|^(-1/2) of the symmetric `hess` = V Λ Vᵀ, |λ| floored at [`HESSIAN_FLOOR`]
@@ -747,11 +735,16 @@ impl Preconditioner {
     }
 }
 
+/// The n × n identity, row-major.
+fn identity_matrix(n: usize) -> Vec<Vec<f64>> {
+    (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect()
+}
+
 /// Eigen decomposition of a symmetric matrix by cyclic Jacobi rotations: (eigenvalues,
 /// eigenvectors as the columns of a row-major matrix).
 fn symmetric_eigen(mut a: Vec<Vec<f64>>) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = a.len();
-    let mut v: Vec<Vec<f64>> = (0..n).map(|r| (0..n).map(|c| if r == c { 1.0 } else { 0.0 }).collect()).collect();
+    let mut v = identity_matrix(n);
     for _sweep in 0..100 {
         let off: f64 = (0..n).flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j))).map(|(i, j)| a[i][j] * a[i][j]).sum();
         let diag: f64 = (0..n).map(|i| a[i][i] * a[i][i]).sum();
@@ -993,6 +986,18 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
     })
 }
 
+/// The ends of a finite difference of step `h` about a point with value `center`: central
+/// (plus, minus, 2h) where both evaluations exist, one-sided with the centre at the edge of
+/// the valid region (no closed section on one side), None where neither exists.
+fn difference_ends<'a, T>(plus: &'a Option<T>, minus: &'a Option<T>, center: &'a T, h: f64) -> Option<(&'a T, &'a T, f64)> {
+    match (plus, minus) {
+        (Some(p), Some(m)) => Some((p, m, 2.0 * h)),
+        (Some(p), None) => Some((p, center, h)),
+        (None, Some(m)) => Some((center, m, h)),
+        (None, None) => None,
+    }
+}
+
 /// Whether local result `a` beats `b`: feasible before infeasible, then the lower objective,
 /// or among infeasible ones the smaller violation.
 fn better(a: &LocalRun, b: &LocalRun) -> bool {
@@ -1040,36 +1045,6 @@ pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits,
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// Solution of the dense system a x = b by Gaussian elimination with partial pivoting (None
-    /// if a pivot is below 1e-12 times the largest entry).
-    fn solve_dense(a: &mut [Vec<f64>], b: &mut [f64]) -> Option<Vec<f64>> {
-        let n = b.len();
-        let big = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-        if !(big > 0.0 && big.is_finite()) {
-            return None;
-        }
-        for col in 0..n {
-            let p = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-            if a[p][col].abs() < 1e-12 * big {
-                return None;
-            }
-            a.swap(col, p);
-            b.swap(col, p);
-            for r in col + 1..n {
-                let f = a[r][col] / a[col][col];
-                for c in col..n {
-                    a[r][c] -= f * a[col][c];
-                }
-                b[r] -= f * b[col];
-            }
-        }
-        let mut x = vec![0.0; n];
-        for r in (0..n).rev() {
-            x[r] = (b[r] - (r + 1..n).map(|c| a[r][c] * x[c]).sum::<f64>()) / a[r][r];
-        }
-        Some(x)
-    }
 
     fn matmul(a: &[Vec<f64>], b: &[Vec<f64>]) -> Vec<Vec<f64>> {
         let n = a.len();
@@ -1156,24 +1131,12 @@ mod tests {
         assert!(p.z(&w, &tight).iter().zip(&tight).all(|(v, b)| (b.0..=b.1).contains(v)));
         let wb = p.w_bounds(&tight);
         // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0), by solving T w = z - z0
-        let mut t = p.t.clone();
-        let mut rhs = vec![0.15; 7];
-        let wc = solve_dense(&mut t, &mut rhs).unwrap();
+        let mut t: Vec<f64> = p.t.iter().flatten().copied().collect();
+        let mut wc = vec![0.15; 7];
+        assert!(crate::vehicle::bodies::solve_in_place(7, &mut t, &mut wc));
         for (v, b) in wc.iter().zip(&wb) {
             assert!(*v >= b.0 && *v <= b.1, "{v} outside {b:?}");
         }
     }
-
-    #[test]
-    fn dense_solve_matches_a_known_solution_and_refuses_singular_systems() {
-        let mut a = vec![vec![2.0, 1.0, 0.0], vec![1.0, 3.0, 1.0], vec![0.0, 1.0, 4.0]];
-        let x = [1.0, -2.0, 0.5];
-        let mut b: Vec<f64> = a.iter().map(|r| r.iter().zip(&x).map(|(p, q)| p * q).sum()).collect();
-        let got = solve_dense(&mut a, &mut b).unwrap();
-        for (g, w) in got.iter().zip(&x) {
-            assert!((g - w).abs() < 1e-14);
-        }
-        let mut s = vec![vec![1.0, 2.0], vec![2.0, 4.0]];
-        assert!(solve_dense(&mut s, &mut [1.0, 2.0]).is_none());
-    }
 }
+
