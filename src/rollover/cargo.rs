@@ -5,7 +5,7 @@
 use super::params::VehicleParams;
 use super::RolloverError;
 use crate::geometry::{Section, Vec2};
-use crate::slosh::roll_plane::{check_fill, roll_plane_shift, StaticLiquid};
+use crate::slosh::roll_plane::{roll_plane_shift, StaticLiquid};
 use crate::slosh::SloshError;
 use crate::STANDARD_GRAVITY;
 
@@ -30,23 +30,22 @@ pub trait RollPlaneCargo: std::fmt::Debug + Send + Sync {
 #[derive(Debug, Clone)]
 pub struct QuasiStaticLiquid {
     section: Section,
-    /// Fill volume ratio β = wetted area / section area, in (0, 1].
-    fill: f64,
-    /// The static liquid (solved once; it starts every tilted-surface search).
+    /// The static liquid at fill ratio β (solved once; it starts every tilted-surface
+    /// search).
     liquid: StaticLiquid,
 }
 
 impl QuasiStaticLiquid {
     pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
-        let fill = check_fill(fill)?;
         let liquid = StaticLiquid::solve(&section, fill)?;
-        Ok(Self { section, fill, liquid })
+        Ok(Self { section, liquid })
     }
     pub fn section(&self) -> &Section {
         &self.section
     }
+    /// Fill volume ratio β = wetted area / section area, in (0, 1].
     pub fn fill(&self) -> f64 {
-        self.fill
+        self.liquid.fill()
     }
 }
 
@@ -54,11 +53,11 @@ impl RollPlaneCargo for QuasiStaticLiquid {
     fn cg(&self, lateral_accel_g: f64, roll: f64) -> Result<Vec2, RolloverError> {
         if !lateral_accel_g.is_finite() || !roll.is_finite() {
             // same typed error as the load-shift library
-            return Ok(roll_plane_shift(&self.section, self.fill, lateral_accel_g, roll)?.cg);
+            return Ok(roll_plane_shift(&self.section, self.fill(), lateral_accel_g, roll)?.cg);
         }
         let (s, c) = (lateral_accel_g.atan() + roll).sin_cos();
         let (_, moments, _) = self.liquid.tilted(&self.section, Vec2::new(s, c))?;
-        moments.centroid().ok_or(RolloverError::Slosh(SloshError::FillOutOfRange(self.fill)))
+        moments.centroid().ok_or(RolloverError::Slosh(SloshError::FillOutOfRange(self.fill())))
     }
 }
 
