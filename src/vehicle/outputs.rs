@@ -9,44 +9,137 @@ use crate::vehicle::tire_force::TireForceModel;
 /// A wheel is lifted off below this normal load, N.
 pub const LIFT_OFF_LOAD: f64 = 1.0;
 
-/// Output names, in the order of [`output_values`]. Wheel-end index k: axle i left = 2 i,
-/// right = 2 i + 1 (axles front to rear).
-pub fn output_names(n_wheels: usize) -> Vec<String> {
-    let mut n: Vec<String> = [
-        // m/s2, kinematic acceleration of the sprung c.g. (tractor; empty trailer), body frame, +y left
-        "tractor.ay",
-        "trailer.ay",
-        // rad/s, Euler yaw rate, + = turning left
-        "tractor.yaw_rate",
-        "trailer.yaw_rate",
-        // rad, + = right side down
-        "tractor.roll",
-        "trailer.roll",
-        // rad, tractor yaw - trailer yaw (+ in a steady left turn)
-        "articulation",
-        // m/s, horizontal speed of the tractor c.g.
-        "tractor.speed",
-        // m, earth frame (start: steer axle at x = 0), tractor sprung c.g.
-        "tractor.x",
-        "tractor.y",
-        // (Fz_right - Fz_left) / (Fz_right + Fz_left) over the trailer axles, + = load to the right
-        "trailer.ltr",
-        // m, cargo c.g. in the tank frame (origin: lowest point of the section at mid-length)
-        "cargo.cg.x",
-        "cargo.cg.y",
-        "cargo.cg.z",
-        // 1 when every wheel on one side of the trailer axles has lifted off (thesis criterion)
-        "rollover",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for q in ["wheel.omega", "wheel.slip", "wheel.Fz", "wheel.dlf", "wheel.speed", "brake.chamber_pressure"] {
-        for k in 0..n_wheels {
-            n.push(format!("{q}[{k}]"));
+/// One named output of the dynamic model: a slot of [`output_values`]. Per-wheel-end
+/// quantities carry the wheel-end index k (axle i left = 2 i, right = 2 i + 1, axles front to
+/// rear). Units and signs are those of the FMU variables of the same [`Output::name`]
+/// (src/fmi/tank_vehicle.rs states each one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Output {
+    /// m/s2, kinematic acceleration of the tractor sprung c.g. along its body y axis, + left.
+    TractorAy,
+    /// m/s2, the same for the (empty) semitrailer sprung c.g.
+    TrailerAy,
+    /// rad/s, Euler yaw rate of the tractor, + turning left.
+    TractorYawRate,
+    /// rad/s, Euler yaw rate of the semitrailer.
+    TrailerYawRate,
+    /// rad, tractor roll, + right side down.
+    TractorRoll,
+    /// rad, semitrailer roll, + right side down.
+    TrailerRoll,
+    /// rad, tractor yaw - trailer yaw (+ in a steady left turn).
+    Articulation,
+    /// m/s, horizontal speed of the tractor c.g.
+    TractorSpeed,
+    /// m, earth-frame x of the tractor sprung c.g.
+    TractorX,
+    /// m, earth-frame y of the tractor sprung c.g.
+    TractorY,
+    /// (Fz_right - Fz_left) / (Fz_right + Fz_left) over the trailer axles, + load to the right.
+    TrailerLtr,
+    /// m, cargo c.g. x in the tank frame (origin: lowest point of the section at mid-length).
+    CargoCgX,
+    /// m, cargo c.g. y in the tank frame.
+    CargoCgY,
+    /// m, cargo c.g. z in the tank frame.
+    CargoCgZ,
+    /// 1 when every wheel on one side of the trailer axles has lifted off (thesis criterion), else 0.
+    Rollover,
+    /// rad/s, spin speed of wheel end k.
+    WheelOmega(usize),
+    /// Longitudinal slip of wheel end k.
+    WheelSlip(usize),
+    /// N, tire normal load of wheel end k.
+    WheelFz(usize),
+    /// Dynamic load factor of wheel end k: Fz / its static Fz at t = 0.
+    WheelDlf(usize),
+    /// m/s, circumferential speed omega x effective rolling radius of wheel end k.
+    WheelSpeed(usize),
+    /// Pa (gauge), brake chamber pressure of wheel end k.
+    ChamberPressure(usize),
+}
+
+/// The scalar outputs, in slot order.
+const SCALAR_OUTPUTS: [Output; 15] = [
+    Output::TractorAy,
+    Output::TrailerAy,
+    Output::TractorYawRate,
+    Output::TrailerYawRate,
+    Output::TractorRoll,
+    Output::TrailerRoll,
+    Output::Articulation,
+    Output::TractorSpeed,
+    Output::TractorX,
+    Output::TractorY,
+    Output::TrailerLtr,
+    Output::CargoCgX,
+    Output::CargoCgY,
+    Output::CargoCgZ,
+    Output::Rollover,
+];
+
+/// The per-wheel-end output groups, in slot order (each group has one slot per wheel end).
+const WHEEL_OUTPUTS: [fn(usize) -> Output; 6] =
+    [Output::WheelOmega, Output::WheelSlip, Output::WheelFz, Output::WheelDlf, Output::WheelSpeed, Output::ChamberPressure];
+
+impl Output {
+    /// Every output of a vehicle with `n_wheels` wheel ends, in slot order: the scalars, then
+    /// each per-wheel group for k = 0..n_wheels.
+    pub fn all(n_wheels: usize) -> Vec<Output> {
+        let mut all = SCALAR_OUTPUTS.to_vec();
+        for group in WHEEL_OUTPUTS {
+            all.extend((0..n_wheels).map(group));
+        }
+        all
+    }
+
+    /// The output's name (the FMU variable name, e.g. `tractor.ay`, `wheel.omega[3]`).
+    pub fn name(self) -> String {
+        let (group, k) = match self {
+            Output::TractorAy => return "tractor.ay".into(),
+            Output::TrailerAy => return "trailer.ay".into(),
+            Output::TractorYawRate => return "tractor.yaw_rate".into(),
+            Output::TrailerYawRate => return "trailer.yaw_rate".into(),
+            Output::TractorRoll => return "tractor.roll".into(),
+            Output::TrailerRoll => return "trailer.roll".into(),
+            Output::Articulation => return "articulation".into(),
+            Output::TractorSpeed => return "tractor.speed".into(),
+            Output::TractorX => return "tractor.x".into(),
+            Output::TractorY => return "tractor.y".into(),
+            Output::TrailerLtr => return "trailer.ltr".into(),
+            Output::CargoCgX => return "cargo.cg.x".into(),
+            Output::CargoCgY => return "cargo.cg.y".into(),
+            Output::CargoCgZ => return "cargo.cg.z".into(),
+            Output::Rollover => return "rollover".into(),
+            Output::WheelOmega(k) => ("wheel.omega", k),
+            Output::WheelSlip(k) => ("wheel.slip", k),
+            Output::WheelFz(k) => ("wheel.Fz", k),
+            Output::WheelDlf(k) => ("wheel.dlf", k),
+            Output::WheelSpeed(k) => ("wheel.speed", k),
+            Output::ChamberPressure(k) => ("brake.chamber_pressure", k),
+        };
+        format!("{group}[{k}]")
+    }
+
+    /// The output's slot in [`output_values`] for a vehicle with `n_wheels` wheel ends;
+    /// `None` for a wheel-end index k >= `n_wheels`.
+    pub fn index(self, n_wheels: usize) -> Option<usize> {
+        let wheel_slot = |group: usize, k: usize| (k < n_wheels).then_some(SCALAR_OUTPUTS.len() + group * n_wheels + k);
+        match self {
+            Output::WheelOmega(k) => wheel_slot(0, k),
+            Output::WheelSlip(k) => wheel_slot(1, k),
+            Output::WheelFz(k) => wheel_slot(2, k),
+            Output::WheelDlf(k) => wheel_slot(3, k),
+            Output::WheelSpeed(k) => wheel_slot(4, k),
+            Output::ChamberPressure(k) => wheel_slot(5, k),
+            scalar => SCALAR_OUTPUTS.iter().position(|&s| s == scalar),
         }
     }
-    n
+}
+
+/// Output names, in the order of [`output_values`] ([`Output::all`]).
+pub fn output_names(n_wheels: usize) -> Vec<String> {
+    Output::all(n_wheels).into_iter().map(Output::name).collect()
 }
 
 /// Output values (see [`output_names`]); `static_fz` are the wheel loads at t = 0 for the DLF.
@@ -101,4 +194,33 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
         v.push(x[lay.brake(k)]);
     }
     v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slots_follow_the_order_of_all() {
+        for n in [4, 12] {
+            let all = Output::all(n);
+            assert_eq!(all.len(), 15 + 6 * n);
+            for (slot, o) in all.iter().enumerate() {
+                assert_eq!(o.index(n), Some(slot), "{o:?}");
+            }
+            assert_eq!(Output::WheelFz(n).index(n), None);
+        }
+    }
+
+    #[test]
+    fn names_are_unique_and_indexed() {
+        let names = output_names(12);
+        assert_eq!(names[0], "tractor.ay");
+        assert_eq!(names[15], "wheel.omega[0]");
+        assert_eq!(names[15 + 5 * 12 + 11], "brake.chamber_pressure[11]");
+        let mut sorted = names.clone();
+        sorted.sort();
+        sorted.dedup();
+        assert_eq!(sorted.len(), names.len());
+    }
 }
