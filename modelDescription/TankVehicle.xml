@@ -526,6 +526,10 @@
     <ScalarVariable name="brake.chamber_pressure[11]" valueReference="411" description="brake chamber pressure of wheel end 11 (trailer axle 3, right), gauge; brake torque = gain x max(0, pressure - push-out pressure 35 kPa)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa" displayUnit="kPa"/>
     </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="tire.file" valueReference="8" description="optional MF 5.x tire property file (.tir) of every wheel end; empty = the shipped truck tire data/335_65R22_5_G275MSA_95psi.tir (embedded); a relative path is taken from the importer&apos;s working directory" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

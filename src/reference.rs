@@ -21,7 +21,9 @@
 //! (see [`crate::packaging`]); tests/reference_files.rs keeps the shipped files equal to a
 //! fresh generation.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
+use crate::fmi::model::ModelInfo;
 use crate::fmi::{tank_slosh, tank_vehicle};
 use crate::geometry::catalog;
 use crate::slosh::loads::{Cargo, CargoInput, CargoMode};
@@ -31,8 +33,15 @@ use crate::simulation::runner::{run_held, INTERNAL_STEP};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
-/// Models with reference results.
-pub const MODELS: [&str; 2] = ["TankSlosh", "TankVehicle"];
+/// The generator of each model's reference results (the models whose `ModelInfo` says
+/// `has_reference`; a test checks that the two agree).
+const GENERATORS: [(&ModelInfo, fn() -> Result<ReferenceFiles, ReferenceError>); 2] =
+    [(&tank_slosh::INFO, tank_slosh), (&tank_vehicle::INFO, tank_vehicle)];
+
+/// The model identifiers of the product models with reference results.
+pub fn models() -> Vec<&'static str> {
+    crate::fmi::product_models().into_iter().filter(|m| m.has_reference).map(|m| m.model_identifier).collect()
+}
 /// Folder of the reference files inside an FMU.
 pub const FMU_FOLDER: &str = "extra/reference";
 /// Relative tolerance written to the .opt files: a master replaying the input table with the
@@ -80,28 +89,64 @@ const VEHICLE_OUTPUTS: [&str; 10] = [
     "wheel.slip[6]",
 ];
 
+/// Failures of generating, reading or comparing reference files; each names the model or file.
 #[derive(Debug, Error)]
 pub enum ReferenceError {
-    #[error("unknown model {0:?}; reference results exist for TankSlosh and TankVehicle")]
-    UnknownModel(String),
+    /// A model without reference results.
+    #[error("unknown model {0:?}; reference results exist for {1:?}")]
+    UnknownModel(String, Vec<&'static str>),
+    /// The library run for a model failed.
     #[error("{model}: {reason}")]
-    Model { model: &'static str, reason: String },
+    Model {
+        /// The model.
+        model: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// A file could not be written.
     #[error("cannot write {path}: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A shipped file could not be read.
     #[error("cannot read {path} (generate it with `cargo run --release -- reference`): {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A CSV file does not parse.
     #[error("{file}: {reason}")]
-    Parse { file: String, reason: String },
+    Parse {
+        /// The file.
+        file: String,
+        /// Why.
+        reason: String,
+    },
+    /// A shipped file differs from a fresh generation.
     #[error("{file} differs from a fresh generation: {reason}; regenerate with `cargo run --release -- reference`")]
-    Mismatch { file: String, reason: String },
+    Mismatch {
+        /// The file.
+        file: String,
+        /// The first difference.
+        reason: String,
+    },
 }
 
 /// The three files of one model, as text.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReferenceFiles {
+    /// The model identifier.
     pub model: &'static str,
+    /// `<Model>_in.csv`.
     pub input_csv: String,
+    /// `<Model>_ref.csv`.
     pub ref_csv: String,
+    /// `<Model>_ref.opt`.
     pub ref_opt: String,
 }
 
@@ -257,19 +302,19 @@ fn tank_vehicle() -> Result<ReferenceFiles, ReferenceError> {
     Ok(ReferenceFiles { model: "TankVehicle", input_csv: csv(&in_cols, &inputs), ref_csv: csv(&out_cols, &outputs), ref_opt: opt() })
 }
 
-/// Generate the reference files of `model` (TankSlosh or TankVehicle).
+/// Generate the reference files of `model` (a model identifier of [`models`]).
 pub fn generate(model: &str) -> Result<ReferenceFiles, ReferenceError> {
-    match model {
-        "TankSlosh" => tank_slosh(),
-        "TankVehicle" => tank_vehicle(),
-        other => Err(ReferenceError::UnknownModel(other.into())),
-    }
+    let (_, generator) = GENERATORS
+        .iter()
+        .find(|(info, _)| info.model_identifier == model && info.has_reference)
+        .ok_or_else(|| ReferenceError::UnknownModel(model.into(), models()))?;
+    generator()
 }
 
-/// Write `<dir>/<Model>/<files>` for every model of [`MODELS`]; returns the paths written.
+/// Write `<dir>/<Model>/<files>` for every model of [`models`]; returns the paths written.
 pub fn write_all(dir: &Path) -> Result<Vec<PathBuf>, ReferenceError> {
     let mut written = Vec::new();
-    for model in MODELS {
+    for model in models() {
         let files = generate(model)?;
         let sub = dir.join(model);
         std::fs::create_dir_all(&sub).map_err(|source| ReferenceError::Write { path: sub.clone(), source })?;
@@ -298,7 +343,9 @@ pub fn read_shipped(reference_dir: &Path, model: &str) -> Result<Vec<(String, Ve
 /// A parsed cross-check CSV: unquoted column names and rows.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
+    /// Column names.
     pub columns: Vec<String>,
+    /// Rows of values, one per line.
     pub rows: Vec<Vec<f64>>,
 }
 

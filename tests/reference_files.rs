@@ -4,7 +4,7 @@
 //! column's largest magnitude; the files carry 13 significant digits, so a change of the
 //! model or the maneuver shows, while a last-digit difference of another libm does not).
 use std::path::Path;
-use tankdyn::reference::{compare_tables, file_names, generate, parse_csv, read_shipped, MODELS, REL_TOL};
+use tankdyn::reference::{compare_tables, file_names, generate, models, parse_csv, read_shipped, REL_TOL};
 
 const GOLDEN_TOL: f64 = 1e-9;
 
@@ -14,7 +14,7 @@ fn reference_dir() -> std::path::PathBuf {
 
 #[test]
 fn shipped_reference_files_equal_a_fresh_generation() {
-    for model in MODELS {
+    for model in models() {
         let fresh = generate(model).unwrap();
         let shipped = read_shipped(&reference_dir(), model).unwrap();
         assert_eq!(shipped.len(), 3);
@@ -35,7 +35,7 @@ fn shipped_reference_files_equal_a_fresh_generation() {
 
 #[test]
 fn reference_files_follow_the_cross_check_layout() {
-    for model in MODELS {
+    for model in models() {
         let f = generate(model).unwrap();
         assert_eq!(file_names(model), [format!("{model}_in.csv"), format!("{model}_ref.csv"), format!("{model}_ref.opt")]);
         // quoted headers, time first, at most 10 variables

@@ -9,9 +9,11 @@
 //! `data/vehicle_dynamic.toml` (checked by a test), and the observer of each channel uses
 //! that file's brake lags of its axle.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
 use super::state::{read_treadle_history, write_treadle_history, StateBytesError, StateReader, StateWriter};
+use super::table::{self, element, field, Binding, Row, TableModel};
 use super::variables::{
     BaseUnit, Causality, DisplayUnit, Initial, Kind, Unit, Value, Variability, Variable, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, SECOND,
@@ -45,6 +47,7 @@ pub const RADIAN_PER_SECOND: Unit = Unit {
 };
 
 /// Value references.
+#[allow(missing_docs)]
 pub mod vr {
     pub const ENABLE: u32 = 0;
     pub const WHEEL_RADIUS: u32 = 1;
@@ -74,13 +77,26 @@ pub mod vr {
     pub const CHAMBER_ESTIMATE: u32 = 700;
 }
 
-/// Parameters of the controller: non-negative, optional unit.
-const fn real_param(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, start: f64, description: &'static str) -> Variable {
-    Variable::real_parameter_in(name, value_reference, unit, start, Some(0.0), None, description)
+/// A parameter row of the controller: non-negative, optional unit.
+const fn real_param(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, start: f64, binding: Binding<AbsModel>, description: &'static str) -> Row<AbsModel> {
+    Row { variable: Variable::real_parameter_in(name, value_reference, unit, start, Some(0.0), None, description), binding }
 }
 
-const fn real_out(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, description: &'static str) -> Variable {
-    Variable::real_output_in(name, value_reference, unit, None, description)
+/// An output row of one channel.
+const fn real_out(name: &'static str, value_reference: u32, unit: Option<&'static Unit>, slot: AbsOutput, description: &'static str) -> Row<AbsModel> {
+    Row { variable: Variable::real_output_in(name, value_reference, unit, None, description), binding: Binding::Output(slot) }
+}
+
+/// An output of the controller (k: the channel = wheel end).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum AbsOutput {
+    Active,
+    PressureCmd(usize),
+    Override(usize),
+    Slip(usize),
+    WheelAccel(usize),
+    Phase(usize),
+    ChamberEstimate(usize),
 }
 
 const D: AbsDefaults = AbsDefaults::get();
@@ -127,46 +143,58 @@ impl AbsDefaults {
 macro_rules! abs_variables {
     ($($k:literal)*) => {
         [
-            Variable {
-                name: "abs.enable",
-                value_reference: vr::ENABLE,
-                description: "ABS on; off = every channel passes the treadle (override false), for runs without ABS",
-                causality: Causality::Parameter,
-                variability: Variability::Tunable,
-                initial: Some(Initial::Exact),
-                kind: Kind::Boolean { start: Some(true) },
+            Row {
+                variable: Variable {
+                    name: "abs.enable",
+                    value_reference: vr::ENABLE,
+                    description: "ABS on; off = every channel passes the treadle (override false), for runs without ABS",
+                    causality: Causality::Parameter,
+                    variability: Variability::Tunable,
+                    initial: Some(Initial::Exact),
+                    kind: Kind::Boolean { start: Some(true) },
+                },
+                binding: field!(Boolean, params.enabled),
             },
-            real_param("wheel.radius", vr::WHEEL_RADIUS, Some(&METRE), D.wheel_radius, "effective rolling radius turning wheel.omega into peripheral speed (TankVehicle tire: r0 - deflection/3 = 0.488-0.493 m)"),
-            real_param("abs.cycle_time", vr::CYCLE_TIME, Some(&SECOND), D.cycle_time, "controller sampling period (engineering choice)"),
-            real_param("abs.decel_threshold", vr::DECEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.decel, "-a: wheel-peripheral deceleration threshold, magnitude (engineering choice calibrated on TankVehicle, docs/abs.md)"),
-            real_param("abs.accel_threshold", vr::ACCEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.accel, "+a: re-acceleration threshold (engineering choice)"),
-            real_param("abs.accel_threshold_high", vr::ACCEL_THRESHOLD_HIGH, Some(&METRE_PER_SECOND_SQUARED), D.accel_high, "+A: high re-acceleration threshold, > +a (engineering choice)"),
-            real_param("abs.slip_threshold", vr::SLIP_THRESHOLD, None, D.slip, "lambda_1: brake-slip switching threshold, magnitude of the slip (engineering choice below the tires' Fx peak, docs/abs.md)"),
-            real_param("abs.slip_lock", vr::SLIP_LOCK, None, D.slip_lock, "deep brake slip that releases without deceleration (engineering choice)"),
-            real_param("abs.min_speed", vr::MIN_SPEED, Some(&METRE_PER_SECOND), D.min_speed, "vehicle speed below which the ABS is passive (about 7 km/h)"),
-            real_param("abs.min_treadle", vr::MIN_TREADLE, Some(&PASCAL), D.min_treadle, "treadle pressure below which the ABS is passive (brake push-out pressure)"),
-            real_param("abs.accel_filter_time", vr::ACCEL_FILTER_TIME, Some(&SECOND), D.filter, "time constant of the low-pass on the differentiated wheel speed (engineering choice)"),
-            real_param("abs.apply_rate", vr::APPLY_RATE, Some(&PASCAL_PER_SECOND), D.apply, "command rise rate after a strong re-acceleration (+A) (engineering choice)"),
-            real_param("abs.reapply_rate", vr::REAPPLY_RATE, Some(&PASCAL_PER_SECOND), D.reapply, "mean rise rate of the stepped re-apply (engineering choice)"),
-            real_param("abs.recover_time", vr::RECOVER_TIME, Some(&SECOND), D.recover, "longest hold with slip above lambda_1 and no re-acceleration before a new release (engineering choice)"),
-            real_param("abs.exit_time", vr::EXIT_TIME, Some(&SECOND), D.exit, "time at the treadle demand after which a channel leaves ABS control (engineering choice)"),
-            Variable::real_input("vehicle.speed", vr::VEHICLE_SPEED, &METRE_PER_SECOND, Some("km/h"), 0.0, "reference speed for the slip (connect TankVehicle tractor.speed), >= 0"),
-            Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0, "treadle (foot-valve) pressure, gauge; the same signal TankVehicle receives"),
-            Variable::discrete_output("abs.active", vr::ACTIVE, Kind::Boolean { start: None }, "true while any channel overrides the treadle"),
-            $(Variable::real_input(concat!("wheel.omega[", $k, "]"), vr::OMEGA + $k, &RADIAN_PER_SECOND, None, 0.0, concat!("spin of wheel end ", $k, " (TankVehicle wheel.omega[", $k, "]), positive rolling forward")),)*
-            $(real_out(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, Some(&PASCAL), concat!("chamber pressure command of wheel end ", $k, " (to TankVehicle brake.pressure_cmd[", $k, "]); the treadle when not overriding")),)*
-            $(Variable::discrete_output(concat!("brake.override[", $k, "]"), vr::OVERRIDE + $k, Kind::Boolean { start: None }, concat!("ABS controls wheel end ", $k, " (to TankVehicle brake.override[", $k, "])")),)*
-            $(real_out(concat!("abs.slip[", $k, "]"), vr::SLIP + $k, None, concat!("longitudinal slip of wheel end ", $k, " seen by the ABS, (omega r - v) / v, negative braking")),)*
-            $(real_out(concat!("abs.wheel_accel[", $k, "]"), vr::WHEEL_ACCEL + $k, Some(&METRE_PER_SECOND_SQUARED), concat!("filtered peripheral acceleration of wheel end ", $k, ", positive speeding up")),)*
-            $(Variable::discrete_output(concat!("abs.phase[", $k, "]"), vr::PHASE + $k, Kind::Integer { start: None, min: Some(0), max: Some(5) }, concat!("control phase of wheel end ", $k, ": 0 inactive, 1 hold, 2 release, 3 hold (recovering), 4 fast apply, 5 stepped re-apply")),)*
-            $(real_out(concat!("abs.chamber_estimate[", $k, "]"), vr::CHAMBER_ESTIMATE + $k, Some(&PASCAL), concat!("observer estimate of the chamber pressure of wheel end ", $k)),)*
+            real_param("wheel.radius", vr::WHEEL_RADIUS, Some(&METRE), D.wheel_radius, field!(Real, params.wheel_radius), "effective rolling radius turning wheel.omega into peripheral speed (TankVehicle tire: r0 - deflection/3 = 0.488-0.493 m)"),
+            real_param("abs.cycle_time", vr::CYCLE_TIME, Some(&SECOND), D.cycle_time, field!(Real, params.cycle_time), "controller sampling period (engineering choice)"),
+            real_param("abs.decel_threshold", vr::DECEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.decel, field!(Real, params.decel_threshold), "-a: wheel-peripheral deceleration threshold, magnitude (engineering choice calibrated on TankVehicle, docs/abs.md)"),
+            real_param("abs.accel_threshold", vr::ACCEL_THRESHOLD, Some(&METRE_PER_SECOND_SQUARED), D.accel, field!(Real, params.accel_threshold), "+a: re-acceleration threshold (engineering choice)"),
+            real_param("abs.accel_threshold_high", vr::ACCEL_THRESHOLD_HIGH, Some(&METRE_PER_SECOND_SQUARED), D.accel_high, field!(Real, params.accel_threshold_high), "+A: high re-acceleration threshold, > +a (engineering choice)"),
+            real_param("abs.slip_threshold", vr::SLIP_THRESHOLD, None, D.slip, field!(Real, params.slip_threshold), "lambda_1: brake-slip switching threshold, magnitude of the slip (engineering choice below the tires' Fx peak, docs/abs.md)"),
+            real_param("abs.slip_lock", vr::SLIP_LOCK, None, D.slip_lock, field!(Real, params.slip_lock), "deep brake slip that releases without deceleration (engineering choice)"),
+            real_param("abs.min_speed", vr::MIN_SPEED, Some(&METRE_PER_SECOND), D.min_speed, field!(Real, params.min_speed), "vehicle speed below which the ABS is passive (about 7 km/h)"),
+            real_param("abs.min_treadle", vr::MIN_TREADLE, Some(&PASCAL), D.min_treadle, field!(Real, params.min_treadle), "treadle pressure below which the ABS is passive (brake push-out pressure)"),
+            real_param("abs.accel_filter_time", vr::ACCEL_FILTER_TIME, Some(&SECOND), D.filter, field!(Real, params.accel_filter_time), "time constant of the low-pass on the differentiated wheel speed (engineering choice)"),
+            real_param("abs.apply_rate", vr::APPLY_RATE, Some(&PASCAL_PER_SECOND), D.apply, field!(Real, params.apply_rate), "command rise rate after a strong re-acceleration (+A) (engineering choice)"),
+            real_param("abs.reapply_rate", vr::REAPPLY_RATE, Some(&PASCAL_PER_SECOND), D.reapply, field!(Real, params.reapply_rate), "mean rise rate of the stepped re-apply (engineering choice)"),
+            real_param("abs.recover_time", vr::RECOVER_TIME, Some(&SECOND), D.recover, field!(Real, params.recover_time), "longest hold with slip above lambda_1 and no re-acceleration before a new release (engineering choice)"),
+            real_param("abs.exit_time", vr::EXIT_TIME, Some(&SECOND), D.exit, field!(Real, params.exit_time), "time at the treadle demand after which a channel leaves ABS control (engineering choice)"),
+            Row { variable: Variable::real_input("vehicle.speed", vr::VEHICLE_SPEED, &METRE_PER_SECOND, Some("km/h"), 0.0, "reference speed for the slip (connect TankVehicle tractor.speed), >= 0"), binding: field!(Real, vehicle_speed) },
+            Row { variable: Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0, "treadle (foot-valve) pressure, gauge; the same signal TankVehicle receives"), binding: field!(Real, treadle) },
+            Row { variable: Variable::discrete_output("abs.active", vr::ACTIVE, Kind::Boolean { start: None }, "true while any channel overrides the treadle"), binding: Binding::Output(AbsOutput::Active) },
+            $(Row { variable: Variable::real_input(concat!("wheel.omega[", $k, "]"), vr::OMEGA + $k, &RADIAN_PER_SECOND, None, 0.0, concat!("spin of wheel end ", $k, " (TankVehicle wheel.omega[", $k, "]), positive rolling forward")), binding: element!(Real, omega[$k]) },)*
+            $(real_out(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, Some(&PASCAL), AbsOutput::PressureCmd($k), concat!("chamber pressure command of wheel end ", $k, " (to TankVehicle brake.pressure_cmd[", $k, "]); the treadle when not overriding")),)*
+            $(Row { variable: Variable::discrete_output(concat!("brake.override[", $k, "]"), vr::OVERRIDE + $k, Kind::Boolean { start: None }, concat!("ABS controls wheel end ", $k, " (to TankVehicle brake.override[", $k, "])")), binding: Binding::Output(AbsOutput::Override($k)) },)*
+            $(real_out(concat!("abs.slip[", $k, "]"), vr::SLIP + $k, None, AbsOutput::Slip($k), concat!("longitudinal slip of wheel end ", $k, " seen by the ABS, (omega r - v) / v, negative braking")),)*
+            $(real_out(concat!("abs.wheel_accel[", $k, "]"), vr::WHEEL_ACCEL + $k, Some(&METRE_PER_SECOND_SQUARED), AbsOutput::WheelAccel($k), concat!("filtered peripheral acceleration of wheel end ", $k, ", positive speeding up")),)*
+            $(Row { variable: Variable::discrete_output(concat!("abs.phase[", $k, "]"), vr::PHASE + $k, Kind::Integer { start: None, min: Some(0), max: Some(5) }, concat!("control phase of wheel end ", $k, ": 0 inactive, 1 hold, 2 release, 3 hold (recovering), 4 fast apply, 5 stepped re-apply")), binding: Binding::Output(AbsOutput::Phase($k)) },)*
+            $(real_out(concat!("abs.chamber_estimate[", $k, "]"), vr::CHAMBER_ESTIMATE + $k, Some(&PASCAL), AbsOutput::ChamberEstimate($k), concat!("observer estimate of the chamber pressure of wheel end ", $k)),)*
         ]
     };
 }
 
-/// The AbsController variables table.
-pub static VARIABLES: [Variable; 18 + 7 * WHEEL_ENDS] = abs_variables!(0 1 2 3 4 5 6 7 8 9 10 11);
+/// Number of AbsController variables.
+const N_VARIABLES: usize = 18 + 7 * WHEEL_ENDS;
 
+/// The AbsController table: every variable with its binding.
+const TABLE: [Row<AbsModel>; N_VARIABLES] = abs_variables!(0 1 2 3 4 5 6 7 8 9 10 11);
+
+static ROWS: [Row<AbsModel>; N_VARIABLES] = TABLE;
+
+/// The AbsController variables (drive modelDescription.xml; derived from the table).
+pub static VARIABLES: [Variable; N_VARIABLES] = table::variables_of(&TABLE);
+
+/// The AbsController model description.
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "AbsController",
     model_identifier: "AbsController",
@@ -176,6 +204,9 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.005 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(AbsModel::new()),
+    documentation: include_str!("../../docs/AbsController.html"),
+    draw: super::drawing::abs_controller,
+    has_reference: false,
 };
 
 /// Observer pneumatics per wheel end from the vehicle data (axle `brake_delay` and
@@ -191,6 +222,8 @@ pub fn channel_pneumatics() -> Vec<ChannelPneumatics> {
         .collect()
 }
 
+/// The AbsController FMU model: parameters and inputs (the table's fields) and the
+/// controller.
 struct AbsModel {
     params: AbsParams,
     omega: [f64; WHEEL_ENDS],
@@ -219,49 +252,93 @@ impl AbsModel {
         self.controller.as_mut().ok_or(ModelError::Physics { context: "ABS", reason: "controller not built".into() })
     }
 
-    fn real_param(&mut self, value_reference: u32) -> Option<&mut f64> {
-        let p = &mut self.params;
-        Some(match value_reference {
-            vr::WHEEL_RADIUS => &mut p.wheel_radius,
-            vr::CYCLE_TIME => &mut p.cycle_time,
-            vr::DECEL_THRESHOLD => &mut p.decel_threshold,
-            vr::ACCEL_THRESHOLD => &mut p.accel_threshold,
-            vr::ACCEL_THRESHOLD_HIGH => &mut p.accel_threshold_high,
-            vr::SLIP_THRESHOLD => &mut p.slip_threshold,
-            vr::SLIP_LOCK => &mut p.slip_lock,
-            vr::MIN_SPEED => &mut p.min_speed,
-            vr::MIN_TREADLE => &mut p.min_treadle,
-            vr::ACCEL_FILTER_TIME => &mut p.accel_filter_time,
-            vr::APPLY_RATE => &mut p.apply_rate,
-            vr::REAPPLY_RATE => &mut p.reapply_rate,
-            vr::RECOVER_TIME => &mut p.recover_time,
-            vr::EXIT_TIME => &mut p.exit_time,
-            _ => return None,
-        })
+    /// The controller's part of an FMU state (after the table's fields).
+    fn write_controller(&self, w: &mut StateWriter) {
+        match &self.controller {
+            None => {
+                w.bool(false);
+            }
+            Some(c) => {
+                let s = c.state();
+                w.bool(true).f64(s.start_time).u64(s.samples);
+                for ch in &s.channels {
+                    w.u8(ch.phase.code()).f64(ch.phase_time).opt_f64(ch.last_speed).f64(ch.accel).f64(ch.command);
+                    w.f64(ch.estimate).f64(ch.at_demand_time);
+                }
+                write_treadle_history(w, &s.treadle);
+            }
+        }
     }
 
-    fn channel(value_reference: u32, base: u32) -> Option<usize> {
-        (value_reference >= base && value_reference < base + WHEEL_ENDS as u32).then(|| (value_reference - base) as usize)
+    /// What [`AbsModel::write_controller`] wrote, for the current parameters.
+    fn read_controller(&mut self, r: &mut StateReader) -> Result<(), ModelError> {
+        if !r.bool("controller built")? {
+            return Ok(());
+        }
+        let start_time = r.finite("start time")?;
+        let samples = r.u64("samples")?;
+        let mut channels = Vec::with_capacity(WHEEL_ENDS);
+        for _ in 0..WHEEL_ENDS {
+            let code = r.u8("phase")?;
+            let phase = Phase::from_code(code).ok_or(StateBytesError::Invalid { what: "phase", value: code.to_string() })?;
+            channels.push(ChannelState {
+                phase,
+                phase_time: r.finite("phase time")?,
+                last_speed: r.opt_f64("last speed")?,
+                accel: r.finite("acceleration")?,
+                command: r.finite("command")?,
+                estimate: r.finite("estimate")?,
+                at_demand_time: r.finite("time at demand")?,
+            });
+        }
+        let mut c = AbsController::new(self.params.clone(), self.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
+        let treadle = read_treadle_history(r)?;
+        c.set_state(AbsState { channels, start_time, samples, treadle }).map_err(abs_error("ABS state"))?;
+        self.controller = Some(c);
+        Ok(())
     }
 }
 
-/// Parameter order of the saved state.
-const PARAM_VRS: [u32; 14] = [
-    vr::WHEEL_RADIUS,
-    vr::CYCLE_TIME,
-    vr::DECEL_THRESHOLD,
-    vr::ACCEL_THRESHOLD,
-    vr::ACCEL_THRESHOLD_HIGH,
-    vr::SLIP_THRESHOLD,
-    vr::SLIP_LOCK,
-    vr::MIN_SPEED,
-    vr::MIN_TREADLE,
-    vr::ACCEL_FILTER_TIME,
-    vr::APPLY_RATE,
-    vr::REAPPLY_RATE,
-    vr::RECOVER_TIME,
-    vr::EXIT_TIME,
-];
+impl TableModel for AbsModel {
+    type Slot = AbsOutput;
+
+    fn rows() -> &'static [Row<Self>] {
+        &ROWS
+    }
+
+    fn output(&mut self, slot: AbsOutput) -> Result<Value, ModelError> {
+        let (treadle, speed, omega) = (self.treadle, self.vehicle_speed, self.omega);
+        let c = self.controller()?;
+        Ok(match slot {
+            AbsOutput::Active => Value::Boolean((0..WHEEL_ENDS).any(|k| c.command(k, treadle).1)),
+            AbsOutput::PressureCmd(k) => Value::Real(c.command(k, treadle).0),
+            AbsOutput::Override(k) => Value::Boolean(c.command(k, treadle).1),
+            AbsOutput::Slip(k) => Value::Real(c.slip(omega[k], speed)),
+            AbsOutput::WheelAccel(k) => Value::Real(c.state().channels[k].accel),
+            AbsOutput::Phase(k) => Value::Integer(c.state().channels[k].phase.code() as i32),
+            AbsOutput::ChamberEstimate(k) => Value::Real(c.state().channels[k].estimate),
+        })
+    }
+
+    /// A fixed parameter rebuilds the controller; the tunable `abs.enable` takes effect at
+    /// the next sample, keeping the controller state; inputs are read at the next step.
+    fn changed(&mut self, variable: &Variable) -> Result<(), ModelError> {
+        if variable.causality != Causality::Parameter {
+            return Ok(());
+        }
+        if variable.variability != Variability::Tunable {
+            self.controller = None;
+            return Ok(());
+        }
+        if let Some(c) = self.controller.as_mut() {
+            let state = c.state().clone();
+            let mut rebuilt = AbsController::new(self.params.clone(), self.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
+            rebuilt.set_state(state).map_err(abs_error("ABS state"))?;
+            *c = rebuilt;
+        }
+        Ok(())
+    }
+}
 
 impl Model for AbsModel {
     fn info(&self) -> &'static ModelInfo {
@@ -269,68 +346,11 @@ impl Model for AbsModel {
     }
 
     fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
-        if value_reference == vr::ENABLE {
-            return Ok(Value::Boolean(self.params.enabled));
-        }
-        if let Some(x) = self.real_param(value_reference) {
-            return Ok(Value::Real(*x));
-        }
-        match value_reference {
-            vr::VEHICLE_SPEED => return Ok(Value::Real(self.vehicle_speed)),
-            vr::TREADLE => return Ok(Value::Real(self.treadle)),
-            _ => {}
-        }
-        if let Some(k) = Self::channel(value_reference, vr::OMEGA) {
-            return Ok(Value::Real(self.omega[k]));
-        }
-        let (treadle, speed, omega) = (self.treadle, self.vehicle_speed, self.omega);
-        let c = self.controller()?;
-        if value_reference == vr::ACTIVE {
-            return Ok(Value::Boolean((0..WHEEL_ENDS).any(|k| c.command(k, treadle).1)));
-        }
-        let blocks: [(u32, fn(&AbsController, usize, f64, f64, f64) -> Value); 6] = [
-            (vr::PRESSURE_CMD, |c, k, t, _, _| Value::Real(c.command(k, t).0)),
-            (vr::OVERRIDE, |c, k, t, _, _| Value::Boolean(c.command(k, t).1)),
-            (vr::SLIP, |c, _, _, v, w| Value::Real(c.slip(w, v))),
-            (vr::WHEEL_ACCEL, |c, k, _, _, _| Value::Real(c.state().channels[k].accel)),
-            (vr::PHASE, |c, k, _, _, _| Value::Integer(c.state().channels[k].phase.code() as i32)),
-            (vr::CHAMBER_ESTIMATE, |c, k, _, _, _| Value::Real(c.state().channels[k].estimate)),
-        ];
-        for (base, f) in blocks {
-            if let Some(k) = Self::channel(value_reference, base) {
-                return Ok(f(c, k, treadle, speed, omega[k]));
-            }
-        }
-        Err(ModelError::UnknownValueReference(value_reference))
+        table::get(self, value_reference)
     }
 
     fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
-        match (value_reference, value) {
-            (vr::ENABLE, Value::Boolean(b)) => {
-                self.params.enabled = b;
-                // tunable: takes effect at the next sample, keeping the controller state
-                if let Some(c) = self.controller.as_mut() {
-                    let state = c.state().clone();
-                    let mut rebuilt = AbsController::new(self.params.clone(), self.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
-                    rebuilt.set_state(state).map_err(abs_error("ABS state"))?;
-                    *c = rebuilt;
-                }
-            }
-            (vr::VEHICLE_SPEED, Value::Real(x)) => self.vehicle_speed = x,
-            (vr::TREADLE, Value::Real(x)) => self.treadle = x,
-            (vr, Value::Real(x)) => {
-                if let Some(k) = Self::channel(vr, vr::OMEGA) {
-                    self.omega[k] = x;
-                } else if let Some(slot) = self.real_param(vr) {
-                    *slot = x;
-                    self.controller = None;
-                } else {
-                    return Err(ModelError::UnknownValueReference(vr));
-                }
-            }
-            (other, _) => return Err(ModelError::UnknownValueReference(other)),
-        }
-        Ok(())
+        table::set(self, value_reference, value)
     }
 
     fn enter_initialization(&mut self, start_time: f64) -> Result<(), ModelError> {
@@ -359,73 +379,16 @@ impl Model for AbsModel {
 
     fn save_state(&self) -> Result<Vec<u8>, ModelError> {
         let mut w = StateWriter::new();
-        w.u32(WHEEL_ENDS as u32).bool(self.params.enabled);
-        let mut me = AbsModel { params: self.params.clone(), ..AbsModel::new() };
-        for vr in PARAM_VRS {
-            let x = me.real_param(vr).map(|x| *x).unwrap_or(f64::NAN);
-            w.f64(x);
-        }
-        w.f64s(&self.omega).f64(self.vehicle_speed).f64(self.treadle);
-        match &self.controller {
-            None => {
-                w.bool(false);
-            }
-            Some(c) => {
-                let s = c.state();
-                w.bool(true).f64(s.start_time).u64(s.samples);
-                for ch in &s.channels {
-                    w.u8(ch.phase.code()).f64(ch.phase_time).opt_f64(ch.last_speed).f64(ch.accel).f64(ch.command);
-                    w.f64(ch.estimate).f64(ch.at_demand_time);
-                }
-                write_treadle_history(&mut w, &s.treadle);
-            }
-        }
+        table::write_fields(self, &mut w);
+        self.write_controller(&mut w);
         Ok(w.into_bytes())
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = StateReader::new(bytes);
-        let n = r.u32("wheel-end count")?;
-        if n as usize != WHEEL_ENDS {
-            return Err(StateBytesError::Invalid { what: "wheel-end count", value: n.to_string() }.into());
-        }
         let mut m = AbsModel::new();
-        m.params.enabled = r.bool("abs.enable")?;
-        for vr in PARAM_VRS {
-            let x = r.finite("ABS parameter")?;
-            if let Some(slot) = m.real_param(vr) {
-                *slot = x;
-            }
-        }
-        let omega = r.f64s("wheel.omega")?;
-        if omega.len() != WHEEL_ENDS || omega.iter().any(|x| !x.is_finite()) {
-            return Err(StateBytesError::Invalid { what: "wheel.omega", value: format!("{omega:?}") }.into());
-        }
-        m.omega.copy_from_slice(&omega);
-        m.vehicle_speed = r.finite("vehicle.speed")?;
-        m.treadle = r.finite("brake.treadle_pressure")?;
-        if r.bool("controller built")? {
-            let start_time = r.finite("start time")?;
-            let samples = r.u64("samples")?;
-            let mut channels = Vec::with_capacity(WHEEL_ENDS);
-            for _ in 0..WHEEL_ENDS {
-                let code = r.u8("phase")?;
-                let phase = Phase::from_code(code).ok_or(StateBytesError::Invalid { what: "phase", value: code.to_string() })?;
-                channels.push(ChannelState {
-                    phase,
-                    phase_time: r.finite("phase time")?,
-                    last_speed: r.opt_f64("last speed")?,
-                    accel: r.finite("acceleration")?,
-                    command: r.finite("command")?,
-                    estimate: r.finite("estimate")?,
-                    at_demand_time: r.finite("time at demand")?,
-                });
-            }
-            let mut c = AbsController::new(m.params.clone(), m.pneumatics.clone()).map_err(abs_error("ABS parameters"))?;
-            let treadle = read_treadle_history(&mut r)?;
-            c.set_state(AbsState { channels, start_time, samples, treadle }).map_err(abs_error("ABS state"))?;
-            m.controller = Some(c);
-        }
+        table::read_fields(&mut m, &mut r)?;
+        m.read_controller(&mut r)?;
         r.finish()?;
         *self = m;
         Ok(())

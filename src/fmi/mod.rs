@@ -1,20 +1,23 @@
 //! FMI 2.0 co-simulation layer.
 //!
-//! * [`variables`]: the static variables table type (one source of truth).
-//! * [`model`]: the [`model::Model`] trait a model implements (no C types).
+//! * [`variables`]: the static variable description (name, causality, unit, start, ...).
+//! * [`table`]: a model's variables table with bindings, from which get/set, the FMU-state
+//!   fields and `ModelInfo.variables` derive.
+//! * [`model`]: the [`model::Model`] trait a model implements (no C types) and its
+//!   [`model::ModelInfo`].
 //! * [`instance`]: the glue in safe Rust (state machine, dispatch, checks, logging).
 //! * [`ffi`]: the exported `fmi2*` C functions (the crate's only `unsafe` code).
 //! * [`model_description`]: `modelDescription.xml` generated from the table.
-//! * [`tank_slosh`]: the TankSlosh model (quasi-static cargo loads).
-//! * [`abs_controller`]: the AbsController model (wheel-slip ABS, [`crate::control::abs`]).
 //! * [`state`]: the serialized FMU-state format.
-//! * [`tank_vehicle`]: the TankVehicle model (the dynamic tractor-tank-semitrailer).
+//! * [`tank_slosh`], [`tank_vehicle`], [`abs_controller`]: the models.
 //!
 //! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
-//! passed, from [`models`].
+//! passed, from [`models`]. Adding an FMU is one module plus one entry of [`PRODUCT_MODELS`].
 #![deny(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod variables;
+pub(crate) mod table;
 pub mod model;
 pub mod instance;
 #[allow(unsafe_code)]
@@ -24,23 +27,26 @@ pub mod state;
 pub mod tank_slosh;
 pub mod abs_controller;
 pub mod tank_vehicle;
+mod drawing;
 #[cfg(test)]
 mod test_model;
 
 use model::ModelInfo;
 
-#[cfg(not(test))]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO];
-/// Unit tests of the glue also see a small internal model (never packaged).
-#[cfg(test)]
-static MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO, &test_model::INFO, &test_model::PLAIN_INFO];
+/// The product models, in packaging order (each becomes one FMU).
+pub static PRODUCT_MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO];
 
-/// Every model this binary serves (one FMU each).
-pub fn models() -> &'static [&'static ModelInfo] {
-    MODELS
+/// Every model this binary serves (one FMU each): the product models, and under `cfg(test)`
+/// also the glue's small internal test models (never packaged).
+pub fn models() -> Vec<&'static ModelInfo> {
+    #[allow(unused_mut)]
+    let mut all = PRODUCT_MODELS.to_vec();
+    #[cfg(test)]
+    all.extend([&test_model::INFO, &test_model::PLAIN_INFO]);
+    all
 }
 
-/// The product models, by model identifier (what `package` writes as FMUs).
+/// The product models (what `package` writes as FMUs).
 pub fn product_models() -> Vec<&'static ModelInfo> {
-    vec![&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO]
+    PRODUCT_MODELS.to_vec()
 }

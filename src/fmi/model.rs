@@ -1,12 +1,15 @@
 //! The model side of the FMI layer: what a model provides, free of any C type or pointer.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::state::StateBytesError;
-use super::variables::{Value, Variable};
+use super::variables::{Value, VarType, Variable};
+use std::path::Path;
 use thiserror::Error;
 
-/// What the glue needs to know about a model, all static: the same data writes
-/// `modelDescription.xml` and drives `fmi2Instantiate` (by GUID) and get/set dispatch.
+/// What the glue and the packaging need to know about a model, all static: the same data
+/// writes `modelDescription.xml`, the FMU's documentation and drawing, and drives
+/// `fmi2Instantiate` (by GUID) and get/set dispatch.
 pub struct ModelInfo {
     /// `modelName` in the XML.
     pub model_name: &'static str,
@@ -14,6 +17,7 @@ pub struct ModelInfo {
     pub model_identifier: &'static str,
     /// Fixed GUID of this model; `fmi2Instantiate` selects the model by it.
     pub guid: &'static str,
+    /// `description` in the XML.
     pub description: &'static str,
     /// The variables table (value references unique; checked by a test).
     pub variables: &'static [Variable],
@@ -23,6 +27,13 @@ pub struct ModelInfo {
     pub log_categories: &'static [LogCategory],
     /// A new instance with every variable at its start value.
     pub create: fn() -> Box<dyn Model>,
+    /// Hand-written HTML of `documentation/index.html` after the generated variables table
+    /// (conventions, an example).
+    pub documentation: &'static str,
+    /// Draws the FMU's `model.png` at the path (the reason on failure).
+    pub draw: fn(&Path) -> Result<(), String>,
+    /// Whether the FMU ships reference results (`reference/<Model>/`, see `crate::reference`).
+    pub has_reference: bool,
 }
 
 impl std::fmt::Debug for ModelInfo {
@@ -46,15 +57,20 @@ impl ModelInfo {
 /// `DefaultExperiment` element values (s).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DefaultExperiment {
+    /// `startTime`, s.
     pub start_time: f64,
+    /// `stopTime`, s.
     pub stop_time: f64,
+    /// `stepSize`, s.
     pub step_size: f64,
 }
 
 /// A `LogCategories/Category` entry.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LogCategory {
+    /// Category name.
     pub name: &'static str,
+    /// What it logs.
     pub description: &'static str,
 }
 
@@ -75,13 +91,37 @@ pub enum ModelError {
     UnknownValueReference(u32),
     /// A value the model cannot accept, e.g. an unknown tank shape name.
     #[error("{name} = {value} rejected: {reason}")]
-    InvalidValue { name: &'static str, value: String, reason: String },
+    InvalidValue {
+        /// The variable's name.
+        name: &'static str,
+        /// The rejected value, as text.
+        value: String,
+        /// Why.
+        reason: String,
+    },
     /// The physics failed for the current parameters and inputs.
     #[error("{context}: {reason}")]
-    Physics { context: &'static str, reason: String },
+    Physics {
+        /// What was being computed.
+        context: &'static str,
+        /// Why it failed.
+        reason: String,
+    },
     /// The model does not implement an optional capability (see [`Capabilities`]).
     #[error("{what} is not supported by this model")]
-    Unsupported { what: &'static str },
+    Unsupported {
+        /// The capability.
+        what: &'static str,
+    },
+    /// A value of another type than the variable's (the glue checks first; this is the
+    /// table's own guard).
+    #[error("a {found:?} value for a {expected:?} variable")]
+    WrongType {
+        /// The variable's type.
+        expected: VarType,
+        /// The value's type.
+        found: VarType,
+    },
     /// Saved state bytes the model cannot restore.
     #[error("cannot restore the FMU state: {0}")]
     BadState(#[from] StateBytesError),
@@ -115,13 +155,19 @@ pub enum StepOutcome {
     /// The model reached `t + h`.
     Completed,
     /// The model cannot go on (fmi2Discard); it reached `last_successful_time`.
-    Discard { last_successful_time: f64, reason: String },
+    Discard {
+        /// The time the model reached, s.
+        last_successful_time: f64,
+        /// Why it stopped.
+        reason: String,
+    },
 }
 
 /// A co-simulation model. It never sees a C pointer or an FMI status: the glue
 /// ([`super::instance`]) checks the call order, the value references, the types, the
 /// causality/variability rules, min/max and finiteness before calling it.
 pub trait Model: Send {
+    /// The model's static description.
     fn info(&self) -> &'static ModelInfo;
     /// The current value of a variable (outputs are evaluated on demand for the current
     /// parameters and inputs, so they are valid in initialization mode too).

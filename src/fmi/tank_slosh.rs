@@ -10,9 +10,11 @@
 //! cross-section, on its centre line, at mid-length of the tank. Roll positive right side
 //! down (about +x), pitch positive nose down (about +y).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
-use super::state::{StateBytesError, StateReader, StateWriter};
+use super::state::{StateReader, StateWriter};
+use super::table::{self, field, Binding, Row, TableModel};
 use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM, KILOGRAM_PER_CUBIC_METRE, KILOGRAM_SQUARE_METRE,
     METRE, METRE_PER_SECOND_SQUARED, NEWTON, NEWTON_METRE, RADIAN,
@@ -25,6 +27,7 @@ use crate::slosh::tank3d::Tank;
 pub const GUID: &str = "{6f0d3b8e-2a41-4c7e-9d15-7b3a90c2e5f1}";
 
 /// Value references (the table below is the only place they are paired with names).
+#[allow(missing_docs)]
 pub mod vr {
     pub const TANK_SHAPE: u32 = 0;
     pub const TANK_LENGTH: u32 = 1;
@@ -60,57 +63,102 @@ pub const DEFAULT_FILL: f64 = 0.5;
 /// Liquid density, kg/m3: water at about 4 degC (1000 kg/m3).
 pub const DEFAULT_DENSITY: f64 = 1000.0;
 
-/// The TankSlosh variables table (drives modelDescription.xml and get/set).
-pub static VARIABLES: [Variable; 23] = [
-    Variable {
-        name: "tank.shape",
-        value_reference: vr::TANK_SHAPE,
-        description: "cross-section: a name of data/tank_catalog.csv (e.g. circular, modified_oval, elliptic, modified_square, OPT1)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::String { start: Some(DEFAULT_SHAPE) },
+/// A row bound to an output of the cargo load.
+const fn output(variable: Variable, slot: fn(&CargoLoad) -> f64) -> Row<TankSlosh> {
+    Row { variable, binding: Binding::Output(slot) }
+}
+
+/// A Real input row.
+const fn input(variable: Variable, binding: Binding<TankSlosh>) -> Row<TankSlosh> {
+    Row { variable, binding }
+}
+
+fn check_shape(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::String(name) => shape_section(name).map(|_| ()),
+        _ => Ok(()),
+    }
+}
+
+/// The TankSlosh table: every variable with its binding.
+const TABLE: [Row<TankSlosh>; 23] = [
+    Row {
+        variable: Variable {
+            name: "tank.shape",
+            value_reference: vr::TANK_SHAPE,
+            description: "cross-section: a name of data/tank_catalog.csv (e.g. circular, modified_oval, elliptic, modified_square, OPT1)",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::String { start: Some(DEFAULT_SHAPE) },
+        },
+        binding: field!(String, parameters.shape, check_shape),
     },
-    Variable::real_parameter("tank.length", vr::TANK_LENGTH, &METRE, DEFAULT_LENGTH, Some(0.0), None, "length of the cleanbore tank (flat heads), m"),
-    Variable {
-        name: "cargo.fill",
-        value_reference: vr::CARGO_FILL,
-        description: "volume fill ratio (wetted cross-section area / total area), in (0, 1]",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::Real { start: Some(DEFAULT_FILL), unit: None, display_unit: None, min: Some(0.0), max: Some(1.0) },
+    Row {
+        variable: Variable::real_parameter("tank.length", vr::TANK_LENGTH, &METRE, DEFAULT_LENGTH, Some(0.0), None, "length of the cleanbore tank (flat heads), m"),
+        binding: field!(Real, parameters.length),
     },
-    Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None, "liquid density"),
-    Variable {
-        name: "cargo.mode",
-        value_reference: vr::CARGO_MODE,
-        description: "0 = quasi_static (free surface follows the specific force), 1 = rigid (cargo frozen at its static position)",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::Integer { start: Some(0), min: Some(0), max: Some(1) },
+    Row {
+        variable: Variable {
+            name: "cargo.fill",
+            value_reference: vr::CARGO_FILL,
+            description: "volume fill ratio (wetted cross-section area / total area), in (0, 1]",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Real { start: Some(DEFAULT_FILL), unit: None, display_unit: None, min: Some(0.0), max: Some(1.0) },
+        },
+        binding: field!(Real, parameters.fill),
     },
-    Variable::real_input("accel.x", vr::ACCEL_X, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its x axis (forward; braking is negative)"),
-    Variable::real_input("accel.y", vr::ACCEL_Y, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its y axis (left; a left turn is positive)"),
-    Variable::real_input("accel.z", vr::ACCEL_Z, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its z axis (up), 0 on a level road"),
-    Variable::real_input("tank.roll", vr::TANK_ROLL, &RADIAN, Some("deg"), 0.0, "roll angle of the tank, positive right side down"),
-    Variable::real_input("tank.pitch", vr::TANK_PITCH, &RADIAN, Some("deg"), 0.0, "pitch angle of the tank, positive nose down"),
-    Variable::real_output("cargo.cg.x", vr::CG_X, &METRE, None, "cargo centre of gravity, x (tank frame)"),
-    Variable::real_output("cargo.cg.y", vr::CG_Y, &METRE, None, "cargo centre of gravity, y (tank frame)"),
-    Variable::real_output("cargo.cg.z", vr::CG_Z, &METRE, None, "cargo centre of gravity, z above the lowest point of the section"),
-    Variable::real_output("cargo.mass", vr::MASS, &KILOGRAM, None, "cargo mass"),
-    Variable::real_output("cargo.Ixx", vr::IXX, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the x axis through the cargo c.g. (tank axes)"),
-    Variable::real_output("cargo.Iyy", vr::IYY, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the y axis through the cargo c.g. (tank axes)"),
-    Variable::real_output("cargo.Izz", vr::IZZ, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the z axis through the cargo c.g. (tank axes)"),
-    Variable::real_output("cargo.force.x", vr::FORCE_X, &NEWTON, None, "force of the liquid on the tank, x: m (g_tank - a_tank)"),
-    Variable::real_output("cargo.force.y", vr::FORCE_Y, &NEWTON, None, "force of the liquid on the tank, y"),
-    Variable::real_output("cargo.force.z", vr::FORCE_Z, &NEWTON, None, "force of the liquid on the tank, z (negative: weight)"),
-    Variable::real_output("cargo.moment.x", vr::MOMENT_X, &NEWTON_METRE, None, "moment of the liquid on the tank about the tank origin, x (cg x force)"),
-    Variable::real_output("cargo.moment.y", vr::MOMENT_Y, &NEWTON_METRE, None, "moment about the tank origin, y"),
-    Variable::real_output("cargo.moment.z", vr::MOMENT_Z, &NEWTON_METRE, None, "moment about the tank origin, z"),
+    Row {
+        variable: Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None, "liquid density"),
+        binding: field!(Real, parameters.density),
+    },
+    Row {
+        variable: Variable {
+            name: "cargo.mode",
+            value_reference: vr::CARGO_MODE,
+            description: "0 = quasi_static (free surface follows the specific force), 1 = rigid (cargo frozen at its static position)",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Integer { start: Some(0), min: Some(0), max: Some(1) },
+        },
+        binding: Binding::Field {
+            get: |m| Value::Integer(mode_code(m.parameters.mode)),
+            set: |m, v| {
+                m.parameters.mode = mode_of_code(v.integer()?)?;
+                Ok(())
+            },
+            check: None,
+        },
+    },
+    input(Variable::real_input("accel.x", vr::ACCEL_X, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its x axis (forward; braking is negative)"), table::element!(Real, accel[0])),
+    input(Variable::real_input("accel.y", vr::ACCEL_Y, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its y axis (left; a left turn is positive)"), table::element!(Real, accel[1])),
+    input(Variable::real_input("accel.z", vr::ACCEL_Z, &METRE_PER_SECOND_SQUARED, Some("g"), 0.0, "kinematic acceleration of the tank along its z axis (up), 0 on a level road"), table::element!(Real, accel[2])),
+    input(Variable::real_input("tank.roll", vr::TANK_ROLL, &RADIAN, Some("deg"), 0.0, "roll angle of the tank, positive right side down"), field!(Real, roll)),
+    input(Variable::real_input("tank.pitch", vr::TANK_PITCH, &RADIAN, Some("deg"), 0.0, "pitch angle of the tank, positive nose down"), field!(Real, pitch)),
+    output(Variable::real_output("cargo.cg.x", vr::CG_X, &METRE, None, "cargo centre of gravity, x (tank frame)"), |l| l.cg[0]),
+    output(Variable::real_output("cargo.cg.y", vr::CG_Y, &METRE, None, "cargo centre of gravity, y (tank frame)"), |l| l.cg[1]),
+    output(Variable::real_output("cargo.cg.z", vr::CG_Z, &METRE, None, "cargo centre of gravity, z above the lowest point of the section"), |l| l.cg[2]),
+    output(Variable::real_output("cargo.mass", vr::MASS, &KILOGRAM, None, "cargo mass"), |l| l.mass),
+    output(Variable::real_output("cargo.Ixx", vr::IXX, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the x axis through the cargo c.g. (tank axes)"), |l| l.inertia_cg[0][0]),
+    output(Variable::real_output("cargo.Iyy", vr::IYY, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the y axis through the cargo c.g. (tank axes)"), |l| l.inertia_cg[1][1]),
+    output(Variable::real_output("cargo.Izz", vr::IZZ, &KILOGRAM_SQUARE_METRE, None, "cargo moment of inertia about the z axis through the cargo c.g. (tank axes)"), |l| l.inertia_cg[2][2]),
+    output(Variable::real_output("cargo.force.x", vr::FORCE_X, &NEWTON, None, "force of the liquid on the tank, x: m (g_tank - a_tank)"), |l| l.force[0]),
+    output(Variable::real_output("cargo.force.y", vr::FORCE_Y, &NEWTON, None, "force of the liquid on the tank, y"), |l| l.force[1]),
+    output(Variable::real_output("cargo.force.z", vr::FORCE_Z, &NEWTON, None, "force of the liquid on the tank, z (negative: weight)"), |l| l.force[2]),
+    output(Variable::real_output("cargo.moment.x", vr::MOMENT_X, &NEWTON_METRE, None, "moment of the liquid on the tank about the tank origin, x (cg x force)"), |l| l.moment[0]),
+    output(Variable::real_output("cargo.moment.y", vr::MOMENT_Y, &NEWTON_METRE, None, "moment about the tank origin, y"), |l| l.moment[1]),
+    output(Variable::real_output("cargo.moment.z", vr::MOMENT_Z, &NEWTON_METRE, None, "moment about the tank origin, z"), |l| l.moment[2]),
 ];
 
+static ROWS: [Row<TankSlosh>; 23] = TABLE;
+
+/// The TankSlosh variables (drive modelDescription.xml; derived from the table).
+pub static VARIABLES: [Variable; 23] = table::variables_of(&TABLE);
+
+/// The TankSlosh model description.
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "TankSlosh",
     model_identifier: "TankSlosh",
@@ -120,15 +168,23 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankSlosh::new()),
+    documentation: include_str!("../../docs/TankSlosh.html"),
+    draw: super::drawing::tank_slosh,
+    has_reference: true,
 };
 
 /// The parameters of the model (what builds the [`Cargo`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TankSloshParameters {
+    /// `tank.shape`: a catalogue name.
     pub shape: String,
+    /// `tank.length`, m.
     pub length: f64,
+    /// `cargo.fill`.
     pub fill: f64,
+    /// `cargo.density`, kg/m3.
     pub density: f64,
+    /// `cargo.mode`.
     pub mode: CargoMode,
 }
 
@@ -152,6 +208,14 @@ pub fn mode_code(mode: CargoMode) -> i32 {
     }
 }
 
+fn mode_of_code(code: i32) -> Result<CargoMode, ModelError> {
+    match code {
+        0 => Ok(CargoMode::QuasiStatic),
+        1 => Ok(CargoMode::Rigid),
+        other => Err(ModelError::InvalidValue { name: "cargo.mode", value: other.to_string(), reason: "0 = quasi_static, 1 = rigid".into() }),
+    }
+}
+
 fn shape_section(name: &str) -> Result<Section, ModelError> {
     catalog::section(name).map_err(|e| ModelError::InvalidValue { name: "tank.shape", value: name.to_string(), reason: e.to_string() })
 }
@@ -170,26 +234,15 @@ pub fn cargo_input(accel: [f64; 3], roll: f64, pitch: f64) -> CargoInput {
     CargoInput { accel, roll, pitch }
 }
 
-/// The value of output `value_reference` in a load (None for a non-output).
+/// The value of output `value_reference` in a load (None for a non-output), from the table.
 pub fn output_value(load: &CargoLoad, value_reference: u32) -> Option<f64> {
-    Some(match value_reference {
-        vr::CG_X => load.cg[0],
-        vr::CG_Y => load.cg[1],
-        vr::CG_Z => load.cg[2],
-        vr::MASS => load.mass,
-        vr::IXX => load.inertia_cg[0][0],
-        vr::IYY => load.inertia_cg[1][1],
-        vr::IZZ => load.inertia_cg[2][2],
-        vr::FORCE_X => load.force[0],
-        vr::FORCE_Y => load.force[1],
-        vr::FORCE_Z => load.force[2],
-        vr::MOMENT_X => load.moment[0],
-        vr::MOMENT_Y => load.moment[1],
-        vr::MOMENT_Z => load.moment[2],
-        _ => return None,
+    ROWS.iter().find(|r| r.variable.value_reference == value_reference).and_then(|r| match r.binding {
+        Binding::Output(slot) => Some(slot(load)),
+        Binding::Field { .. } => None,
     })
 }
 
+/// The TankSlosh FMU model: parameters and inputs (the table's fields) and the caches.
 struct TankSlosh {
     parameters: TankSloshParameters,
     accel: [f64; 3],
@@ -220,10 +273,26 @@ impl TankSlosh {
         }
         self.load.as_ref().ok_or(ModelError::Physics { context: "cargo loads", reason: "not evaluated".into() })
     }
+}
 
-    fn parameter_changed(&mut self) {
-        self.cargo = None;
+impl TableModel for TankSlosh {
+    type Slot = fn(&CargoLoad) -> f64;
+
+    fn rows() -> &'static [Row<Self>] {
+        &ROWS
+    }
+
+    fn output(&mut self, slot: Self::Slot) -> Result<Value, ModelError> {
+        Ok(Value::Real(slot(self.load()?)))
+    }
+
+    /// An input invalidates the loads; a parameter also the cargo.
+    fn changed(&mut self, variable: &Variable) -> Result<(), ModelError> {
+        if variable.causality == Causality::Parameter {
+            self.cargo = None;
+        }
         self.load = None;
+        Ok(())
     }
 }
 
@@ -233,77 +302,11 @@ impl Model for TankSlosh {
     }
 
     fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
-        let p = &self.parameters;
-        Ok(match value_reference {
-            vr::TANK_SHAPE => Value::String(p.shape.clone()),
-            vr::TANK_LENGTH => Value::Real(p.length),
-            vr::CARGO_FILL => Value::Real(p.fill),
-            vr::CARGO_DENSITY => Value::Real(p.density),
-            vr::CARGO_MODE => Value::Integer(mode_code(p.mode)),
-            vr::ACCEL_X => Value::Real(self.accel[0]),
-            vr::ACCEL_Y => Value::Real(self.accel[1]),
-            vr::ACCEL_Z => Value::Real(self.accel[2]),
-            vr::TANK_ROLL => Value::Real(self.roll),
-            vr::TANK_PITCH => Value::Real(self.pitch),
-            other => {
-                let load = self.load()?;
-                Value::Real(output_value(load, other).ok_or(ModelError::UnknownValueReference(other))?)
-            }
-        })
+        table::get(self, value_reference)
     }
 
     fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
-        match (value_reference, value) {
-            (vr::TANK_SHAPE, Value::String(name)) => {
-                shape_section(&name)?;
-                self.parameters.shape = name;
-                self.parameter_changed();
-            }
-            (vr::TANK_LENGTH, Value::Real(x)) => {
-                self.parameters.length = x;
-                self.parameter_changed();
-            }
-            (vr::CARGO_FILL, Value::Real(x)) => {
-                self.parameters.fill = x;
-                self.parameter_changed();
-            }
-            (vr::CARGO_DENSITY, Value::Real(x)) => {
-                self.parameters.density = x;
-                self.parameter_changed();
-            }
-            (vr::CARGO_MODE, Value::Integer(code)) => {
-                self.parameters.mode = match code {
-                    0 => CargoMode::QuasiStatic,
-                    1 => CargoMode::Rigid,
-                    other => {
-                        return Err(ModelError::InvalidValue { name: "cargo.mode", value: other.to_string(), reason: "0 = quasi_static, 1 = rigid".into() })
-                    }
-                };
-                self.parameter_changed();
-            }
-            (vr::ACCEL_X, Value::Real(x)) => {
-                self.accel[0] = x;
-                self.load = None;
-            }
-            (vr::ACCEL_Y, Value::Real(x)) => {
-                self.accel[1] = x;
-                self.load = None;
-            }
-            (vr::ACCEL_Z, Value::Real(x)) => {
-                self.accel[2] = x;
-                self.load = None;
-            }
-            (vr::TANK_ROLL, Value::Real(x)) => {
-                self.roll = x;
-                self.load = None;
-            }
-            (vr::TANK_PITCH, Value::Real(x)) => {
-                self.pitch = x;
-                self.load = None;
-            }
-            (other, _) => return Err(ModelError::UnknownValueReference(other)),
-        }
-        Ok(())
+        table::set(self, value_reference, value)
     }
 
     fn enter_initialization(&mut self, _start_time: f64) -> Result<(), ModelError> {
@@ -335,30 +338,21 @@ impl Model for TankSlosh {
         Capabilities { fmu_state: true, interpolation_step: Some(f64::INFINITY), output_derivatives: true }
     }
 
-    /// Parameters and held inputs: the model has no other state (the cargo and the loads
-    /// are caches, rebuilt deterministically from these).
+    /// The table's parameters and held inputs: the model has no other state (the cargo and
+    /// the loads are caches, rebuilt deterministically from these).
     fn save_state(&self) -> Result<Vec<u8>, ModelError> {
-        let p = &self.parameters;
         let mut w = StateWriter::new();
-        w.str(&p.shape).f64(p.length).f64(p.fill).f64(p.density).i32(mode_code(p.mode));
-        w.f64(self.accel[0]).f64(self.accel[1]).f64(self.accel[2]).f64(self.roll).f64(self.pitch);
+        table::write_fields(self, &mut w);
         Ok(w.into_bytes())
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = StateReader::new(bytes);
-        let shape = r.string("tank.shape")?;
-        let (length, fill, density) = (r.finite("tank.length")?, r.finite("cargo.fill")?, r.finite("cargo.density")?);
-        let mode = match r.i32("cargo.mode")? {
-            0 => CargoMode::QuasiStatic,
-            1 => CargoMode::Rigid,
-            other => return Err(StateBytesError::Invalid { what: "cargo.mode", value: other.to_string() }.into()),
-        };
-        let accel = [r.finite("accel.x")?, r.finite("accel.y")?, r.finite("accel.z")?];
-        let (roll, pitch) = (r.finite("tank.roll")?, r.finite("tank.pitch")?);
+        let mut m = TankSlosh::new();
+        table::read_fields(&mut m, &mut r)?;
         r.finish()?;
-        shape_section(&shape)?;
-        *self = TankSlosh { parameters: TankSloshParameters { shape, length, fill, density, mode }, accel, roll, pitch, cargo: None, load: None };
+        shape_section(&m.parameters.shape)?;
+        *self = m;
         Ok(())
     }
 }

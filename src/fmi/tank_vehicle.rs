@@ -1,11 +1,11 @@
-//! TankVehicle: the dynamic 5-axle tractor-tank-semitrailer with liquid load shift (issue 5)
-//! as an FMU model, plus the per-wheel-end brake interface an ABS controller needs (issue 6
-//! item 1).
+//! TankVehicle: the dynamic 5-axle tractor-tank-semitrailer with liquid load shift as an FMU
+//! model, with the per-wheel-end brake interface an ABS controller needs.
 //!
-//! This file is only the FMI face: the variables table, parameter handling and the mapping of
-//! value references to the model's named outputs. The physics is
-//! [`crate::vehicle::model::VehicleModel`] (built by [`crate::simulation::setup::build_model`]),
-//! stepped by [`crate::simulation::stepper::Stepper`]: internal RK4 sub-steps of at most
+//! This file is only the FMI face: the variables table (each row bound to a parameter, an
+//! input or a [`crate::vehicle::outputs::Output`] slot), parameter checks and the FMU state.
+//! The physics is [`crate::vehicle::model::VehicleModel`] (built by
+//! [`crate::simulation::setup::build_model`]), stepped by
+//! [`crate::simulation::stepper::Stepper`]: internal RK4 sub-steps of at most
 //! [`INTERNAL_STEP`] (10 ms, shorter below 15 m/s; justified by the convergence tests in
 //! tests/fmi_tank_vehicle.rs and tests/vehicle_dynamics.rs), independent of the communication
 //! step, with the inputs held over each communication step.
@@ -19,19 +19,20 @@
 //! to the left. Wheel-end index k: axle i (0 steer, 1-2 drive tandem, 3-5 trailer tri-axle,
 //! front to rear), left k = 2 i, right k = 2 i + 1.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
 use super::state::{read_treadle_history, write_treadle_history, StateBytesError, StateReader, StateWriter};
+use super::table::{self, element, field, Binding, Row, TableModel};
 use super::variables::{
     Causality, Initial, Kind, Value, Variability, Variable, KILOGRAM_PER_CUBIC_METRE, METRE, METRE_PER_SECOND,
     METRE_PER_SECOND_SQUARED, NEWTON, PASCAL, RADIAN, RADIAN_PER_SECOND, RATIO,
 };
-use crate::simulation::setup::{build_model, cargo_mode, section, ModelSources, ShapeSource};
+use crate::simulation::setup::{build_model, cargo_mode, section, ModelSources, SetupError, ShapeSource, TireSource, Vehicle};
 use crate::simulation::stepper::Stepper;
-use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs, VehicleModel};
-use crate::vehicle::outputs::output_values;
+use crate::vehicle::model::{Evaluation, SpeedMode, VehicleInputs};
+use crate::vehicle::outputs::{output_values, Output};
 use crate::vehicle::params::VehicleParams;
-use crate::vehicle::tire::magic_formula::MagicFormula;
 use std::path::Path;
 
 /// Fixed GUID of TankVehicle (changes only when the interface changes incompatibly).
@@ -54,6 +55,7 @@ pub const DEFAULT_FILL: f64 = 0.5;
 pub const DEFAULT_DENSITY: f64 = 1000.0;
 
 /// Value references (the table below is the only place they are paired with names).
+#[allow(missing_docs)]
 pub mod vr {
     pub const SPEED_INITIAL: u32 = 0;
     pub const ROAD_MU: u32 = 1;
@@ -63,9 +65,10 @@ pub mod vr {
     pub const CARGO_MODEL: u32 = 5;
     pub const SPEED_MODE: u32 = 6;
     pub const VEHICLE_FILE: u32 = 7;
+    pub const TIRE_FILE: u32 = 8;
     pub const STEER: u32 = 10;
     pub const TREADLE: u32 = 11;
-    /// First of the scalar outputs, in the order of `vehicle::outputs::output_names`.
+    /// First of the scalar outputs, in the order of `vehicle::outputs::Output::all`.
     pub const TRACTOR_AY: u32 = 20;
     pub const TRAILER_AY: u32 = 21;
     pub const TRACTOR_YAW_RATE: u32 = 22;
@@ -103,32 +106,84 @@ const fn ratio_output(name: &'static str, value_reference: u32, description: &'s
     Variable::real_output(name, value_reference, &RATIO, None, description)
 }
 
+/// A row bound to an output slot.
+const fn output(variable: Variable, slot: Output) -> Row<TankVehicle> {
+    Row { variable, binding: Binding::Output(slot) }
+}
+
+fn check_mu(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::Real(x) if *x <= 0.0 => Err(ModelError::InvalidValue { name: "road.mu", value: x.to_string(), reason: "must be > 0".into() }),
+        _ => Ok(()),
+    }
+}
+
+fn check_fill(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::Real(x) if *x <= 0.0 => Err(ModelError::InvalidValue { name: "cargo.fill", value: x.to_string(), reason: "must be in (0, 1]".into() }),
+        _ => Ok(()),
+    }
+}
+
+/// The tank shape must be a catalogue name or a section file that parses.
+fn check_shape(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::String(name) => section(name).map(|_| ()).map_err(|e| ModelError::InvalidValue { name: "tank.shape", value: name.clone(), reason: e.to_string() }),
+        _ => Ok(()),
+    }
+}
+
+fn check_cargo_model(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::String(name) => cargo_mode(name).map(|_| ()).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: name.clone(), reason: e.to_string() }),
+        _ => Ok(()),
+    }
+}
+
+fn check_speed_mode(v: &Value) -> Result<(), ModelError> {
+    match v {
+        Value::String(name) => speed_mode(name, 0.0).map(|_| ()),
+        _ => Ok(()),
+    }
+}
+
 macro_rules! variables_table {
     ($( ($k:literal, $label:literal) )*) => {
         [
-            Variable::real_parameter("speed.initial", vr::SPEED_INITIAL, &METRE_PER_SECOND, DEFAULT_SPEED, Some(0.0), None,
+            Row { variable: Variable::real_parameter("speed.initial", vr::SPEED_INITIAL, &METRE_PER_SECOND, DEFAULT_SPEED, Some(0.0), None,
                 "initial forward speed of the straight-running vehicle in static equilibrium (t = start time); with speed.mode = constant also the speed the drive controller holds"),
-            ratio_parameter("road.mu", vr::ROAD_MU, 1.0, Some(0.0), None,
+                binding: field!(Real, parameters.speed_initial) },
+            Row { variable: ratio_parameter("road.mu", vr::ROAD_MU, 1.0, Some(0.0), None,
                 "road friction scale of the Magic Formula tire forces (1 = dry, the .tir's own surface; the wet-road maneuvers use 0.5); must be > 0"),
-            Variable::string_parameter("tank.shape", vr::TANK_SHAPE, DEFAULT_SHAPE,
+                binding: field!(Real, parameters.road_mu, check_mu) },
+            Row { variable: Variable::string_parameter("tank.shape", vr::TANK_SHAPE, DEFAULT_SHAPE,
                 "tank cross-section: a name of data/tank_catalog.csv (circular, modified_oval, elliptic, modified_square, OPT1, ...) or the path of a custom section file; cleanbore tank, 12.19 m long"),
-            ratio_parameter("cargo.fill", vr::CARGO_FILL, DEFAULT_FILL, Some(0.0), Some(1.0),
+                binding: field!(String, parameters.tank_shape, check_shape) },
+            Row { variable: ratio_parameter("cargo.fill", vr::CARGO_FILL, DEFAULT_FILL, Some(0.0), Some(1.0),
                 "volume fill ratio of the tank (liquid volume / tank volume), in (0, 1]"),
-            Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None,
+                binding: field!(Real, parameters.cargo_fill, check_fill) },
+            Row { variable: Variable::real_parameter("cargo.density", vr::CARGO_DENSITY, &KILOGRAM_PER_CUBIC_METRE, DEFAULT_DENSITY, Some(0.0), None,
                 "liquid density (water 1000)"),
-            Variable::string_parameter("cargo.model", vr::CARGO_MODEL, "quasi_static",
+                binding: field!(Real, parameters.cargo_density) },
+            Row { variable: Variable::string_parameter("cargo.model", vr::CARGO_MODEL, "quasi_static",
                 "\"quasi_static\": the free surface follows the tank's specific force (3-D quasi-static load shift); \"rigid\": the equivalent rigid cargo (c.g. and inertia frozen at the static, level position)"),
-            Variable::string_parameter("speed.mode", vr::SPEED_MODE, "free",
+                binding: field!(String, parameters.cargo_model, check_cargo_model) },
+            Row { variable: Variable::string_parameter("speed.mode", vr::SPEED_MODE, "free",
                 "\"free\": no drive torque (rolling and braking); \"constant\": a PI drive controller on the drive axles holds speed.initial (thesis ch. 4 constant-speed model)"),
-            Variable::string_parameter("vehicle.file", vr::VEHICLE_FILE, "",
+                binding: field!(String, parameters.speed_mode, check_speed_mode) },
+            Row { variable: Variable::string_parameter("vehicle.file", vr::VEHICLE_FILE, "",
                 "optional TOML file with a complete vehicle parameter set (format of data/vehicle_dynamic.toml, 6 axles); empty = the built-in defaults; a relative path is taken from the importer's working directory"),
-            Variable::real_input("steer", vr::STEER, &RADIAN, Some("deg"), 0.0,
+                binding: field!(String, parameters.vehicle_file) },
+            Row { variable: Variable::real_input("steer", vr::STEER, &RADIAN, Some("deg"), 0.0,
                 "road-wheel steer angle of the steer axle (both wheels), positive = steering left (rotation about +z)"),
-            Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0,
+                binding: field!(Real, steer) },
+            Row { variable: Variable::real_input("brake.treadle_pressure", vr::TREADLE, &PASCAL, Some("kPa"), 0.0,
                 "brake treadle (application) pressure, gauge; every chamber follows it after its axle's pneumatic transport delay, through the chamber lag, unless brake.override[k] is true (negative values act as 0)"),
-            $( Variable::real_input(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, &PASCAL, Some("kPa"), 0.0,
-                concat!("chamber pressure command of wheel end ", $k, " (", $label, "), gauge (ABS interface); used only while brake.override[", $k, "] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)")), )*
-            $( Variable {
+                binding: field!(Real, treadle) },
+            $( Row { variable: Variable::real_input(concat!("brake.pressure_cmd[", $k, "]"), vr::PRESSURE_CMD + $k, &PASCAL, Some("kPa"), 0.0,
+                concat!("chamber pressure command of wheel end ", $k, " (", $label, "), gauge (ABS interface); used only while brake.override[", $k, "] is true, then the chamber follows it through the chamber lag (the ABS modulator acts downstream of the transport delay; negative values act as 0)")),
+                binding: element!(Real, pressure_cmd[$k]) }, )*
+            $( Row { variable: Variable {
                 name: concat!("brake.override[", $k, "]"),
                 value_reference: vr::OVERRIDE + $k,
                 description: concat!("ABS interface: false = chamber ", $k, " (", $label, ") follows brake.treadle_pressure; true = it follows brake.pressure_cmd[", $k, "] through the chamber lag, without the transport delay"),
@@ -136,36 +191,36 @@ macro_rules! variables_table {
                 variability: Variability::Discrete,
                 initial: None,
                 kind: Kind::Boolean { start: Some(false) },
-            }, )*
-            Variable::real_output("tractor.ay", vr::TRACTOR_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
-                "lateral kinematic acceleration of the tractor sprung c.g. along its body y axis, positive to the left (a left turn gives ay > 0)"),
-            Variable::real_output("trailer.ay", vr::TRAILER_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
-                "lateral kinematic acceleration of the semitrailer sprung c.g. (empty-trailer c.g.) along its body y axis, positive to the left"),
-            Variable::real_output("tractor.yaw_rate", vr::TRACTOR_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
-                "yaw (heading) rate of the tractor, positive = turning left"),
-            Variable::real_output("trailer.yaw_rate", vr::TRAILER_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
-                "yaw (heading) rate of the semitrailer, positive = turning left"),
-            Variable::real_output("tractor.roll", vr::TRACTOR_ROLL, &RADIAN, Some("deg"),
-                "roll angle of the tractor sprung mass to the road, positive right side down (a left turn rolls it positive)"),
-            Variable::real_output("trailer.roll", vr::TRAILER_ROLL, &RADIAN, Some("deg"),
-                "roll angle of the semitrailer sprung mass to the road, positive right side down"),
-            Variable::real_output("articulation", vr::ARTICULATION, &RADIAN, Some("deg"),
-                "articulation angle = tractor yaw - trailer yaw, positive in a steady left turn"),
-            Variable::real_output("tractor.speed", vr::TRACTOR_SPEED, &METRE_PER_SECOND, Some("km/h"),
-                "horizontal speed of the tractor sprung c.g. over the ground"),
-            Variable::real_output("tractor.x", vr::TRACTOR_X, &METRE, None,
-                "earth-frame x of the tractor sprung c.g. (x axis = initial heading; origin: the steer axle at the start)"),
-            Variable::real_output("tractor.y", vr::TRACTOR_Y, &METRE, None,
-                "earth-frame y of the tractor sprung c.g., positive to the left of the initial heading"),
-            ratio_output("trailer.ltr", vr::TRAILER_LTR,
-                "lateral load transfer ratio of the trailer axles, (sum Fz right - sum Fz left) / (sum Fz right + sum Fz left): +1 = all load on the right (outside of a left turn)"),
-            Variable::real_output("cargo.cg.x", vr::CARGO_CG_X, &METRE, None,
-                "cargo c.g. x in the tank frame (forward; origin: lowest point of the cross-section at mid-length of the tank)"),
-            Variable::real_output("cargo.cg.y", vr::CARGO_CG_Y, &METRE, None,
-                "cargo c.g. y in the tank frame, positive left (the liquid moves to -y in a left turn)"),
-            Variable::real_output("cargo.cg.z", vr::CARGO_CG_Z, &METRE, None,
-                "cargo c.g. z in the tank frame, above the lowest point of the cross-section"),
-            Variable {
+            }, binding: element!(Boolean, override_on[$k]) }, )*
+            output(Variable::real_output("tractor.ay", vr::TRACTOR_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
+                "lateral kinematic acceleration of the tractor sprung c.g. along its body y axis, positive to the left (a left turn gives ay > 0)"), Output::TractorAy),
+            output(Variable::real_output("trailer.ay", vr::TRAILER_AY, &METRE_PER_SECOND_SQUARED, Some("g"),
+                "lateral kinematic acceleration of the semitrailer sprung c.g. (empty-trailer c.g.) along its body y axis, positive to the left"), Output::TrailerAy),
+            output(Variable::real_output("tractor.yaw_rate", vr::TRACTOR_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
+                "yaw (heading) rate of the tractor, positive = turning left"), Output::TractorYawRate),
+            output(Variable::real_output("trailer.yaw_rate", vr::TRAILER_YAW_RATE, &RADIAN_PER_SECOND, Some("deg/s"),
+                "yaw (heading) rate of the semitrailer, positive = turning left"), Output::TrailerYawRate),
+            output(Variable::real_output("tractor.roll", vr::TRACTOR_ROLL, &RADIAN, Some("deg"),
+                "roll angle of the tractor sprung mass to the road, positive right side down (a left turn rolls it positive)"), Output::TractorRoll),
+            output(Variable::real_output("trailer.roll", vr::TRAILER_ROLL, &RADIAN, Some("deg"),
+                "roll angle of the semitrailer sprung mass to the road, positive right side down"), Output::TrailerRoll),
+            output(Variable::real_output("articulation", vr::ARTICULATION, &RADIAN, Some("deg"),
+                "articulation angle = tractor yaw - trailer yaw, positive in a steady left turn"), Output::Articulation),
+            output(Variable::real_output("tractor.speed", vr::TRACTOR_SPEED, &METRE_PER_SECOND, Some("km/h"),
+                "horizontal speed of the tractor sprung c.g. over the ground"), Output::TractorSpeed),
+            output(Variable::real_output("tractor.x", vr::TRACTOR_X, &METRE, None,
+                "earth-frame x of the tractor sprung c.g. (x axis = initial heading; origin: the steer axle at the start)"), Output::TractorX),
+            output(Variable::real_output("tractor.y", vr::TRACTOR_Y, &METRE, None,
+                "earth-frame y of the tractor sprung c.g., positive to the left of the initial heading"), Output::TractorY),
+            output(ratio_output("trailer.ltr", vr::TRAILER_LTR,
+                "lateral load transfer ratio of the trailer axles, (sum Fz right - sum Fz left) / (sum Fz right + sum Fz left): +1 = all load on the right (outside of a left turn)"), Output::TrailerLtr),
+            output(Variable::real_output("cargo.cg.x", vr::CARGO_CG_X, &METRE, None,
+                "cargo c.g. x in the tank frame (forward; origin: lowest point of the cross-section at mid-length of the tank)"), Output::CargoCgX),
+            output(Variable::real_output("cargo.cg.y", vr::CARGO_CG_Y, &METRE, None,
+                "cargo c.g. y in the tank frame, positive left (the liquid moves to -y in a left turn)"), Output::CargoCgY),
+            output(Variable::real_output("cargo.cg.z", vr::CARGO_CG_Z, &METRE, None,
+                "cargo c.g. z in the tank frame, above the lowest point of the cross-section"), Output::CargoCgZ),
+            output(Variable {
                 name: "rollover",
                 value_reference: vr::ROLLOVER,
                 description: "true when every wheel end on one side of the trailer axles has lifted off (tire load < 1 N): the thesis' rollover criterion",
@@ -173,25 +228,31 @@ macro_rules! variables_table {
                 variability: Variability::Discrete,
                 initial: Some(Initial::Calculated),
                 kind: Kind::Boolean { start: None },
-            },
-            $( Variable::real_output(concat!("wheel.omega[", $k, "]"), vr::WHEEL_OMEGA + $k, &RADIAN_PER_SECOND, None,
-                concat!("spin speed of wheel end ", $k, " (", $label, "), positive when rolling forward")), )*
-            $( ratio_output(concat!("wheel.slip[", $k, "]"), vr::WHEEL_SLIP + $k,
-                concat!("longitudinal slip of wheel end ", $k, " (", $label, "), (omega r_eff - vx) / max(|vx|, 1 m/s): negative when braking, -1 = locked")), )*
-            $( Variable::real_output(concat!("wheel.Fz[", $k, "]"), vr::WHEEL_FZ + $k, &NEWTON, None,
-                concat!("tire normal load of wheel end ", $k, " (", $label, "; duals lumped), from the tire deflection, >= 0")), )*
-            $( ratio_output(concat!("wheel.dlf[", $k, "]"), vr::WHEEL_DLF + $k,
-                concat!("dynamic load factor of wheel end ", $k, " (", $label, "): wheel.Fz / its static load at the start (0 = lifted off)")), )*
-            $( Variable::real_output(concat!("wheel.speed[", $k, "]"), vr::WHEEL_SPEED + $k, &METRE_PER_SECOND, Some("km/h"),
-                concat!("circumferential speed of wheel end ", $k, " (", $label, "): wheel.omega x effective rolling radius (free radius - deflection / 3); equals the wheel's forward speed when free rolling")), )*
-            $( Variable::real_output(concat!("brake.chamber_pressure[", $k, "]"), vr::CHAMBER_PRESSURE + $k, &PASCAL, Some("kPa"),
-                concat!("brake chamber pressure of wheel end ", $k, " (", $label, "), gauge; brake torque = gain x max(0, pressure - push-out pressure 35 kPa)")), )*
+            }, Output::Rollover),
+            $( output(Variable::real_output(concat!("wheel.omega[", $k, "]"), vr::WHEEL_OMEGA + $k, &RADIAN_PER_SECOND, None,
+                concat!("spin speed of wheel end ", $k, " (", $label, "), positive when rolling forward")), Output::WheelOmega($k)), )*
+            $( output(ratio_output(concat!("wheel.slip[", $k, "]"), vr::WHEEL_SLIP + $k,
+                concat!("longitudinal slip of wheel end ", $k, " (", $label, "), (omega r_eff - vx) / max(|vx|, 1 m/s): negative when braking, -1 = locked")), Output::WheelSlip($k)), )*
+            $( output(Variable::real_output(concat!("wheel.Fz[", $k, "]"), vr::WHEEL_FZ + $k, &NEWTON, None,
+                concat!("tire normal load of wheel end ", $k, " (", $label, "; duals lumped), from the tire deflection, >= 0")), Output::WheelFz($k)), )*
+            $( output(ratio_output(concat!("wheel.dlf[", $k, "]"), vr::WHEEL_DLF + $k,
+                concat!("dynamic load factor of wheel end ", $k, " (", $label, "): wheel.Fz / its static load at the start (0 = lifted off)")), Output::WheelDlf($k)), )*
+            $( output(Variable::real_output(concat!("wheel.speed[", $k, "]"), vr::WHEEL_SPEED + $k, &METRE_PER_SECOND, Some("km/h"),
+                concat!("circumferential speed of wheel end ", $k, " (", $label, "): wheel.omega x effective rolling radius (free radius - deflection / 3); equals the wheel's forward speed when free rolling")), Output::WheelSpeed($k)), )*
+            $( output(Variable::real_output(concat!("brake.chamber_pressure[", $k, "]"), vr::CHAMBER_PRESSURE + $k, &PASCAL, Some("kPa"),
+                concat!("brake chamber pressure of wheel end ", $k, " (", $label, "), gauge; brake torque = gain x max(0, pressure - push-out pressure 35 kPa)")), Output::ChamberPressure($k)), )*
+            Row { variable: Variable::string_parameter("tire.file", vr::TIRE_FILE, "",
+                "optional MF 5.x tire property file (.tir) of every wheel end; empty = the shipped truck tire data/335_65R22_5_G275MSA_95psi.tir (embedded); a relative path is taken from the importer's working directory"),
+                binding: field!(String, parameters.tire_file) },
         ]
     };
 }
 
-/// The TankVehicle variables table (drives modelDescription.xml and get/set).
-pub static VARIABLES: [Variable; 121] = variables_table!(
+/// Number of TankVehicle variables.
+const N_VARIABLES: usize = 122;
+
+/// The TankVehicle table: every variable with its binding.
+const TABLE: [Row<TankVehicle>; N_VARIABLES] = variables_table!(
     (0, "steer axle, left") (1, "steer axle, right")
     (2, "drive axle 1, left") (3, "drive axle 1, right")
     (4, "drive axle 2, left") (5, "drive axle 2, right")
@@ -200,6 +261,12 @@ pub static VARIABLES: [Variable; 121] = variables_table!(
     (10, "trailer axle 3, left") (11, "trailer axle 3, right")
 );
 
+static ROWS: [Row<TankVehicle>; N_VARIABLES] = TABLE;
+
+/// The TankVehicle variables (drive modelDescription.xml; derived from the table).
+pub static VARIABLES: [Variable; N_VARIABLES] = table::variables_of(&TABLE);
+
+/// The TankVehicle model description.
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "TankVehicle",
     model_identifier: "TankVehicle",
@@ -209,19 +276,32 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankVehicle::new()),
+    documentation: include_str!("../../docs/TankVehicle.html"),
+    draw: super::drawing::tank_vehicle,
+    has_reference: true,
 };
 
 /// The parameters of the FMU (what builds the vehicle).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TankVehicleParameters {
+    /// `speed.initial`, m/s.
     pub speed_initial: f64,
+    /// `road.mu`.
     pub road_mu: f64,
+    /// `tank.shape`: catalogue name or section file.
     pub tank_shape: String,
+    /// `cargo.fill`.
     pub cargo_fill: f64,
+    /// `cargo.density`, kg/m3.
     pub cargo_density: f64,
+    /// `cargo.model`: "quasi_static" or "rigid".
     pub cargo_model: String,
+    /// `speed.mode`: "free" or "constant".
     pub speed_mode: String,
+    /// `vehicle.file` ("" = the built-in defaults).
     pub vehicle_file: String,
+    /// `tire.file` ("" = the shipped truck tire).
+    pub tire_file: String,
 }
 
 impl Default for TankVehicleParameters {
@@ -235,6 +315,7 @@ impl Default for TankVehicleParameters {
             cargo_model: "quasi_static".into(),
             speed_mode: "free".into(),
             vehicle_file: String::new(),
+            tire_file: String::new(),
         }
     }
 }
@@ -247,24 +328,33 @@ fn speed_mode(name: &str, speed: f64) -> Result<SpeedMode, ModelError> {
     }
 }
 
-/// Reads the data files the parameters name (`vehicle.file`, a custom `tank.shape`), once.
+/// A setup failure as the FMU reports it: a bad tire file names `tire.file` and the file.
+fn setup_error(context: &'static str) -> impl Fn(SetupError) -> ModelError {
+    move |e| match e {
+        SetupError::Tire(path, reason) => ModelError::InvalidValue { name: "tire.file", value: path, reason: reason.to_string() },
+        other => ModelError::Physics { context, reason: other.to_string() },
+    }
+}
+
+/// Reads the data files the parameters name (`vehicle.file`, a custom `tank.shape`,
+/// `tire.file`), once.
 pub fn read_sources(p: &TankVehicleParameters) -> Result<ModelSources, ModelError> {
-    let file = if p.vehicle_file.is_empty() { None } else { Some(Path::new(&p.vehicle_file)) };
-    ModelSources::read(file, &p.tank_shape).map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })
+    let file = |name: &str| if name.is_empty() { None } else { Some(Path::new(name).to_path_buf()) };
+    ModelSources::read_with_tire(file(&p.vehicle_file).as_deref(), &p.tank_shape, file(&p.tire_file).as_deref())
+        .map_err(setup_error("building the vehicle"))
 }
 
 /// The library call the FMU makes: the vehicle model of these parameters (tests use the same
 /// path for their references).
-pub fn build_vehicle(p: &TankVehicleParameters) -> Result<VehicleModel<MagicFormula>, ModelError> {
+pub fn build_vehicle(p: &TankVehicleParameters) -> Result<Vehicle, ModelError> {
     build_vehicle_from(p, read_sources(p)?)
 }
 
 /// [`build_vehicle`] from data already read (an FMU state carries it).
-pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<VehicleModel<MagicFormula>, ModelError> {
+pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<Vehicle, ModelError> {
     let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
     let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
-    let model = build_model(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed)
-        .map_err(|e| ModelError::Physics { context: "building the vehicle", reason: e.to_string() })?;
+    let model = build_model(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed).map_err(setup_error("building the vehicle"))?;
     let n = 2 * model.params.axles.len();
     if n != WHEEL_ENDS {
         return Err(ModelError::InvalidValue {
@@ -276,27 +366,75 @@ pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> R
     Ok(model)
 }
 
-/// Index in `vehicle::outputs::output_values` of an output value reference.
+/// Index in `vehicle::outputs::output_values` of an output value reference (from the
+/// table's output binding).
 pub fn output_index(value_reference: u32) -> Option<usize> {
-    let w = WHEEL_ENDS as u32;
-    match value_reference {
-        vr::TRACTOR_AY..=vr::ROLLOVER => Some((value_reference - vr::TRACTOR_AY) as usize),
-        vr::WHEEL_OMEGA..=199 => {
-            let (group, k) = ((value_reference - vr::WHEEL_OMEGA) / 20, (value_reference - vr::WHEEL_OMEGA) % 20);
-            (k < w).then(|| 15 + (group * w + k) as usize)
-        }
-        r if (vr::CHAMBER_PRESSURE..vr::CHAMBER_PRESSURE + w).contains(&r) => Some(15 + 5 * WHEEL_ENDS + (r - vr::CHAMBER_PRESSURE) as usize),
-        _ => None,
-    }
+    ROWS.iter().find(|r| r.variable.value_reference == value_reference).and_then(|r| match r.binding {
+        Binding::Output(slot) => slot.index(WHEEL_ENDS),
+        Binding::Field { .. } => None,
+    })
 }
 
+/// The running vehicle: model, integrator and the data it was built from.
 struct Simulation {
-    model: VehicleModel<MagicFormula>,
+    model: Vehicle,
     stepper: Stepper,
     /// The data files' contents the model was built from (kept for FMU states).
     sources: ModelSources,
 }
 
+impl Simulation {
+    /// The dynamic part of an FMU state: integrator state and time, the static wheel loads
+    /// of the DLF, the brakes' delay line, and the data files as read when the model was
+    /// built (so that a restore reads no file).
+    fn write_state(&self, w: &mut StateWriter) -> Result<(), ModelError> {
+        let s = &self.stepper;
+        w.f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
+        write_treadle_history(w, &s.treadle);
+        let vehicle = self.sources.vehicle.to_toml_string().map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
+        w.str(&vehicle);
+        match &self.sources.shape {
+            ShapeSource::Catalog(name) => w.u8(0).str(name),
+            ShapeSource::File { path, ext, text } => w.u8(1).str(path).str(ext).str(text),
+        };
+        match &self.sources.tire_source {
+            TireSource::Default => w.u8(0),
+            TireSource::File { path, text } => w.u8(1).str(path).str(text),
+        };
+        Ok(())
+    }
+
+    /// What [`Simulation::write_state`] wrote; the model is rebuilt from `parameters` and
+    /// the stored data.
+    fn read_state(parameters: &TankVehicleParameters, r: &mut StateReader) -> Result<Simulation, ModelError> {
+        let x = r.f64s("vehicle state")?;
+        let t = r.finite("time")?;
+        let internal_step = r.finite("internal step")?;
+        let static_fz = r.f64s("static wheel loads")?;
+        let treadle = read_treadle_history(r)?;
+        let vehicle_toml = r.string("vehicle parameters")?;
+        let vehicle = VehicleParams::from_toml_str(&vehicle_toml, "FMU state").map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
+        let shape = match r.u8("tank shape source")? {
+            0 => ShapeSource::Catalog(r.string("tank shape name")?),
+            1 => ShapeSource::File { path: r.string("tank shape path")?, ext: r.string("tank shape extension")?, text: r.string("tank shape file")? },
+            k => return Err(StateBytesError::Invalid { what: "tank shape source", value: k.to_string() }.into()),
+        };
+        let tire = match r.u8("tire source")? {
+            0 => TireSource::Default,
+            1 => TireSource::File { path: r.string("tire file path")?, text: r.string("tire file")? },
+            k => return Err(StateBytesError::Invalid { what: "tire source", value: k.to_string() }.into()),
+        };
+        let sources = ModelSources::from_read(vehicle, shape, tire).map_err(setup_error("FMU state"))?;
+        let model = build_vehicle_from(parameters, sources.clone())?;
+        if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
+            return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
+        }
+        Ok(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz, treadle), sources })
+    }
+}
+
+/// The TankVehicle FMU model: parameters and inputs (the table's fields), the running
+/// simulation and the outputs' cache.
 struct TankVehicle {
     parameters: TankVehicleParameters,
     steer: f64,
@@ -359,10 +497,34 @@ impl TankVehicle {
     fn values(sim: &Simulation, ev: &Evaluation) -> Vec<f64> {
         output_values(&sim.model, &sim.stepper.x, ev, &sim.stepper.static_fz)
     }
+}
 
-    fn parameter_changed(&mut self) {
-        self.simulation = None;
+impl TableModel for TankVehicle {
+    type Slot = Output;
+
+    fn rows() -> &'static [Row<Self>] {
+        &ROWS
+    }
+
+    fn output(&mut self, slot: Output) -> Result<Value, ModelError> {
+        let k = slot.index(WHEEL_ENDS).ok_or(ModelError::Physics { context: "outputs", reason: format!("no slot for {}", slot.name()) })?;
+        let v = self.outputs()?[k];
+        if slot == Output::Rollover {
+            return Ok(Value::Boolean(v > 0.5));
+        }
+        if !v.is_finite() {
+            return Err(ModelError::Physics { context: "outputs", reason: format!("output {} is not finite ({v})", slot.name()) });
+        }
+        Ok(Value::Real(v))
+    }
+
+    /// An input invalidates the outputs; a parameter also the built vehicle.
+    fn changed(&mut self, variable: &Variable) -> Result<(), ModelError> {
+        if variable.causality == Causality::Parameter {
+            self.simulation = None;
+        }
         self.outputs = None;
+        Ok(())
     }
 }
 
@@ -372,99 +534,24 @@ impl Model for TankVehicle {
     }
 
     fn get(&mut self, value_reference: u32) -> Result<Value, ModelError> {
-        let p = &self.parameters;
-        let w = WHEEL_ENDS as u32;
-        Ok(match value_reference {
-            vr::SPEED_INITIAL => Value::Real(p.speed_initial),
-            vr::ROAD_MU => Value::Real(p.road_mu),
-            vr::TANK_SHAPE => Value::String(p.tank_shape.clone()),
-            vr::CARGO_FILL => Value::Real(p.cargo_fill),
-            vr::CARGO_DENSITY => Value::Real(p.cargo_density),
-            vr::CARGO_MODEL => Value::String(p.cargo_model.clone()),
-            vr::SPEED_MODE => Value::String(p.speed_mode.clone()),
-            vr::VEHICLE_FILE => Value::String(p.vehicle_file.clone()),
-            vr::STEER => Value::Real(self.steer),
-            vr::TREADLE => Value::Real(self.treadle),
-            r if (vr::PRESSURE_CMD..vr::PRESSURE_CMD + w).contains(&r) => Value::Real(self.pressure_cmd[(r - vr::PRESSURE_CMD) as usize]),
-            r if (vr::OVERRIDE..vr::OVERRIDE + w).contains(&r) => Value::Boolean(self.override_on[(r - vr::OVERRIDE) as usize]),
-            vr::ROLLOVER => Value::Boolean(self.outputs()?[(vr::ROLLOVER - vr::TRACTOR_AY) as usize] > 0.5),
-            other => {
-                let k = output_index(other).ok_or(ModelError::UnknownValueReference(other))?;
-                let v = self.outputs()?[k];
-                if !v.is_finite() {
-                    return Err(ModelError::Physics { context: "outputs", reason: format!("output {other} is not finite ({v})") });
-                }
-                Value::Real(v)
-            }
-        })
+        table::get(self, value_reference)
     }
 
     fn set(&mut self, value_reference: u32, value: Value) -> Result<(), ModelError> {
-        let w = WHEEL_ENDS as u32;
-        match (value_reference, value) {
-            (vr::SPEED_INITIAL, Value::Real(x)) => self.parameters.speed_initial = x,
-            (vr::ROAD_MU, Value::Real(x)) => {
-                if x <= 0.0 {
-                    return Err(ModelError::InvalidValue { name: "road.mu", value: x.to_string(), reason: "must be > 0".into() });
-                }
-                self.parameters.road_mu = x
-            }
-            (vr::TANK_SHAPE, Value::String(name)) => {
-                section(&name).map_err(|e| ModelError::InvalidValue { name: "tank.shape", value: name.clone(), reason: e.to_string() })?;
-                self.parameters.tank_shape = name
-            }
-            (vr::CARGO_FILL, Value::Real(x)) => {
-                if x <= 0.0 {
-                    return Err(ModelError::InvalidValue { name: "cargo.fill", value: x.to_string(), reason: "must be in (0, 1]".into() });
-                }
-                self.parameters.cargo_fill = x
-            }
-            (vr::CARGO_DENSITY, Value::Real(x)) => self.parameters.cargo_density = x,
-            (vr::CARGO_MODEL, Value::String(name)) => {
-                cargo_mode(&name).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: name.clone(), reason: e.to_string() })?;
-                self.parameters.cargo_model = name
-            }
-            (vr::SPEED_MODE, Value::String(name)) => {
-                speed_mode(&name, 0.0)?;
-                self.parameters.speed_mode = name
-            }
-            (vr::VEHICLE_FILE, Value::String(path)) => self.parameters.vehicle_file = path,
-            (vr::STEER, Value::Real(x)) => {
-                self.steer = x;
-                self.outputs = None;
-                return Ok(());
-            }
-            (vr::TREADLE, Value::Real(x)) => {
-                self.treadle = x;
-                self.outputs = None;
-                return Ok(());
-            }
-            (r, Value::Real(x)) if (vr::PRESSURE_CMD..vr::PRESSURE_CMD + w).contains(&r) => {
-                self.pressure_cmd[(r - vr::PRESSURE_CMD) as usize] = x;
-                self.outputs = None;
-                return Ok(());
-            }
-            (r, Value::Boolean(b)) if (vr::OVERRIDE..vr::OVERRIDE + w).contains(&r) => {
-                self.override_on[(r - vr::OVERRIDE) as usize] = b;
-                self.outputs = None;
-                return Ok(());
-            }
-            (other, _) => return Err(ModelError::UnknownValueReference(other)),
-        }
-        self.parameter_changed();
-        Ok(())
+        table::set(self, value_reference, value)
     }
 
     fn enter_initialization(&mut self, start_time: f64) -> Result<(), ModelError> {
         if start_time != self.start_time {
             self.start_time = start_time;
-            self.parameter_changed();
+            self.simulation = None;
+            self.outputs = None;
         }
         Ok(())
     }
 
     /// Parameters are final: build the vehicle and its equilibrium now so a bad combination
-    /// fails here, with its reason.
+    /// (or a missing or broken data file) fails here, with its reason.
     fn exit_initialization(&mut self) -> Result<(), ModelError> {
         self.outputs()?;
         Ok(())
@@ -491,39 +578,23 @@ impl Model for TankVehicle {
         }
     }
 
-    /// FMU state (parameters, inputs, the integrator state and time, the static wheel loads
-    /// of the DLF); inputs interpolated per internal RK4 step. The vehicle model itself is
-    /// rebuilt from the parameters and the data it was built from, which the state carries
-    /// (the vehicle parameter set and a custom section file's text): no file is read again.
+    /// FMU state (the table's parameters and inputs, the start time and the simulation);
+    /// inputs interpolated per internal RK4 step.
     fn capabilities(&self) -> Capabilities {
         Capabilities { fmu_state: true, interpolation_step: Some(INTERNAL_STEP), output_derivatives: false }
     }
 
     fn save_state(&self) -> Result<Vec<u8>, ModelError> {
-        let p = &self.parameters;
         let mut w = StateWriter::new();
-        w.f64(p.speed_initial).f64(p.road_mu).str(&p.tank_shape).f64(p.cargo_fill).f64(p.cargo_density);
-        w.str(&p.cargo_model).str(&p.speed_mode).str(&p.vehicle_file);
-        w.f64(self.steer).f64(self.treadle).f64s(&self.pressure_cmd);
-        for &on in &self.override_on {
-            w.bool(on);
-        }
+        table::write_fields(self, &mut w);
         w.f64(self.start_time);
         match &self.simulation {
             None => {
                 w.bool(false);
             }
             Some(sim) => {
-                let s = &sim.stepper;
-                w.bool(true).f64s(&s.x).f64(s.t).f64(s.internal_step).f64s(&s.static_fz);
-                // the brakes' delay line: treadle before the records, then (time, pressure) pairs
-                write_treadle_history(&mut w, &s.treadle);
-                // the data files as read when the model was built: a restore needs no file
-                w.str(&sim.sources.vehicle.to_toml_string().map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?);
-                match &sim.sources.shape {
-                    ShapeSource::Catalog(name) => w.u8(0).str(name),
-                    ShapeSource::File { path, ext, text } => w.u8(1).str(path).str(ext).str(text),
-                };
+                w.bool(true);
+                sim.write_state(&mut w)?;
             }
         }
         Ok(w.into_bytes())
@@ -531,49 +602,11 @@ impl Model for TankVehicle {
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = StateReader::new(bytes);
-        let parameters = TankVehicleParameters {
-            speed_initial: r.finite("speed.initial")?,
-            road_mu: r.finite("road.mu")?,
-            tank_shape: r.string("tank.shape")?,
-            cargo_fill: r.finite("cargo.fill")?,
-            cargo_density: r.finite("cargo.density")?,
-            cargo_model: r.string("cargo.model")?,
-            speed_mode: r.string("speed.mode")?,
-            vehicle_file: r.string("vehicle.file")?,
-        };
-        let steer = r.finite("steer")?;
-        let treadle = r.finite("brake.treadle_pressure")?;
-        let cmd = r.f64s("brake.pressure_cmd")?;
-        let mut pressure_cmd = [0.0; WHEEL_ENDS];
-        if cmd.len() != WHEEL_ENDS || cmd.iter().any(|x| !x.is_finite()) {
-            return Err(StateBytesError::Invalid { what: "brake.pressure_cmd", value: format!("{cmd:?}") }.into());
-        }
-        pressure_cmd.copy_from_slice(&cmd);
-        let mut override_on = [false; WHEEL_ENDS];
-        for on in override_on.iter_mut() {
-            *on = r.bool("brake.override")?;
-        }
-        let start_time = r.finite("start time")?;
-        let mut m = TankVehicle { parameters, steer, treadle, pressure_cmd, override_on, start_time, simulation: None, outputs: None };
+        let mut m = TankVehicle::new();
+        table::read_fields(&mut m, &mut r)?;
+        m.start_time = r.finite("start time")?;
         if r.bool("simulation built")? {
-            let x = r.f64s("vehicle state")?;
-            let t = r.finite("time")?;
-            let internal_step = r.finite("internal step")?;
-            let static_fz = r.f64s("static wheel loads")?;
-            let treadle = read_treadle_history(&mut r)?;
-            let vehicle_toml = r.string("vehicle parameters")?;
-            let vehicle = VehicleParams::from_toml_str(&vehicle_toml, "FMU state").map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
-            let shape = match r.u8("tank shape source")? {
-                0 => ShapeSource::Catalog(r.string("tank shape name")?),
-                1 => ShapeSource::File { path: r.string("tank shape path")?, ext: r.string("tank shape extension")?, text: r.string("tank shape file")? },
-                k => return Err(StateBytesError::Invalid { what: "tank shape source", value: k.to_string() }.into()),
-            };
-            let sources = ModelSources::from_read(vehicle, shape).map_err(|e| ModelError::Physics { context: "FMU state", reason: e.to_string() })?;
-            let model = build_vehicle_from(&m.parameters, sources.clone())?;
-            if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
-                return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
-            }
-            m.simulation = Some(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz, treadle), sources });
+            m.simulation = Some(Simulation::read_state(&m.parameters, &mut r)?);
         }
         r.finish()?;
         *self = m;

@@ -3,44 +3,70 @@
 //! internal step (independent of the communication step), that gives up (fmi2Discard) once
 //! `y` exceeds `limit`.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{Capabilities, DefaultExperiment, Model, ModelError, ModelInfo, StepOutcome, LOG_CATEGORIES};
 use super::state::{StateReader, StateWriter};
+use super::table::{self, field, Binding, Row, TableModel};
 use super::variables::{Causality, Initial, Kind, Value, Variability, Variable, METRE, SECOND};
 
+/// GUID of [`INFO`].
 pub const GUID: &str = "{00000000-0000-4000-8000-00000000test}";
+/// Value reference of `tau`.
 pub const VR_TAU: u32 = 0;
+/// Value reference of `limit`.
 pub const VR_LIMIT: u32 = 1;
+/// Value reference of `u`.
 pub const VR_U: u32 = 2;
+/// Value reference of `y`.
 pub const VR_Y: u32 = 3;
+/// Value reference of `label`.
 pub const VR_LABEL: u32 = 4;
 /// Internal integration step, s.
 pub const INTERNAL_STEP: f64 = 1e-3;
 
-static VARIABLES: [Variable; 5] = [
-    Variable::real_parameter("tau", VR_TAU, &SECOND, 0.5, Some(1e-6), None, "time constant"),
-    Variable {
-        name: "limit",
-        value_reference: VR_LIMIT,
-        description: "output above which the model gives up",
-        causality: Causality::Parameter,
-        variability: Variability::Tunable,
-        initial: Some(Initial::Exact),
-        kind: Kind::Real { start: Some(10.0), unit: Some(&METRE), display_unit: None, min: None, max: None },
+/// The label "panic" asks the test model to panic (the glue must catch it at the FFI).
+fn check_label(v: &Value) -> Result<(), ModelError> {
+    if matches!(v, Value::String(s) if s == "panic") {
+        panic!("label 'panic' asks the test model to panic");
+    }
+    Ok(())
+}
+
+const TABLE: [Row<Lag>; 5] = [
+    Row { variable: Variable::real_parameter("tau", VR_TAU, &SECOND, 0.5, Some(1e-6), None, "time constant"), binding: field!(Real, tau) },
+    Row {
+        variable: Variable {
+            name: "limit",
+            value_reference: VR_LIMIT,
+            description: "output above which the model gives up",
+            causality: Causality::Parameter,
+            variability: Variability::Tunable,
+            initial: Some(Initial::Exact),
+            kind: Kind::Real { start: Some(10.0), unit: Some(&METRE), display_unit: None, min: None, max: None },
+        },
+        binding: field!(Real, limit),
     },
-    Variable::real_input("u", VR_U, &METRE, None, 0.0, "input"),
-    Variable::real_output("y", VR_Y, &METRE, None, "lagged input"),
-    Variable {
-        name: "label",
-        value_reference: VR_LABEL,
-        description: "a string parameter",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Some(Initial::Exact),
-        kind: Kind::String { start: Some("lag") },
+    Row { variable: Variable::real_input("u", VR_U, &METRE, None, 0.0, "input"), binding: field!(Real, u) },
+    Row { variable: Variable::real_output("y", VR_Y, &METRE, None, "lagged input"), binding: Binding::Output(()) },
+    Row {
+        variable: Variable {
+            name: "label",
+            value_reference: VR_LABEL,
+            description: "a string parameter",
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::String { start: Some("lag") },
+        },
+        binding: field!(String, label, check_label),
     },
 ];
 
+static ROWS: [Row<Lag>; 5] = TABLE;
+static VARIABLES: [Variable; 5] = table::variables_of(&TABLE);
+
+/// The lag model.
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "GlueTestLag",
     model_identifier: "GlueTestLag",
@@ -50,7 +76,14 @@ pub static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() }),
+    documentation: "",
+    draw: no_drawing,
+    has_reference: false,
 };
+
+fn no_drawing(_path: &std::path::Path) -> Result<(), String> {
+    Err("no drawing defined".into())
+}
 
 struct Lag {
     tau: f64,
@@ -65,29 +98,10 @@ impl Model for Lag {
         &INFO
     }
     fn get(&mut self, vr: u32) -> Result<Value, ModelError> {
-        Ok(match vr {
-            VR_TAU => Value::Real(self.tau),
-            VR_LIMIT => Value::Real(self.limit),
-            VR_U => Value::Real(self.u),
-            VR_Y => Value::Real(self.y),
-            VR_LABEL => Value::String(self.label.clone()),
-            other => return Err(ModelError::UnknownValueReference(other)),
-        })
+        table::get(self, vr)
     }
     fn set(&mut self, vr: u32, value: Value) -> Result<(), ModelError> {
-        match (vr, value) {
-            (VR_TAU, Value::Real(x)) => self.tau = x,
-            (VR_LIMIT, Value::Real(x)) => self.limit = x,
-            (VR_U, Value::Real(x)) => self.u = x,
-            (VR_LABEL, Value::String(s)) => {
-                if s == "panic" {
-                    panic!("label 'panic' asks the test model to panic");
-                }
-                self.label = s
-            }
-            (other, _) => return Err(ModelError::UnknownValueReference(other)),
-        }
-        Ok(())
+        table::set(self, vr, value)
     }
     fn enter_initialization(&mut self, _start_time: f64) -> Result<(), ModelError> {
         Ok(())
@@ -118,15 +132,30 @@ impl Model for Lag {
     }
     fn save_state(&self) -> Result<Vec<u8>, ModelError> {
         let mut w = StateWriter::new();
-        w.f64(self.tau).f64(self.limit).f64(self.u).f64(self.y).str(&self.label);
+        table::write_fields(self, &mut w);
+        w.f64(self.y);
         Ok(w.into_bytes())
     }
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = StateReader::new(bytes);
-        let (tau, limit, u, y) = (r.finite("tau")?, r.finite("limit")?, r.finite("u")?, r.finite("y")?);
-        let label = r.string("label")?;
+        let mut m = Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() };
+        table::read_fields(&mut m, &mut r)?;
+        m.y = r.finite("y")?;
         r.finish()?;
-        *self = Lag { tau, limit, u, y, label };
+        *self = m;
+        Ok(())
+    }
+}
+
+impl TableModel for Lag {
+    type Slot = ();
+    fn rows() -> &'static [Row<Self>] {
+        &ROWS
+    }
+    fn output(&mut self, _slot: ()) -> Result<Value, ModelError> {
+        Ok(Value::Real(self.y))
+    }
+    fn changed(&mut self, _variable: &Variable) -> Result<(), ModelError> {
         Ok(())
     }
 }
@@ -145,6 +174,9 @@ pub static PLAIN_INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(PlainLag(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() })),
+    documentation: "",
+    draw: no_drawing,
+    has_reference: false,
 };
 
 struct PlainLag(Lag);

@@ -1,6 +1,8 @@
 //! Builds the dynamic model from user-level choices (shape, fill, density, cargo model, road,
-//! speed mode, optional vehicle TOML): shared by the CLI and the FMI layer.
+//! speed mode, optional vehicle TOML, optional `.tir` file): shared by the CLI and the FMI
+//! layer.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::geometry::{catalog, custom, Section};
 use crate::slosh::loads::{Cargo, CargoMode};
@@ -8,23 +10,38 @@ use crate::slosh::tank3d::Tank;
 use crate::vehicle::model::{ModelError, SpeedMode, VehicleModel};
 use crate::vehicle::params::VehicleParams;
 use crate::vehicle::tire::magic_formula::MagicFormula;
+use crate::vehicle::tire::TirProperties;
 use std::path::Path;
+
+/// The vehicle model the CLI and the FMUs build: the dynamic model with Magic Formula tires
+/// (the one place that names the concrete tire; callers use this alias).
+pub type Vehicle = VehicleModel<MagicFormula>;
 
 /// Tank length, m: 12.19 m (Kang Table 3.1, vehicle.md).
 pub const TANK_LENGTH: f64 = 12.19;
 
+/// Why a model could not be built from the user's choices; each variant names the input.
 #[derive(Debug, thiserror::Error)]
 pub enum SetupError {
+    /// The tank shape (name, catalogue error, file error) is neither a catalogue name nor a
+    /// readable section file.
     #[error("tank shape {0:?}: not a catalogue name ({1}) and not a readable section file: {2}")]
     Shape(String, String, String),
+    /// The cargo cannot be built (fill, density).
     #[error("cargo: {0}")]
     Cargo(#[from] crate::slosh::SloshError),
+    /// An unknown cargo model name.
     #[error("cargo.model {0:?} is not \"quasi_static\" or \"rigid\"")]
     CargoModel(String),
+    /// The vehicle model rejected its parameters.
     #[error("vehicle: {0}")]
     Model(#[from] ModelError),
+    /// The vehicle parameter file cannot be read or parsed.
     #[error("vehicle file: {0}")]
     Params(#[from] crate::vehicle::params::ParamsError),
+    /// The tire property file (path) cannot be read or is not a valid MF 5.x `.tir`.
+    #[error("tire file {0:?}: {1}")]
+    Tire(String, crate::vehicle::tire::TireError),
 }
 
 /// Catalogue name (data/tank_catalog.csv) or a custom section file.
@@ -36,9 +53,17 @@ pub fn section(shape: &str) -> Result<Section, SetupError> {
 /// text, so the section can be built again without the file (FMU states).
 #[derive(Debug, Clone, PartialEq)]
 pub enum ShapeSource {
+    /// A name of data/tank_catalog.csv.
     Catalog(String),
     /// `path` as given (for messages), `ext` its lower-case extension (selects the format).
-    File { path: String, ext: String, text: String },
+    File {
+        /// The path as given.
+        path: String,
+        /// Its lower-case extension.
+        ext: String,
+        /// The file's text.
+        text: String,
+    },
 }
 
 impl ShapeSource {
@@ -60,6 +85,7 @@ impl ShapeSource {
         Ok((source, section))
     }
 
+    /// The section this source describes (a file's text is parsed again, no file is read).
     pub fn section(&self) -> Result<Section, SetupError> {
         match self {
             Self::Catalog(name) => catalog::section(name).map_err(|e| SetupError::Shape(name.clone(), e.to_string(), "(not read)".into())),
@@ -73,33 +99,88 @@ impl ShapeSource {
     }
 }
 
+/// Where the tire's property set comes from, as read: the shipped truck tire, or a `.tir`
+/// file's text, so the tire can be built again without the file (FMU states).
+#[derive(Debug, Clone, PartialEq)]
+pub enum TireSource {
+    /// The shipped `data/335_65R22_5_G275MSA_95psi.tir`, embedded in the binary.
+    Default,
+    /// A `.tir` file: `path` as given (for messages) and its text.
+    File {
+        /// The path as given.
+        path: String,
+        /// The file's text.
+        text: String,
+    },
+}
+
+impl TireSource {
+    /// The file at `path` read once (`None` = the shipped tire), with the tire it gives.
+    pub fn read(path: Option<&Path>) -> Result<(Self, MagicFormula), SetupError> {
+        let Some(path) = path else {
+            return Ok((Self::Default, MagicFormula::default_tire()));
+        };
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| SetupError::Tire(name.clone(), crate::vehicle::tire::TireError::Io { path: path.to_path_buf(), message: e.to_string() }))?;
+        let source = Self::File { path: name, text };
+        let tire = source.tire()?;
+        Ok((source, tire))
+    }
+
+    /// The tire this source describes (a file's text is parsed again, no file is read).
+    pub fn tire(&self) -> Result<MagicFormula, SetupError> {
+        match self {
+            Self::Default => Ok(MagicFormula::default_tire()),
+            Self::File { path, text } => TirProperties::parse(text).map(MagicFormula::new).map_err(|e| SetupError::Tire(path.clone(), e)),
+        }
+    }
+}
+
 /// The external data a vehicle model is built from, read once: the vehicle parameter set,
-/// the tank section's source and the section it gives.
+/// the tank section's source and the section it gives, the tire's source and the tire.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelSources {
+    /// The vehicle parameter set.
     pub vehicle: VehicleParams,
+    /// Where the tank section comes from.
     pub shape: ShapeSource,
+    /// The tank section.
     pub section: Section,
+    /// Where the tire comes from.
+    pub tire_source: TireSource,
+    /// The tire of every wheel end.
+    pub tire: MagicFormula,
 }
 
 impl ModelSources {
-    /// Reads `vehicle_file` (None = the defaults) and the shape.
+    /// Reads `vehicle_file` (None = the defaults) and the shape; the shipped tire.
     pub fn read(vehicle_file: Option<&Path>, shape: &str) -> Result<Self, SetupError> {
+        Self::read_with_tire(vehicle_file, shape, None)
+    }
+
+    /// Reads `vehicle_file` (None = the defaults), the shape and `tire_file` (None = the
+    /// shipped tire).
+    pub fn read_with_tire(vehicle_file: Option<&Path>, shape: &str, tire_file: Option<&Path>) -> Result<Self, SetupError> {
         let vehicle = match vehicle_file {
             Some(p) => VehicleParams::from_toml_file(p)?,
             None => VehicleParams::default(),
         };
         let (shape, section) = ShapeSource::read(shape)?;
-        Ok(Self { vehicle, shape, section })
+        let (tire_source, tire) = TireSource::read(tire_file)?;
+        Ok(Self { vehicle, shape, section, tire_source, tire })
     }
 
-    /// From data already read (an FMU state): the section is built from its source.
-    pub fn from_read(vehicle: VehicleParams, shape: ShapeSource) -> Result<Self, SetupError> {
+    /// From data already read (an FMU state): the section and the tire are built from their
+    /// sources.
+    pub fn from_read(vehicle: VehicleParams, shape: ShapeSource, tire_source: TireSource) -> Result<Self, SetupError> {
         let section = shape.section()?;
-        Ok(Self { vehicle, shape, section })
+        let tire = tire_source.tire()?;
+        Ok(Self { vehicle, shape, section, tire_source, tire })
     }
 }
 
+/// The cargo model of a `cargo.model` name ("quasi_static" or "rigid").
 pub fn cargo_mode(name: &str) -> Result<CargoMode, SetupError> {
     match name {
         "quasi_static" => Ok(CargoMode::QuasiStatic),
@@ -108,8 +189,9 @@ pub fn cargo_mode(name: &str) -> Result<CargoMode, SetupError> {
     }
 }
 
-/// The model with a cleanbore tank of the `sources` shape, `fill`, `density` (kg/m3)
-/// (`ModelSources::read` reads the files; an FMU state restores them).
+/// The model with a cleanbore tank of the `sources` shape, `fill`, `density` (kg/m3) and the
+/// `sources` tire on every wheel end (`ModelSources::read` reads the files; an FMU state
+/// restores them).
 pub fn build_model(
     sources: ModelSources,
     fill: f64,
@@ -117,9 +199,9 @@ pub fn build_model(
     mode: CargoMode,
     mu: f64,
     speed_mode: SpeedMode,
-) -> Result<VehicleModel<MagicFormula>, SetupError> {
+) -> Result<Vehicle, SetupError> {
     let params = sources.vehicle;
     let tank = Tank::cleanbore(sources.section, TANK_LENGTH, fill)?;
     let cargo = Cargo::new(tank, density, mode)?;
-    Ok(VehicleModel::new(params, MagicFormula::default_tire(), Box::new(cargo), mu, speed_mode)?)
+    Ok(VehicleModel::new(params, sources.tire, Box::new(cargo), mu, speed_mode)?)
 }

@@ -1,0 +1,227 @@
+//! A model's variables table with bindings: each row pairs a [`Variable`] with how the model
+//! reads and writes it, so `get`, `set`, the FMU-state fields and (through
+//! [`variables_of`]) `ModelInfo.variables` and the XML all come from one list.
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+use super::model::ModelError;
+use super::state::{StateBytesError, StateReader, StateWriter};
+use super::variables::{Causality, Kind, Value, VarType, Variability, Variable};
+
+/// How the model reads and writes one variable.
+pub(crate) enum Binding<M: TableModel> {
+    /// A parameter or input the model holds. `set` stores a value without any check (an FMU
+    /// state restore calls it too); `check`, when given, validates a value first on an
+    /// `fmi2Set*` call (e.g. a tank shape that must parse).
+    Field {
+        /// The current value.
+        get: fn(&M) -> Value,
+        /// Store a value (its type is that of the variable).
+        set: fn(&mut M, Value) -> Result<(), ModelError>,
+        /// Validation of a value set through the FMI API.
+        check: Option<fn(&Value) -> Result<(), ModelError>>,
+    },
+    /// A calculated value: one slot of the model's outputs.
+    Output(M::Slot),
+}
+
+/// One row of a table: the variable and its binding.
+pub(crate) struct Row<M: TableModel> {
+    /// The static description (name, value reference, causality, unit, start, ...).
+    pub variable: Variable,
+    /// How the model reads and writes it.
+    pub binding: Binding<M>,
+}
+
+/// A model whose variables are described by a table of [`Row`]s.
+pub(crate) trait TableModel: Sized + 'static {
+    /// What names one output of the model (e.g. a `vehicle::outputs::Output`).
+    type Slot: Copy + 'static;
+    /// The table, in `ModelVariables` order.
+    fn rows() -> &'static [Row<Self>];
+    /// The current value of an output slot.
+    fn output(&mut self, slot: Self::Slot) -> Result<Value, ModelError>;
+    /// Called after `variable` was set through the FMI API: invalidate what depends on it.
+    fn changed(&mut self, variable: &Variable) -> Result<(), ModelError>;
+}
+
+/// The plain variables of a table, for `ModelInfo.variables` (a const fn, so the result
+/// can be a `static`).
+pub(crate) const fn variables_of<M: TableModel, const N: usize>(rows: &[Row<M>; N]) -> [Variable; N] {
+    const EMPTY: Variable = Variable {
+        name: "",
+        value_reference: 0,
+        description: "",
+        causality: Causality::Local,
+        variability: Variability::Constant,
+        initial: None,
+        kind: Kind::Boolean { start: None },
+    };
+    let mut out = [EMPTY; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = rows[i].variable;
+        i += 1;
+    }
+    out
+}
+
+fn row<M: TableModel>(value_reference: u32) -> Result<&'static Row<M>, ModelError> {
+    M::rows().iter().find(|r| r.variable.value_reference == value_reference).ok_or(ModelError::UnknownValueReference(value_reference))
+}
+
+/// `Model::get` from the table.
+pub(crate) fn get<M: TableModel>(model: &mut M, value_reference: u32) -> Result<Value, ModelError> {
+    match &row::<M>(value_reference)?.binding {
+        Binding::Field { get, .. } => Ok(get(model)),
+        Binding::Output(slot) => model.output(*slot),
+    }
+}
+
+/// `Model::set` from the table: check, store, then [`TableModel::changed`].
+pub(crate) fn set<M: TableModel>(model: &mut M, value_reference: u32, value: Value) -> Result<(), ModelError> {
+    let row = row::<M>(value_reference)?;
+    match &row.binding {
+        Binding::Field { set, check, .. } => {
+            if let Some(check) = check {
+                check(&value)?;
+            }
+            set(model, value)?;
+            model.changed(&row.variable)
+        }
+        Binding::Output(_) => Err(ModelError::UnknownValueReference(value_reference)),
+    }
+}
+
+/// Writes every field row (parameters and inputs) of the table as (name, value), so a state
+/// carries exactly what the table declares settable.
+pub(crate) fn write_fields<M: TableModel>(model: &M, w: &mut StateWriter) {
+    let fields: Vec<(&Variable, Value)> = M::rows()
+        .iter()
+        .filter_map(|r| match &r.binding {
+            Binding::Field { get, .. } => Some((&r.variable, get(model))),
+            Binding::Output(_) => None,
+        })
+        .collect();
+    w.u32(fields.len() as u32);
+    for (v, value) in fields {
+        w.str(v.name);
+        match value {
+            Value::Real(x) => w.f64(x),
+            Value::Integer(x) => w.i32(x),
+            Value::Boolean(x) => w.bool(x),
+            Value::String(s) => w.str(&s),
+        };
+    }
+}
+
+/// Reads what [`write_fields`] wrote into `model` (a fresh instance at its start values),
+/// by name, without the set-time checks (the model validates what it rebuilds from them).
+pub(crate) fn read_fields<M: TableModel>(model: &mut M, r: &mut StateReader) -> Result<(), ModelError> {
+    let n = r.u32("number of fields")?;
+    for _ in 0..n {
+        let name = r.string("field name")?;
+        let row = M::rows().iter().find(|row| row.variable.name == name && matches!(row.binding, Binding::Field { .. }));
+        let Some(Row { variable, binding: Binding::Field { set, .. } }) = row else {
+            return Err(StateBytesError::Invalid { what: "field name", value: name }.into());
+        };
+        let what = variable.name;
+        let value = match variable.var_type() {
+            VarType::Real => Value::Real(r.finite(what)?),
+            VarType::Integer => Value::Integer(r.i32(what)?),
+            VarType::Boolean => Value::Boolean(r.bool(what)?),
+            VarType::String => Value::String(r.string(what)?),
+        };
+        set(model, value)?;
+    }
+    Ok(())
+}
+
+/// Typed access to a [`Value`] for the table's setters (the glue checked the type already;
+/// a mismatch is still an error, never a panic).
+impl Value {
+    /// The Real value.
+    pub(crate) fn real(self) -> Result<f64, ModelError> {
+        match self {
+            Value::Real(x) => Ok(x),
+            other => Err(ModelError::WrongType { expected: VarType::Real, found: other.var_type() }),
+        }
+    }
+    /// The Integer value.
+    pub(crate) fn integer(self) -> Result<i32, ModelError> {
+        match self {
+            Value::Integer(x) => Ok(x),
+            other => Err(ModelError::WrongType { expected: VarType::Integer, found: other.var_type() }),
+        }
+    }
+    /// The Boolean value.
+    pub(crate) fn boolean(self) -> Result<bool, ModelError> {
+        match self {
+            Value::Boolean(x) => Ok(x),
+            other => Err(ModelError::WrongType { expected: VarType::Boolean, found: other.var_type() }),
+        }
+    }
+    /// The String value.
+    pub(crate) fn string(self) -> Result<String, ModelError> {
+        match self {
+            Value::String(x) => Ok(x),
+            other => Err(ModelError::WrongType { expected: VarType::String, found: other.var_type() }),
+        }
+    }
+}
+
+/// A [`Binding::Field`] of a model field path (`field!(Real, parameters.road_mu)`), with an
+/// optional check (`field!(Real, parameters.road_mu, check_mu)`).
+macro_rules! field {
+    (Real, $($path:ident).+ $(, $check:expr)?) => { $crate::fmi::table::field!(@ real, Real, $($path).+ $(, $check)?) };
+    (Integer, $($path:ident).+ $(, $check:expr)?) => { $crate::fmi::table::field!(@ integer, Integer, $($path).+ $(, $check)?) };
+    (Boolean, $($path:ident).+ $(, $check:expr)?) => { $crate::fmi::table::field!(@ boolean, Boolean, $($path).+ $(, $check)?) };
+    (String, $($path:ident).+ $(, $check:expr)?) => {
+        $crate::fmi::table::Binding::Field {
+            get: |m| $crate::fmi::variables::Value::String(m.$($path).+.clone()),
+            set: |m, v| {
+                m.$($path).+ = v.string()?;
+                Ok(())
+            },
+            check: $crate::fmi::table::field!(@ check $($check)?),
+        }
+    };
+    (@ $access:ident, $variant:ident, $($path:ident).+ $(, $check:expr)?) => {
+        $crate::fmi::table::Binding::Field {
+            get: |m| $crate::fmi::variables::Value::$variant(m.$($path).+),
+            set: |m, v| {
+                m.$($path).+ = v.$access()?;
+                Ok(())
+            },
+            check: $crate::fmi::table::field!(@ check $($check)?),
+        }
+    };
+    (@ check) => { None };
+    (@ check $check:expr) => { Some($check) };
+}
+
+/// A [`Binding::Field`] of one element of a model's array field (`element!(Real, pressure_cmd[3])`).
+macro_rules! element {
+    (Real, $field:ident [$k:literal]) => {
+        $crate::fmi::table::Binding::Field {
+            get: |m| $crate::fmi::variables::Value::Real(m.$field[$k]),
+            set: |m, v| {
+                m.$field[$k] = v.real()?;
+                Ok(())
+            },
+            check: None,
+        }
+    };
+    (Boolean, $field:ident [$k:literal]) => {
+        $crate::fmi::table::Binding::Field {
+            get: |m| $crate::fmi::variables::Value::Boolean(m.$field[$k]),
+            set: |m, v| {
+                m.$field[$k] = v.boolean()?;
+                Ok(())
+            },
+            check: None,
+        }
+    };
+}
+
+pub(crate) use {element, field};
