@@ -23,8 +23,9 @@ use thiserror::Error;
 
 /// First 8 bytes of every serialized state.
 pub const MAGIC: [u8; 8] = *b"TKDYNFMS";
-/// Version of the byte layout (header and glue payload). Bump on any incompatible change.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the byte layout (header, glue payload and the models' payloads). Bump on any
+/// incompatible change. Version 2: the models write their table's fields name-tagged.
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Why bytes are not a state this FMU can restore.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -299,8 +300,12 @@ mod tests {
         bad[0] = b'X';
         assert!(matches!(decode("{g}", &bad), Err(StateBytesError::BadMagic { .. })));
         let mut bad = bytes.clone();
-        bad[8] = 2;
-        assert!(matches!(decode("{g}", &bad), Err(StateBytesError::Version { found: 2, .. })));
+        bad[8] = 3;
+        assert!(matches!(decode("{g}", &bad), Err(StateBytesError::Version { found: 3, .. })));
+        // a state of the previous layout (version 1) is refused by its version, not parsed
+        let mut old = bytes.clone();
+        old[8] = 1;
+        assert!(matches!(decode("{g}", &old), Err(StateBytesError::Version { found: 1, expected: 2 })));
         // every single-bit flip in the payload or the GUID is caught
         for i in 16..bytes.len() - 4 {
             let mut bad = bytes.clone();
