@@ -35,7 +35,8 @@ def test_model_description_declares_the_contract(fmu):
     v = {x.name: x for x in md.modelVariables}
     inputs = ["steer", "brake.treadle_pressure"] + [f"brake.pressure_cmd[{k}]" for k in range(WHEEL_ENDS)] \
         + [f"brake.override[{k}]" for k in range(WHEEL_ENDS)]
-    parameters = ["speed.initial", "road.mu", "tank.shape", "cargo.fill", "cargo.density", "cargo.model", "speed.mode", "vehicle.file"]
+    parameters = ["speed.initial", "road.mu", "tank.shape", "cargo.fill", "cargo.density", "cargo.model", "speed.mode", "vehicle.file",
+                  "tire.file"]
     outs = ["tractor.ay", "trailer.ay", "tractor.yaw_rate", "trailer.yaw_rate", "tractor.roll", "trailer.roll", "articulation",
             "tractor.speed", "tractor.x", "tractor.y", "trailer.ltr", "cargo.cg.x", "cargo.cg.y", "cargo.cg.z", "rollover"]
     for q in ["wheel.omega", "wheel.slip", "wheel.Fz", "wheel.dlf", "wheel.speed", "brake.chamber_pressure"]:
@@ -111,3 +112,29 @@ def test_per_wheel_override_to_zero_keeps_that_chamber_empty(fmu):
     print(f"t = 3 s: chamber[6] {result[chambers[6]][i] / 1e3:.1f} kPa, chamber[7] {result[chambers[7]][i]} Pa, "
           f"slip[6] {result['wheel.slip[6]'][i]:.4f}, slip[7] {result['wheel.slip[7]'][i]:.4f}, "
           f"wheel.speed[7] {result['wheel.speed[7]'][i]:.3f} m/s, tractor.speed {result['tractor.speed'][i]:.3f} m/s")
+
+
+def limit_turn_peak_ay(fmu, tire_file):
+    """Peak |tractor.ay| (m/s2) of a limit turn at a constant 20 m/s on a wet road (road.mu 0.5)
+    with a light cargo, so that the tires' lateral friction limits it, not rollover: the road-wheel
+    steer ramps from 0 to 8 deg over 0.5-2.5 s and is held to 5 s (tests/tire_file_fmu.rs)."""
+    t = np.arange(0.0, 5.0 + 1e-9, 0.01)
+    steer = np.radians(8.0) * np.clip((t - 0.5) / 2.0, 0.0, 1.0)
+    u = np.array(list(zip(t, steer)), dtype=[("time", float), ("steer", float)])
+    start = {"speed.mode": "constant", "speed.initial": 20.0, "road.mu": 0.5, "cargo.density": 100.0}
+    if tire_file is not None:
+        start["tire.file"] = str(tire_file)
+    r = simulate_fmu(fmu, start_values=start, input=u, output=["tractor.ay"], stop_time=5.0, output_interval=0.01)
+    return float(np.max(np.abs(r["tractor.ay"])))
+
+
+def test_tire_file_with_lower_lateral_friction_scale_lowers_the_peak_lateral_acceleration(fmu, tmp_path):
+    shipped = (REPO / "data" / "335_65R22_5_G275MSA_95psi.tir").read_text()
+    lines = [l for l in shipped.splitlines() if l.startswith("LMUY ")]
+    assert len(lines) == 1 and "=              1 " in lines[0], lines
+    low = tmp_path / "lmuy_0.7.tir"
+    low.write_text(shipped.replace(lines[0], "LMUY                  =            0.7        $Scale factor of Fy peak friction coefficient"))
+    default = limit_turn_peak_ay(fmu, None)
+    lower = limit_turn_peak_ay(fmu, low)
+    print(f"peak |tractor.ay|: shipped tire {default / 9.80665:.3f} g, LMUY 0.7 {lower / 9.80665:.3f} g, ratio {lower / default:.3f}")
+    assert 0.55 < lower / default < 0.9

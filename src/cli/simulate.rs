@@ -30,6 +30,10 @@ pub struct SimulateArgs {
     /// Optional vehicle parameter TOML (complete set, e.g. data/vehicle_dynamic.toml)
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
+    /// Optional MF 5.x tire property file (.tir) of every wheel end (default: the shipped
+    /// data/335_65R22_5_G275MSA_95psi.tir)
+    #[arg(long)]
+    pub tire: Option<PathBuf>,
     /// Output sampling step, s
     #[arg(long, default_value_t = 0.01)]
     pub output_step: f64,
@@ -53,7 +57,8 @@ pub fn run(a: SimulateArgs) -> Result<(), Box<dyn std::error::Error>> {
     for shape in &a.shape {
         for c in &a.cargo {
             let mode = cargo_mode(c)?;
-            let model = build_model(ModelSources::read(a.vehicle.as_deref(), shape)?, a.fill, a.density, mode, a.mu.unwrap_or(man.mu), man.speed_mode)?;
+            let sources = ModelSources::read_with_tire(a.vehicle.as_deref(), shape, a.tire.as_deref())?;
+            let model = build_model(sources, a.fill, a.density, mode, a.mu.unwrap_or(man.mu), man.speed_mode)?;
             let trace = match a.hold_inputs {
                 Some(h) => run_held(&model, &man, INTERNAL_STEP, h)?,
                 None => run_maneuver(&model, &man, INTERNAL_STEP, a.output_step)?,
