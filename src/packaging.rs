@@ -7,6 +7,7 @@
 //! [`ModelInfo::has_reference`], the cross-check reference results under
 //! `extra/reference/` (the shipped copies of `reference/<Model>/`, byte for byte).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::fmi::model::ModelInfo;
 use crate::fmi::model_description::{causality_name, escape, initial_name, model_description_xml, real_text, variability_name};
@@ -18,18 +19,49 @@ use thiserror::Error;
 /// Packaging failures, each naming the file or model concerned.
 #[derive(Debug, Error)]
 pub enum PackagingError {
+    /// The shared library to package is missing.
     #[error("shared library {path} not found (build it with `cargo build --release`): {source}")]
-    MissingLibrary { path: PathBuf, source: std::io::Error },
+    MissingLibrary {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// A file could not be written.
     #[error("cannot write {path}: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// The zip archive could not be written.
     #[error("zip archive {path}: {source}")]
-    Zip { path: PathBuf, source: zip::result::ZipError },
+    Zip {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: zip::result::ZipError,
+    },
+    /// The model drawing failed.
     #[error("drawing of {model}: {reason}")]
-    Drawing { model: &'static str, reason: String },
+    Drawing {
+        /// The model identifier.
+        model: &'static str,
+        /// Why.
+        reason: String,
+    },
+    /// The reference results could not be read.
     #[error(transparent)]
     Reference(#[from] crate::reference::ReferenceError),
+    /// The golden modelDescription.xml is stale.
     #[error("golden copy {path} differs from the generated modelDescription.xml of {model}; regenerate with `cargo run --release -- package --update-golden`")]
-    GoldenMismatch { path: PathBuf, model: &'static str },
+    GoldenMismatch {
+        /// The file.
+        path: PathBuf,
+        /// The model identifier.
+        model: &'static str,
+    },
 }
 
 /// The variables of a model as an HTML table (from the variables table).
@@ -168,6 +200,7 @@ pub fn write_fmu_with_extra(info: &ModelInfo, library: &Path, out_dir: &Path, ex
 /// The TankVehicle + AbsController system (issue 6): SSP system structure and libcosim's
 /// OspSystemStructure, shipped in `ssp/`.
 pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../ssp/SystemStructure.ssd");
+/// libcosim's OspSystemStructure.xml of the system.
 pub const OSP_SYSTEM_STRUCTURE: &str = include_str!("../ssp/OspSystemStructure.xml");
 /// The FMUs the system files refer to (`resources/<name>.fmu` in the .ssp, `<name>.fmu` next
 /// to OspSystemStructure.xml).

@@ -1,4 +1,5 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
+#![deny(missing_docs)]
 use clap::{Parser, Subcommand};
 
 mod rollover;

@@ -1,6 +1,7 @@
 //! `tankdyn package`: write the FMUs (fmu/*.fmu) and check or refresh the golden copies of
 //! their modelDescription.xml.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::path::PathBuf;
 

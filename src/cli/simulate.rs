@@ -2,6 +2,7 @@
 //! equilibrium, RK4 sub-steps of at most 10 ms, see `simulation::stepper`) and writes CSV, PNG
 //! and the FMPy input CSV.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::path::PathBuf;
 use tankdyn::plot::{panels, Panel, Series};

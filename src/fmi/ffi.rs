@@ -4,6 +4,7 @@
 //! `catch_unwind` (a panic becomes a logged fmi2Fatal instead of aborting the host), and
 //! turns the result back into C. No global state: every `fmi2Component` owns everything.
 #![allow(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::instance::{FmuState, Instance, LogSink, State, Status, StatusKind};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -39,10 +40,15 @@ pub type Fmi2StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2S
 #[repr(C)]
 #[derive(Clone, Copy)]
 pub struct Fmi2CallbackFunctions {
+    /// The environment's logger.
     pub logger: Option<Fmi2CallbackLogger>,
+    /// The environment's allocator (unused: canNotUseMemoryManagementFunctions).
     pub allocate_memory: Option<Fmi2CallbackAllocateMemory>,
+    /// The environment's deallocator (unused).
     pub free_memory: Option<Fmi2CallbackFreeMemory>,
+    /// Asynchronous step callback (unused).
     pub step_finished: Option<Fmi2StepFinished>,
+    /// Passed back to the logger.
     pub component_environment: Fmi2ComponentEnvironment,
 }
 
@@ -190,11 +196,13 @@ fn with_component(c: Fmi2Component, function: &'static str, body: impl FnOnce(&m
 // ---------------------------------------------------------------------------------------
 
 #[no_mangle]
+/// The types platform of fmi2TypesPlatform.h ("default").
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 #[no_mangle]
+/// The FMI version ("2.0").
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }

@@ -9,6 +9,7 @@
 //! type, NaN/inf, out of min/max, a parameter that may not be set now) and a call to an
 //! unsupported function log the reason and return fmi2Error without applying anything.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{Capabilities, Model, ModelError, ModelInfo, StepOutcome};
 use super::state::{self, StateBytesError, StateReader, StateWriter};
@@ -20,26 +21,37 @@ use thiserror::Error;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(i32)]
 pub enum Status {
+    /// fmi2OK.
     Ok = 0,
+    /// fmi2Warning.
     Warning = 1,
+    /// fmi2Discard.
     Discard = 2,
+    /// fmi2Error.
     Error = 3,
+    /// fmi2Fatal.
     Fatal = 4,
+    /// fmi2Pending.
     Pending = 5,
 }
 
 /// `fmi2StatusKind`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StatusKind {
+    /// fmi2DoStepStatus.
     DoStepStatus,
+    /// fmi2PendingStatus.
     PendingStatus,
+    /// fmi2LastSuccessfulTime.
     LastSuccessfulTime,
+    /// fmi2Terminated.
     Terminated,
     /// A value outside the enumeration, kept to name it in the error message.
     Other(i32),
 }
 
 impl StatusKind {
+    /// The kind of a raw `fmi2StatusKind` value.
     pub fn from_raw(raw: i32) -> StatusKind {
         match raw {
             0 => StatusKind::DoStepStatus,
@@ -54,13 +66,19 @@ impl StatusKind {
 /// States of the FMI 2.0 co-simulation state machine (specification 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
+    /// After fmi2Instantiate (and fmi2Reset).
     Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
     InitializationMode,
+    /// Ready for the next fmi2DoStep.
     StepComplete,
     /// DoStep returned fmi2Discard; the model cannot go on.
     StepFailed,
+    /// After fmi2Terminate.
     Terminated,
+    /// A call returned fmi2Error.
     Error,
+    /// A call returned fmi2Fatal; only fmi2FreeInstance is allowed.
     Fatal,
 }
 
@@ -71,45 +89,154 @@ pub type LogSink = Box<dyn Fn(Status, &str, &str) + Send>;
 /// Everything the glue can refuse, each naming the value in question.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GlueError {
+    /// A function called in a state that does not allow it.
     #[error("{function}: illegal call sequence, not allowed in state {state:?}")]
-    IllegalCallSequence { function: &'static str, state: State },
+    IllegalCallSequence {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The instance state.
+        state: State,
+    },
+    /// A value reference the model does not have.
     #[error("{function}: unknown value reference {value_reference}")]
-    UnknownValueReference { function: &'static str, value_reference: u32 },
+    UnknownValueReference {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The value reference.
+        value_reference: u32,
+    },
+    /// A get/set function of another type than the variable.
     #[error("{function}: variable {name} (value reference {value_reference}) is of type {actual}, not {requested}")]
-    WrongType { function: &'static str, name: &'static str, value_reference: u32, actual: &'static str, requested: &'static str },
+    WrongType {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The name.
+        name: &'static str,
+        /// The value reference.
+        value_reference: u32,
+        /// The variable's type.
+        actual: &'static str,
+        /// The function's type.
+        requested: &'static str,
+    },
+    /// A variable that cannot be set in the current state.
     #[error("{function}: variable {name} ({causality:?}, {variability:?}) cannot be set in state {state:?}")]
-    NotSettable { function: &'static str, name: &'static str, causality: Causality, variability: Variability, state: State },
+    NotSettable {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The name.
+        name: &'static str,
+        /// The causality.
+        causality: Causality,
+        /// The variability.
+        variability: Variability,
+        /// The instance state.
+        state: State,
+    },
+    /// A NaN or infinite Real value.
     #[error("{function}: {name} = {value} rejected: not a finite number")]
-    NonFinite { function: &'static str, name: &'static str, value: f64 },
+    NonFinite {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The name.
+        name: &'static str,
+        /// The value as given.
+        value: f64,
+    },
+    /// A Real value outside the variable's min/max.
     #[error("{function}: {name} = {value} rejected: outside [{min}, {max}]")]
-    OutOfRange { function: &'static str, name: &'static str, value: f64, min: f64, max: f64 },
+    OutOfRange {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The name.
+        name: &'static str,
+        /// The value as given.
+        value: f64,
+        /// Lower limit.
+        min: f64,
+        /// Upper limit.
+        max: f64,
+    },
+    /// A NULL pointer argument.
     #[error("{function}: {argument} is NULL")]
-    NullArgument { function: &'static str, argument: &'static str },
+    NullArgument {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The argument.
+        argument: &'static str,
+    },
+    /// An argument value the function cannot accept.
     #[error("{function}: {argument} = {value} rejected ({reason})")]
-    InvalidArgument { function: &'static str, argument: &'static str, value: String, reason: &'static str },
+    InvalidArgument {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The argument.
+        argument: &'static str,
+        /// The value as given.
+        value: String,
+        /// Why.
+        reason: &'static str,
+    },
+    /// fmi2DoStep from another time than the FMU's.
     #[error("fmi2DoStep: currentCommunicationPoint {requested} is not the FMU's time {time} (tolerance {tolerance:e})")]
-    WrongCommunicationPoint { requested: f64, time: f64, tolerance: f64 },
+    WrongCommunicationPoint {
+        /// The function's type.
+        requested: f64,
+        /// The FMU's time, s.
+        time: f64,
+        /// Tolerance, s.
+        tolerance: f64,
+    },
+    /// fmi2DoStep past the stop time.
     #[error("fmi2DoStep: step to {end} passes the stop time {stop_time} given in fmi2SetupExperiment")]
-    PastStopTime { end: f64, stop_time: f64 },
+    PastStopTime {
+        /// End of the step, s.
+        end: f64,
+        /// The stop time, s.
+        stop_time: f64,
+    },
+    /// An optional function this model does not implement.
     #[error("{function} is not supported by this FMU: {reason}")]
-    Unsupported { function: &'static str, reason: &'static str },
+    Unsupported {
+        /// The fmi2 function.
+        function: &'static str,
+        /// Why.
+        reason: &'static str,
+    },
+    /// A log category the model does not declare.
     #[error("fmi2SetDebugLogging: unknown log category \"{0}\"")]
     UnknownLogCategory(String),
+    /// The model refused a value or a step.
     #[error("{function}: {source}")]
-    Model { function: &'static str, source: ModelError },
+    Model {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The underlying error.
+        source: ModelError,
+    },
+    /// Serialized state bytes that do not parse.
     #[error("{function}: {source}")]
-    StateBytes { function: &'static str, source: StateBytesError },
+    StateBytes {
+        /// The fmi2 function.
+        function: &'static str,
+        /// The underlying error.
+        source: StateBytesError,
+    },
 }
 
 /// Why `fmi2Instantiate` refused to create an instance.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum InstantiateError {
+    /// No instance name.
     #[error("fmi2Instantiate: instanceName is NULL or empty")]
     NoInstanceName,
+    /// A model-exchange (or unknown) fmuType.
     #[error("fmi2Instantiate: fmuType {0} is not fmi2CoSimulation (1); this FMU supports co-simulation only")]
     NotCoSimulation(i32),
+    /// No GUID.
     #[error("fmi2Instantiate: fmuGUID is NULL")]
     NoGuid,
+    /// A GUID of no model in this binary (the GUID, the known models).
     #[error("fmi2Instantiate: GUID {0} matches no model in this binary (known: {1})")]
     UnknownGuid(String, String),
 }
@@ -326,18 +453,23 @@ impl Instance {
         Ok(instance)
     }
 
+    /// The name given to fmi2Instantiate.
     pub fn instance_name(&self) -> &str {
         &self.instance_name
     }
+    /// The model's static description.
     pub fn info(&self) -> &'static ModelInfo {
         self.info
     }
+    /// The state of the FMI state machine.
     pub fn state(&self) -> State {
         self.glue.state
     }
+    /// The current communication time, s.
     pub fn time(&self) -> f64 {
         self.glue.time
     }
+    /// The FMU's resources folder, if fmuResourceLocation was a file URI.
     pub fn resource_path(&self) -> Option<&std::path::Path> {
         self.resource_path.as_deref()
     }
@@ -408,6 +540,7 @@ impl Instance {
         }
     }
 
+    /// `fmi2SetDebugLogging`.
     pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> Status {
         if self.glue.state == State::Fatal {
             return Status::Fatal;
@@ -429,6 +562,7 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2SetupExperiment`.
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
         if let Err(s) = self.expect_state("fmi2SetupExperiment", &[State::Instantiated]) {
             return s;
@@ -450,6 +584,7 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2EnterInitializationMode`.
     pub fn enter_initialization_mode(&mut self) -> Status {
         if let Err(s) = self.expect_state("fmi2EnterInitializationMode", &[State::Instantiated]) {
             return s;
@@ -464,6 +599,7 @@ impl Instance {
         }
     }
 
+    /// `fmi2ExitInitializationMode`: the model builds what the final parameters describe.
     pub fn exit_initialization_mode(&mut self) -> Status {
         if let Err(s) = self.expect_state("fmi2ExitInitializationMode", &[State::InitializationMode]) {
             return s;
@@ -477,6 +613,7 @@ impl Instance {
         }
     }
 
+    /// `fmi2Terminate`.
     pub fn terminate(&mut self) -> Status {
         if let Err(s) = self.expect_state("fmi2Terminate", &[State::StepComplete, State::StepFailed, State::Error]) {
             return s;
@@ -639,6 +776,7 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2GetReal`.
     pub fn get_real(&mut self, value_references: &[u32], values: &mut [f64]) -> Status {
         self.get_values("fmi2GetReal", value_references, VarType::Real, |i, v| {
             if let Value::Real(x) = v {
@@ -647,6 +785,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetInteger`.
     pub fn get_integer(&mut self, value_references: &[u32], values: &mut [i32]) -> Status {
         self.get_values("fmi2GetInteger", value_references, VarType::Integer, |i, v| {
             if let Value::Integer(x) = v {
@@ -664,6 +803,7 @@ impl Instance {
         })
     }
 
+    /// `fmi2GetString` (owned strings; the FFI layer keeps them alive).
     pub fn get_string(&mut self, value_references: &[u32], values: &mut Vec<String>) -> Status {
         values.clear();
         values.resize(value_references.len(), String::new());
@@ -737,10 +877,12 @@ impl Instance {
         Status::Ok
     }
 
+    /// `fmi2SetReal`.
     pub fn set_real(&mut self, value_references: &[u32], values: &[f64]) -> Status {
         self.set_values("fmi2SetReal", value_references, values.iter().map(|&x| Value::Real(x)).collect())
     }
 
+    /// `fmi2SetInteger`.
     pub fn set_integer(&mut self, value_references: &[u32], values: &[i32]) -> Status {
         self.set_values("fmi2SetInteger", value_references, values.iter().map(|&x| Value::Integer(x)).collect())
     }
@@ -750,6 +892,7 @@ impl Instance {
         self.set_values("fmi2SetBoolean", value_references, values.iter().map(|&x| Value::Boolean(x != 0)).collect())
     }
 
+    /// `fmi2SetString`.
     pub fn set_string(&mut self, value_references: &[u32], values: &[String]) -> Status {
         self.set_values("fmi2SetString", value_references, values.iter().map(|x| Value::String(x.clone())).collect())
     }
@@ -760,6 +903,7 @@ impl Instance {
         1e-9 * (1.0 + self.glue.time.abs())
     }
 
+    /// `fmi2DoStep`.
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> Status {
         if let Err(s) = self.expect_state("fmi2DoStep", &[State::StepComplete]) {
             return s;

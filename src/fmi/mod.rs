@@ -14,7 +14,7 @@
 //! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
 //! passed, from [`models`]. Adding an FMU is one module plus one entry of [`PRODUCT_MODELS`].
 #![deny(unsafe_code)]
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 pub mod variables;
 pub(crate) mod table;

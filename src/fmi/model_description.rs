@@ -1,6 +1,7 @@
 //! `modelDescription.xml` generated from a model's [`ModelInfo`] (its variables table): the
 //! same table drives the glue's get/set dispatch, so the XML and the binary cannot disagree.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::ModelInfo;
 use super::variables::{Causality, Initial, Kind, Unit, Variability, Variable};
@@ -27,6 +28,7 @@ pub fn real_text(x: f64) -> String {
     format!("{x:?}").replace("inf", "INF")
 }
 
+/// The XML name of a causality.
 pub fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -38,6 +40,7 @@ pub fn causality_name(c: Causality) -> &'static str {
     }
 }
 
+/// The XML name of a variability.
 pub fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
@@ -48,6 +51,7 @@ pub fn variability_name(v: Variability) -> &'static str {
     }
 }
 
+/// The XML name of an `initial` value.
 pub fn initial_name(i: Initial) -> &'static str {
     match i {
         Initial::Exact => "exact",

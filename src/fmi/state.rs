@@ -17,6 +17,7 @@
 //! the payload parse (no trailing bytes). Floats are stored as their IEEE-754 bit patterns,
 //! so a round trip is bit-exact.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::vehicle::brake::TreadleHistory;
 use thiserror::Error;
@@ -30,22 +31,69 @@ pub const FORMAT_VERSION: u32 = 2;
 /// Why bytes are not a state this FMU can restore.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum StateBytesError {
+    /// Fewer bytes than the smallest state.
     #[error("{size} bytes are too few for a serialized FMU state (at least {minimum})")]
-    TooShort { size: usize, minimum: usize },
+    TooShort {
+        /// Bytes given.
+        size: usize,
+        /// Smallest state size.
+        minimum: usize,
+    },
+    /// Not starting with the magic.
     #[error("not a tankdyn FMU state (magic {found:02x?}, expected \"TKDYNFMS\")")]
-    BadMagic { found: Vec<u8> },
+    BadMagic {
+        /// What the bytes hold.
+        found: Vec<u8>,
+    },
+    /// Another format version.
     #[error("FMU state format version {found} is not supported (this binary reads version {expected})")]
-    Version { found: u32, expected: u32 },
+    Version {
+        /// What the bytes hold.
+        found: u32,
+        /// What was expected.
+        expected: u32,
+    },
+    /// A declared length beyond the bytes given.
     #[error("declared {what} length {declared} does not fit in the {size} bytes given (truncated or corrupt)")]
-    Length { what: &'static str, declared: u64, size: usize },
+    Length {
+        /// What was being read.
+        what: &'static str,
+        /// The declared length.
+        declared: u64,
+        /// Bytes given.
+        size: usize,
+    },
+    /// The checksum does not match.
     #[error("checksum mismatch: stored {stored:#010x}, computed {computed:#010x} (corrupt bytes)")]
-    Checksum { stored: u32, computed: u32 },
+    Checksum {
+        /// Stored checksum.
+        stored: u32,
+        /// Computed checksum.
+        computed: u32,
+    },
+    /// The state of another model.
     #[error("state of another FMU (GUID {found}), this is {expected}")]
-    OtherFmu { found: String, expected: String },
+    OtherFmu {
+        /// What the bytes hold.
+        found: String,
+        /// What was expected.
+        expected: String,
+    },
+    /// The payload ended while reading a value.
     #[error("state payload truncated while reading {what}")]
-    Truncated { what: &'static str },
+    Truncated {
+        /// What was being read.
+        what: &'static str,
+    },
+    /// A value the model cannot accept.
     #[error("state payload: {what} = {value} is invalid")]
-    Invalid { what: &'static str, value: String },
+    Invalid {
+        /// What was being read.
+        what: &'static str,
+        /// The value as given.
+        value: String,
+    },
+    /// Bytes left after the payload was read.
     #[error("state payload: {0} unread trailing bytes")]
     Trailing(usize),
 }
@@ -124,27 +172,34 @@ pub struct StateWriter {
 }
 
 impl StateWriter {
+    /// An empty payload.
     pub fn new() -> StateWriter {
         StateWriter::default()
     }
+    /// The bytes written.
     pub fn into_bytes(self) -> Vec<u8> {
         self.bytes
     }
+    /// One byte.
     pub fn u8(&mut self, x: u8) -> &mut Self {
         self.bytes.push(x);
         self
     }
+    /// A Boolean as one byte (0 or 1).
     pub fn bool(&mut self, x: bool) -> &mut Self {
         self.u8(x as u8)
     }
+    /// A u32.
     pub fn u32(&mut self, x: u32) -> &mut Self {
         self.bytes.extend_from_slice(&x.to_le_bytes());
         self
     }
+    /// An i32.
     pub fn i32(&mut self, x: i32) -> &mut Self {
         self.bytes.extend_from_slice(&x.to_le_bytes());
         self
     }
+    /// A u64.
     pub fn u64(&mut self, x: u64) -> &mut Self {
         self.bytes.extend_from_slice(&x.to_le_bytes());
         self
@@ -153,6 +208,7 @@ impl StateWriter {
     pub fn f64(&mut self, x: f64) -> &mut Self {
         self.u64(x.to_bits())
     }
+    /// An optional f64 (a presence byte, then the value).
     pub fn opt_f64(&mut self, x: Option<f64>) -> &mut Self {
         match x {
             Some(v) => self.bool(true).f64(v),
@@ -165,9 +221,11 @@ impl StateWriter {
         self.bytes.extend_from_slice(b);
         self
     }
+    /// A length-prefixed UTF-8 string.
     pub fn str(&mut self, s: &str) -> &mut Self {
         self.bytes(s.as_bytes())
     }
+    /// A length-prefixed f64 sequence.
     pub fn f64s(&mut self, xs: &[f64]) -> &mut Self {
         self.u64(xs.len() as u64);
         for &x in xs {
@@ -185,6 +243,7 @@ pub struct StateReader<'a> {
 }
 
 impl<'a> StateReader<'a> {
+    /// A reader at the start of `bytes`.
     pub fn new(bytes: &'a [u8]) -> StateReader<'a> {
         StateReader { bytes, at: 0 }
     }
@@ -196,9 +255,11 @@ impl<'a> StateReader<'a> {
         self.at += n;
         Ok(s)
     }
+    /// One byte.
     pub fn u8(&mut self, what: &'static str) -> Result<u8, StateBytesError> {
         Ok(self.take(1, what)?[0])
     }
+    /// A Boolean byte (0 or 1, anything else is invalid).
     pub fn bool(&mut self, what: &'static str) -> Result<bool, StateBytesError> {
         match self.u8(what)? {
             0 => Ok(false),
@@ -206,20 +267,24 @@ impl<'a> StateReader<'a> {
             other => Err(StateBytesError::Invalid { what, value: other.to_string() }),
         }
     }
+    /// A u32.
     pub fn u32(&mut self, what: &'static str) -> Result<u32, StateBytesError> {
         let b = self.take(4, what)?;
         Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
+    /// An i32.
     pub fn i32(&mut self, what: &'static str) -> Result<i32, StateBytesError> {
         let b = self.take(4, what)?;
         Ok(i32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
+    /// A u64.
     pub fn u64(&mut self, what: &'static str) -> Result<u64, StateBytesError> {
         let b = self.take(8, what)?;
         let mut a = [0u8; 8];
         a.copy_from_slice(b);
         Ok(u64::from_le_bytes(a))
     }
+    /// An f64 (any bit pattern).
     pub fn f64(&mut self, what: &'static str) -> Result<f64, StateBytesError> {
         Ok(f64::from_bits(self.u64(what)?))
     }
@@ -232,6 +297,7 @@ impl<'a> StateReader<'a> {
             Err(StateBytesError::Invalid { what, value: x.to_string() })
         }
     }
+    /// An optional f64.
     pub fn opt_f64(&mut self, what: &'static str) -> Result<Option<f64>, StateBytesError> {
         Ok(if self.bool(what)? { Some(self.f64(what)?) } else { None })
     }
@@ -243,14 +309,17 @@ impl<'a> StateReader<'a> {
         }
         Ok(n as usize)
     }
+    /// A length-prefixed byte string.
     pub fn bytes(&mut self, what: &'static str) -> Result<&'a [u8], StateBytesError> {
         let n = self.len(what, 1)?;
         self.take(n, what)
     }
+    /// A length-prefixed UTF-8 string.
     pub fn string(&mut self, what: &'static str) -> Result<String, StateBytesError> {
         let b = self.bytes(what)?;
         String::from_utf8(b.to_vec()).map_err(|_| StateBytesError::Invalid { what, value: "invalid UTF-8".into() })
     }
+    /// A length-prefixed f64 sequence.
     pub fn f64s(&mut self, what: &'static str) -> Result<Vec<f64>, StateBytesError> {
         let n = self.len(what, 8)?;
         (0..n).map(|_| self.f64(what)).collect()

@@ -3,62 +3,91 @@
 //! get/set dispatch (type, causality and variability checks, min/max and finiteness checks)
 //! and for the generated documentation.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 /// FMI 2.0 causality (specification section 2.2.7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
+    /// Set by the environment (before or during initialization).
     Parameter,
+    /// Computed from other parameters.
     CalculatedParameter,
+    /// Set by the environment during simulation.
     Input,
+    /// Computed by the model, readable by the environment.
     Output,
+    /// Internal to the model.
     Local,
+    /// The independent variable (time).
     Independent,
 }
 
 /// FMI 2.0 variability.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
+    /// Never changes.
     Constant,
+    /// Fixed after initialization.
     Fixed,
+    /// Changeable between steps (event points).
     Tunable,
+    /// Changes only at event points.
     Discrete,
+    /// Changes continuously.
     Continuous,
 }
 
 /// FMI 2.0 `initial` attribute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Initial {
+    /// The start value is used as given.
     Exact,
+    /// The start value is a guess for an iteration.
     Approx,
+    /// Computed by the model.
     Calculated,
 }
 
 /// A display unit: `display = factor * value + offset` (FMI 2.0 section 2.2.2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DisplayUnit {
+    /// The name.
     pub name: &'static str,
+    /// Display = factor x value + offset.
     pub factor: f64,
+    /// Display offset.
     pub offset: f64,
 }
 
 /// SI base-unit exponents of a unit (`BaseUnit` element): kg, m, s, A, K, mol, cd, rad.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct BaseUnit {
+    /// Exponent of kg.
     pub kg: i32,
+    /// Exponent of m.
     pub m: i32,
+    /// Exponent of s.
     pub s: i32,
+    /// Exponent of A.
     pub a: i32,
+    /// Exponent of K.
     pub k: i32,
+    /// Exponent of mol.
     pub mol: i32,
+    /// Exponent of cd.
     pub cd: i32,
+    /// Exponent of rad.
     pub rad: i32,
 }
 
 /// A unit of the `UnitDefinitions` element (always the SI unit; factor 1 to the base units).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Unit {
+    /// The name.
     pub name: &'static str,
+    /// SI base-unit exponents.
     pub base: BaseUnit,
+    /// Display units.
     pub display_units: &'static [DisplayUnit],
 }
 
@@ -117,22 +146,36 @@ pub const RATIO: Unit = Unit { name: "1", base: NO_BASE, display_units: &[] };
 /// The type-specific part of a variable, with its start value and limits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Kind {
+    /// A Real variable.
     Real {
+        /// Start value (None: none declared).
         start: Option<f64>,
+        /// Unit (None: dimensionless).
         unit: Option<&'static Unit>,
+        /// Default display unit.
         display_unit: Option<&'static str>,
+        /// Lower limit.
         min: Option<f64>,
+        /// Upper limit.
         max: Option<f64>,
     },
+    /// An Integer variable.
     Integer {
+        /// Start value (None: none declared).
         start: Option<i32>,
+        /// Lower limit.
         min: Option<i32>,
+        /// Upper limit.
         max: Option<i32>,
     },
+    /// A Boolean variable.
     Boolean {
+        /// Start value (None: none declared).
         start: Option<bool>,
     },
+    /// A String variable.
     String {
+        /// Start value (None: none declared).
         start: Option<&'static str>,
     },
 }
@@ -140,13 +183,18 @@ pub enum Kind {
 /// The FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarType {
+    /// fmi2Real.
     Real,
+    /// fmi2Integer.
     Integer,
+    /// fmi2Boolean.
     Boolean,
+    /// fmi2String.
     String,
 }
 
 impl VarType {
+    /// The XML element name of the type.
     pub fn name(self) -> &'static str {
         match self {
             VarType::Real => "Real",
@@ -160,18 +208,25 @@ impl VarType {
 /// One scalar variable of an FMU.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Variable {
+    /// The name.
     pub name: &'static str,
+    /// The value reference.
     pub value_reference: u32,
+    /// The description.
     pub description: &'static str,
+    /// The causality.
     pub causality: Causality,
+    /// The variability.
     pub variability: Variability,
     /// `None` writes no `initial` attribute (required for inputs, allowed where the default
     /// of the FMI table applies).
     pub initial: Option<Initial>,
+    /// Type, start value and limits.
     pub kind: Kind,
 }
 
 impl Variable {
+    /// The base type of the variable.
     pub fn var_type(&self) -> VarType {
         match self.kind {
             Kind::Real { .. } => VarType::Real,
@@ -304,13 +359,18 @@ impl Variable {
 /// An owned value passed between the glue and a model.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
+    /// A Real value.
     Real(f64),
+    /// An Integer value.
     Integer(i32),
+    /// A Boolean value.
     Boolean(bool),
+    /// A String value.
     String(String),
 }
 
 impl Value {
+    /// The base type of the value.
     pub fn var_type(&self) -> VarType {
         match self {
             Value::Real(_) => VarType::Real,

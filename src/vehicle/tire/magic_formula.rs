@@ -15,6 +15,7 @@
 //! friction relative to the test surface). It therefore scales the peaks Dx, Dy, the vertical
 //! shifts and the residual torque, and leaves the slip stiffnesses Kx, Ky unchanged.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::tir::TirProperties;
 use super::{finite, TireError};
@@ -246,7 +247,9 @@ impl LoadCoefficients {
 /// The Magic Formula tire: coefficients from a `.tir` file and the combined-slip method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MagicFormula {
+    /// The `.tir` coefficients.
     pub props: TirProperties,
+    /// How pure-slip forces combine.
     pub combined: CombinedSlipMethod,
 }
 

@@ -16,6 +16,7 @@
 //! - camber (inclination) `gamma`: rotation of the wheel about its +x axis, positive when
 //!   the wheel top leans to the right (-y), ISO 8855.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod magic_formula;
 pub mod slip;
@@ -33,31 +34,90 @@ use std::path::PathBuf;
 pub enum TireError {
     /// The property file could not be read.
     #[error("cannot read tire property file {path:?}: {message}")]
-    Io { path: PathBuf, message: String },
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        message: String,
+    },
     /// A line that is neither a comment, a `[SECTION]`, a `KEY = value` pair nor a table row.
     #[error("malformed line {line} of the tire property file ({reason}): {text:?}")]
-    MalformedLine { line: usize, text: String, reason: &'static str },
+    MalformedLine {
+        /// The line (1-based).
+        line: usize,
+        /// The line's text.
+        text: String,
+        /// Why.
+        reason: &'static str,
+    },
     /// A numeric value that is NaN or infinite (or overflows f64).
     #[error("non-finite value {value:?} for {key} on line {line}")]
-    NonFiniteValue { key: String, line: usize, value: String },
+    NonFiniteValue {
+        /// The key.
+        key: String,
+        /// The line (1-based).
+        line: usize,
+        /// The value as given.
+        value: String,
+    },
     /// A value of the wrong kind (text where a number is needed or the reverse).
     #[error("value {value:?} for {key} on line {line} is not {expected}")]
-    WrongValueType { key: String, line: usize, value: String, expected: &'static str },
+    WrongValueType {
+        /// The key.
+        key: String,
+        /// The line (1-based).
+        line: usize,
+        /// The value as given.
+        value: String,
+        /// What was expected.
+        expected: &'static str,
+    },
     /// The same key twice in one section.
     #[error("duplicate key {key} on line {line} (first on line {first_line})")]
-    DuplicateKey { key: String, line: usize, first_line: usize },
+    DuplicateKey {
+        /// The key.
+        key: String,
+        /// The line (1-based).
+        line: usize,
+        /// Line of the first occurrence.
+        first_line: usize,
+    },
     /// A coefficient the model needs is absent.
     #[error("missing required coefficient {key} in section [{section}]")]
-    MissingCoefficient { section: &'static str, key: &'static str },
+    MissingCoefficient {
+        /// The section.
+        section: &'static str,
+        /// The key.
+        key: &'static str,
+    },
     /// A `[UNITS]` entry other than the SI units the model uses.
     #[error("unsupported unit {value:?} for {key} (only meter, newton, radian(s), kg, second)")]
-    UnsupportedUnit { key: String, value: String },
+    UnsupportedUnit {
+        /// The key.
+        key: String,
+        /// The value as given.
+        value: String,
+    },
     /// A coefficient whose value makes the model meaningless (e.g. a non-positive radius).
     #[error("invalid coefficient {key} = {value}: {reason}")]
-    InvalidCoefficient { key: &'static str, value: f64, reason: &'static str },
+    InvalidCoefficient {
+        /// The key.
+        key: &'static str,
+        /// The value as given.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
     /// A run-time input (load, slip, speed, friction) that is NaN, infinite or out of range.
     #[error("invalid tire input {name} = {value}: {reason}")]
-    InvalidInput { name: &'static str, value: f64, reason: &'static str },
+    InvalidInput {
+        /// The name.
+        name: &'static str,
+        /// The value as given.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
 }
 
 /// Check a run-time input is finite.

@@ -34,6 +34,7 @@
 //! sigma = slip stiffness / carcass stiffness (Pacejka 2012 section 7.2: sigma_alpha = C_Falpha /
 //! C_Fy), with the lateral carcass stiffness of Kang's Table 3.1 (876 kN/m).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::magic_formula::{LoadCoefficients, MagicFormula, TireForces};
 use super::{finite, TireError};
@@ -110,19 +111,23 @@ pub struct TransientSlipOutput {
     pub alpha: f64,
     /// Relaxation lengths used, m.
     pub sigma_kappa: f64,
+    /// Lateral relaxation length at this load, m.
     pub sigma_alpha: f64,
     /// Effective rolling radius used for v_sx, m.
     pub rolling_radius: f64,
+    /// The tire forces and moments at the lagged slips.
     pub forces: TireForces,
 }
 
 /// Transient slip model (parameters only; the state is owned by the caller).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TransientSlip {
+    /// The relaxation parameters.
     pub params: TransientSlipParams,
 }
 
 impl TransientSlip {
+    /// The model with these parameters.
     pub fn new(params: TransientSlipParams) -> Self {
         Self { params }
     }

@@ -15,6 +15,7 @@
 //! coefficients, 1 for scaling factors) unless marked *required* below; a missing required
 //! coefficient is [`TireError::MissingCoefficient`].
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::TireError;
 use serde::{Deserialize, Serialize};
@@ -28,14 +29,18 @@ pub const DEFAULT_TIR: &str = include_str!("../../../data/335_65R22_5_G275MSA_95
 /// One value of a `.tir` file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub enum TirValue {
+    /// A number.
     Number(f64),
+    /// Text (quoted or a bare word).
     Text(String),
 }
 
 /// A `KEY = value` entry with its 1-based line number.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TirEntry {
+    /// The value.
     pub value: TirValue,
+    /// The line it is on (1-based).
     pub line: usize,
 }
 
@@ -208,6 +213,7 @@ impl TirFile {
 /// Whether a coefficient must be in the file.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Need {
+    /// The key must be present.
     Required,
     /// Absent -> this neutral value.
     Default(f64),
@@ -220,7 +226,7 @@ macro_rules! coefficient_block {
      { $( $(#[$fmeta:meta])* $field:ident : $key:literal = $need:expr ),* $(,)? }) => {
         $(#[$meta])*
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-        pub struct $name { $( $(#[$fmeta])* pub $field: f64, )* }
+        pub struct $name { $( #[doc = concat!("`", $key, "` of `[", $section, "]`.")] $(#[$fmeta])* pub $field: f64, )* }
         impl $name {
             /// The `.tir` section this block is read from.
             pub const SECTION: &'static str = $section;
@@ -360,16 +366,27 @@ pub struct ModelSettings {
 /// Typed content of a `.tir` file: everything the Magic Formula model needs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TirProperties {
+    /// [MODEL] settings.
     pub model: ModelSettings,
+    /// [DIMENSION].
     pub dimension: Dimension,
+    /// [VERTICAL].
     pub vertical: Vertical,
+    /// [LONG_SLIP_RANGE].
     pub long_slip_range: LongSlipRange,
+    /// [SLIP_ANGLE_RANGE].
     pub slip_angle_range: SlipAngleRange,
+    /// [INCLINATION_ANGLE_RANGE].
     pub inclination_range: InclinationRange,
+    /// [VERTICAL_FORCE_RANGE].
     pub vertical_force_range: VerticalForceRange,
+    /// [SCALING_COEFFICIENTS].
     pub scaling: Scaling,
+    /// [LONGITUDINAL_COEFFICIENTS].
     pub longitudinal: Longitudinal,
+    /// [LATERAL_COEFFICIENTS].
     pub lateral: Lateral,
+    /// [ALIGNING_COEFFICIENTS].
     pub aligning: Aligning,
 }
 
