@@ -197,7 +197,7 @@ pub fn write_fmu_with_extra(info: &ModelInfo, library: &Path, out_dir: &Path, ex
     Ok(fmu_path)
 }
 
-/// The TankVehicle + AbsController system (issue 6): SSP system structure and libcosim's
+/// The TankVehicle + AbsController system: SSP system structure and libcosim's
 /// OspSystemStructure, shipped in `ssp/`.
 pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../ssp/SystemStructure.ssd");
 /// libcosim's OspSystemStructure.xml of the system.

@@ -1,4 +1,4 @@
-//! Reference results in the fmi-cross-check style (issue 6 item 7) for TankSlosh and
+//! Reference results in the fmi-cross-check style for TankSlosh and
 //! TankVehicle: per model `<Model>_in.csv` (the input table), `<Model>_ref.csv` (time and at
 //! most 10 key outputs) and `<Model>_ref.opt` (StartTime, StopTime, StepSize, RelTol).
 //!

@@ -1,4 +1,4 @@
-//! `tankdyn reference`: write the cross-check reference results (issue 6 item 7) of
+//! `tankdyn reference`: write the cross-check reference results of
 //! TankSlosh and TankVehicle to `<out>/<Model>/` from the library (see `tankdyn::reference`).
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]

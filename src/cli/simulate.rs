@@ -1,4 +1,4 @@
-//! `tankdyn simulate`: runs a built-in maneuver of issue 5 item 8 natively (static
+//! `tankdyn simulate`: runs a built-in maneuver natively (static
 //! equilibrium, RK4 sub-steps of at most 10 ms, see `simulation::stepper`) and writes CSV, PNG
 //! and the FMPy input CSV.
 #![forbid(unsafe_code)]

@@ -212,7 +212,7 @@ pub static INFO: ModelInfo = ModelInfo {
 /// Observer pneumatics per wheel end from the vehicle data (axle `brake_delay` and
 /// `brake_time_constant`); the tractor defaults of the brake model where the file lacks an
 /// axle.
-pub fn channel_pneumatics() -> Vec<ChannelPneumatics> {
+pub(crate) fn channel_pneumatics() -> Vec<ChannelPneumatics> {
     let axles = toml::from_str::<VehicleParams>(VEHICLE_TOML).map(|p| p.axles).unwrap_or_default();
     (0..WHEEL_ENDS)
         .map(|k| match axles.get(k / 2) {

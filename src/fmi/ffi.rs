@@ -422,7 +422,7 @@ pub unsafe extern "C" fn fmi2SetString(c: Fmi2Component, vr: *const Fmi2ValueRef
 }
 
 // ---------------------------------------------------------------------------------------
-// FMU state (issue 6): deep copies held by the component, versioned pointer-free bytes
+// FMU state: deep copies held by the component, versioned pointer-free bytes
 // ---------------------------------------------------------------------------------------
 
 const UNKNOWN_STATE: &str = "not an fmi2FMUstate of this instance (never handed out, or already freed)";

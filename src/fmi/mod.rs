@@ -12,7 +12,7 @@
 //! * [`tank_slosh`], [`tank_vehicle`], [`abs_controller`]: the models.
 //!
 //! One binary serves every model: `fmi2Instantiate` picks the model by the GUID it is
-//! passed, from [`models`]. Adding an FMU is one module plus one entry of [`PRODUCT_MODELS`].
+//! passed, from [`models`]. Adding an FMU is one module plus one entry of `PRODUCT_MODELS`.
 #![deny(unsafe_code)]
 #![deny(missing_docs)]
 
@@ -34,7 +34,7 @@ mod test_model;
 use model::ModelInfo;
 
 /// The product models, in packaging order (each becomes one FMU).
-pub static PRODUCT_MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO];
+static PRODUCT_MODELS: &[&ModelInfo] = &[&tank_slosh::INFO, &tank_vehicle::INFO, &abs_controller::INFO];
 
 /// Every model this binary serves (one FMU each): the product models, and under `cfg(test)`
 /// also the glue's small internal test models (never packaged).

@@ -201,7 +201,7 @@ impl Default for TankSloshParameters {
 }
 
 /// Integer code of `cargo.mode`.
-pub fn mode_code(mode: CargoMode) -> i32 {
+pub(crate) fn mode_code(mode: CargoMode) -> i32 {
     match mode {
         CargoMode::QuasiStatic => 0,
         CargoMode::Rigid => 1,

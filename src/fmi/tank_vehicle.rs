@@ -338,7 +338,7 @@ fn setup_error(context: &'static str) -> impl Fn(SetupError) -> ModelError {
 
 /// Reads the data files the parameters name (`vehicle.file`, a custom `tank.shape`,
 /// `tire.file`), once.
-pub fn read_sources(p: &TankVehicleParameters) -> Result<ModelSources, ModelError> {
+pub(crate) fn read_sources(p: &TankVehicleParameters) -> Result<ModelSources, ModelError> {
     let file = |name: &str| if name.is_empty() { None } else { Some(Path::new(name).to_path_buf()) };
     ModelSources::read_with_tire(file(&p.vehicle_file).as_deref(), &p.tank_shape, file(&p.tire_file).as_deref())
         .map_err(setup_error("building the vehicle"))
@@ -351,7 +351,7 @@ pub fn build_vehicle(p: &TankVehicleParameters) -> Result<Vehicle, ModelError> {
 }
 
 /// [`build_vehicle`] from data already read (an FMU state carries it).
-pub fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<Vehicle, ModelError> {
+pub(crate) fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSources) -> Result<Vehicle, ModelError> {
     let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
     let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
     let model = build_model(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed).map_err(setup_error("building the vehicle"))?;
