@@ -1,4 +1,5 @@
 //! Typed geometry errors; each names the offending value.
+#![forbid(unsafe_code)]
 use thiserror::Error;
 
 #[derive(Debug, Error, Clone, PartialEq)]

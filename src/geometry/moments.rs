@@ -1,4 +1,5 @@
 //! Area and first/second area moments of a plane region, about the tank-frame origin.
+#![forbid(unsafe_code)]
 use super::Vec2;
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, AddAssign, Mul, Sub};

@@ -1,4 +1,5 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
+#![forbid(unsafe_code)]
 use super::segment::{line_area, line_green, line_green3, Station};
 use super::{AreaMoments, GeometryError, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};

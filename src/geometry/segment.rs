@@ -6,6 +6,7 @@
 //! lines are integrated exactly by 2-point Gauss-Legendre (integrands are cubic in the
 //! parameter), elliptic arcs exactly in closed form (trigonometric moments `∫cosᵐ t sinⁿ t dt`,
 //! m + n ≤ 4).
+#![forbid(unsafe_code)]
 use super::{AreaMoments, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;

@@ -1,4 +1,5 @@
 //! A point or vector in the roll plane: `y` lateral (positive left), `z` up.
+#![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, Mul, Neg, Sub};
 

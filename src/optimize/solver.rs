@@ -1130,10 +1130,19 @@ mod tests {
         let tight: Vec<(f64, f64)> = z0.iter().map(|z| (z - 0.05, z + 0.15)).collect();
         assert!(p.z(&w, &tight).iter().zip(&tight).all(|(v, b)| (b.0..=b.1).contains(v)));
         let wb = p.w_bounds(&tight);
-        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0), by solving T w = z - z0
-        let mut t: Vec<f64> = p.t.iter().flatten().copied().collect();
-        let mut wc = vec![0.15; 7];
-        assert!(crate::vehicle::bodies::solve_in_place(7, &mut t, &mut wc));
+        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0); the columns of T = V S
+        // are orthogonal, so w_c = (column c · (z - z0)) / ‖column c‖²
+        let d = [0.15; 7];
+        let wc: Vec<f64> = (0..7)
+            .map(|c| {
+                let dot: f64 = p.t.iter().zip(&d).map(|(row, di)| row[c] * di).sum();
+                dot / p.t.iter().map(|row| row[c] * row[c]).sum::<f64>()
+            })
+            .collect();
+        for (row, di) in p.t.iter().zip(&d) {
+            let back: f64 = row.iter().zip(&wc).map(|(a, w)| a * w).sum();
+            assert!((back - di).abs() < 1e-12, "T w = {back} vs {di}");
+        }
         for (v, b) in wc.iter().zip(&wb) {
             assert!(*v >= b.0 && *v <= b.1, "{v} outside {b:?}");
         }
