@@ -1,5 +1,6 @@
 //! `tankdyn` command-line interface: analyses of the thesis, FMU packaging, simulations.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 mod cli;
 

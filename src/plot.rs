@@ -3,6 +3,7 @@
 //! Bitmap backend of `plotters`; text uses the embedded DejaVu Sans font (assets/, Bitstream
 //! Vera / DejaVu licence in assets/DejaVuSans.LICENSE), so no system font is needed.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::geometry::{HalfPlane, Section, Vec2};
 use plotters::prelude::*;
@@ -12,24 +13,48 @@ use thiserror::Error;
 
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 
+/// A chart that cannot be drawn; each variant names the file.
 #[derive(Debug, Error)]
 pub enum PlotError {
+    /// Nothing to draw.
     #[error("plot {path}: no data to plot ({what})")]
-    NoData { path: String, what: String },
+    NoData {
+        /// Output file.
+        path: String,
+        /// What is empty.
+        what: String,
+    },
+    /// A NaN or infinite point.
     #[error("plot {path}: non-finite value {value} in series {series:?}")]
-    NonFinite { path: String, series: String, value: f64 },
+    NonFinite {
+        /// Output file.
+        path: String,
+        /// Series label.
+        series: String,
+        /// The value.
+        value: f64,
+    },
+    /// The drawing or PNG backend failed.
     #[error("plot {path}: {reason}")]
-    Backend { path: String, reason: String },
+    Backend {
+        /// Output file.
+        path: String,
+        /// The backend error.
+        reason: String,
+    },
 }
 
 /// One curve: a label for the legend and (x, y) points.
 #[derive(Debug, Clone, Default)]
 pub struct Series {
+    /// Legend label.
     pub label: String,
+    /// (x, y) points, in order.
     pub points: Vec<(f64, f64)>,
 }
 
 impl Series {
+    /// A series from its label and points.
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
         Self { label: label.into(), points }
     }
@@ -38,9 +63,13 @@ impl Series {
 /// One panel of a multi-panel figure.
 #[derive(Debug, Clone, Default)]
 pub struct Panel {
+    /// Panel title.
     pub title: String,
+    /// x-axis label.
     pub x_label: String,
+    /// y-axis label.
     pub y_label: String,
+    /// The curves.
     pub series: Vec<Series>,
 }
 
@@ -170,23 +199,9 @@ pub fn panels(path: &Path, title: &str, panels: &[Panel], columns: usize) -> Res
     Ok(())
 }
 
-/// Drawing of a cross-section (equal axis scales) with an optional free-surface chord and
-/// labelled marks (e.g. the liquid c.g.).
-pub fn section_drawing(path: &Path, title: &str, section: &Section, surface: Option<(Vec2, Vec2)>, marks: &[(String, Vec2)]) -> Result<(), PlotError> {
-    draw_section(path, title, section, surface.map(Surface::Chord), marks)
-}
-
-/// As [`section_drawing`], with the wetted region of `liquid` filled.
+/// Drawing of a cross-section (equal axis scales) with the wetted region of `liquid` filled,
+/// its free-surface chord and labelled marks (e.g. the liquid c.g.).
 pub fn section_with_liquid(path: &Path, title: &str, section: &Section, liquid: HalfPlane, marks: &[(String, Vec2)]) -> Result<(), PlotError> {
-    draw_section(path, title, section, Some(Surface::Liquid(liquid)), marks)
-}
-
-enum Surface {
-    Chord((Vec2, Vec2)),
-    Liquid(HalfPlane),
-}
-
-fn draw_section(path: &Path, title: &str, section: &Section, surface: Option<Surface>, marks: &[(String, Vec2)]) -> Result<(), PlotError> {
     register_font();
     let err = backend_err(path);
     let (ylo, yhi) = section.y_range();
@@ -214,33 +229,28 @@ fn draw_section(path: &Path, title: &str, section: &Section, surface: Option<Sur
         boundary.push(first);
     }
     let mut chord = None;
-    match surface {
-        Some(Surface::Liquid(hp)) => {
-            let clip = section.clip(hp);
-            // Wetted polygon: boundary samples inside the half-plane, in order, plus the chord.
-            let pts: Vec<(f64, f64)> = section
-                .sample_boundary(192)
-                .into_iter()
-                .filter(|p| hp.normal.dot(*p) <= hp.offset)
-                .map(|p| (p.y, p.z))
-                .collect();
-            let mut poly = pts;
-            if let Some((a, b)) = clip.surface {
-                // order the chord end points so that the polygon closes without crossing
-                let dir = Vec2::new(hp.normal.z, -hp.normal.y);
-                let mut ends = [a, b];
-                ends.sort_by(|p, q| dir.dot(*p).total_cmp(&dir.dot(*q)));
-                poly = order_around(poly, &ends);
-                chord = Some((a, b));
-            }
-            if !poly.is_empty() {
-                chart
-                    .draw_series(std::iter::once(Polygon::new(poly, RGBColor(120, 170, 230).mix(0.6).filled())))
-                    .map_err(&err)?;
-            }
-        }
-        Some(Surface::Chord(c)) => chord = Some(c),
-        None => {}
+    let hp = liquid;
+    let clip = section.clip(hp);
+    // Wetted polygon: boundary samples inside the half-plane, in order, plus the chord.
+    let pts: Vec<(f64, f64)> = section
+        .sample_boundary(192)
+        .into_iter()
+        .filter(|p| hp.normal.dot(*p) <= hp.offset)
+        .map(|p| (p.y, p.z))
+        .collect();
+    let mut poly = pts;
+    if let Some((a, b)) = clip.surface {
+        // order the chord end points so that the polygon closes without crossing
+        let dir = Vec2::new(hp.normal.z, -hp.normal.y);
+        let mut ends = [a, b];
+        ends.sort_by(|p, q| dir.dot(*p).total_cmp(&dir.dot(*q)));
+        poly = order_around(poly, &ends);
+        chord = Some((a, b));
+    }
+    if !poly.is_empty() {
+        chart
+            .draw_series(std::iter::once(Polygon::new(poly, RGBColor(120, 170, 230).mix(0.6).filled())))
+            .map_err(&err)?;
     }
     chart.draw_series(LineSeries::new(boundary, BLACK.stroke_width(2))).map_err(&err)?;
     if let Some((a, b)) = chord {
@@ -275,6 +285,7 @@ fn order_around(mut pts: Vec<(f64, f64)>, ends: &[Vec2; 2]) -> Vec<(f64, f64)> {
 /// Line style of one curve of [`chart`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LineStyle {
+    /// Solid line (the default).
     #[default]
     Solid,
     /// Dashed (reference lines, second families).
@@ -285,19 +296,24 @@ pub enum LineStyle {
 /// that belong together can share a colour and differ in style).
 #[derive(Debug, Clone, Default)]
 pub struct Curve {
+    /// The data.
     pub series: Series,
+    /// Solid or dashed.
     pub style: LineStyle,
     /// Palette index; `None` = the curve's position.
-    pub color: Option<usize>,
+    pub(crate) color: Option<usize>,
 }
 
 impl Curve {
+    /// A solid curve in the colour of its position.
     pub fn solid(series: Series) -> Self {
         Self { series, style: LineStyle::Solid, color: None }
     }
+    /// A dashed curve in the colour of its position.
     pub fn dashed(series: Series) -> Self {
         Self { series, style: LineStyle::Dashed, color: None }
     }
+    /// The same curve in palette colour `color`.
     pub fn with_color(mut self, color: usize) -> Self {
         self.color = Some(color);
         self
@@ -307,8 +323,11 @@ impl Curve {
 /// Layout of [`chart`].
 #[derive(Debug, Clone)]
 pub struct ChartSpec {
+    /// Chart title.
     pub title: String,
+    /// x-axis label.
     pub x_label: String,
+    /// y-axis label.
     pub y_label: String,
     /// Image size, px.
     pub size: (u32, u32),
@@ -321,6 +340,7 @@ pub struct ChartSpec {
 }
 
 impl ChartSpec {
+    /// The default layout (1100 × 620 px, legend column 270 px) with these labels.
     pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>) -> Self {
         Self { title: title.into(), x_label: x_label.into(), y_label: y_label.into(), size: (1100, 620), legend_width: 270, equal_aspect: false, y_include: Vec::new() }
     }

@@ -1,5 +1,6 @@
 //! `tankdyn optimize`: tank cross-section shape optimisation (thesis sections 2.5-2.6).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

@@ -1,6 +1,7 @@
 //! `tankdyn section`: characteristics of a named or custom cross-section (thesis 2.2-2.3)
 //! and a PNG of it with the free surface at a given fill, lateral acceleration and roll.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::path::PathBuf;
 use tankdyn::geometry::{catalog, custom, Section};

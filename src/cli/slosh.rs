@@ -1,6 +1,7 @@
 //! `tankdyn slosh`: roll-plane c.g. shift against lateral acceleration for several tanks and
 //! fills (thesis section 2.4, Figures 2.3 and 3.7): CSV plus PNGs of the c.g. trajectories.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::io::Write;
 use std::path::PathBuf;

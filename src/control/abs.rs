@@ -49,6 +49,7 @@
 //! pressure command while `Inactive` is the live treadle (the modulator is open), and an
 //! active command never exceeds the live treadle.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::vehicle::brake::{AxleBrakeParams, BrakeParams, BrakeSystem, TreadleHistory};
 use thiserror::Error;
@@ -56,14 +57,45 @@ use thiserror::Error;
 /// Controller errors, each naming the value.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum AbsError {
+    /// A controller parameter outside its valid range.
     #[error("ABS parameter {name} = {value} rejected: {reason}")]
-    InvalidParameter { name: String, value: f64, reason: &'static str },
+    InvalidParameter {
+        /// Parameter name.
+        name: String,
+        /// The value given.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// A controller input outside its valid range.
     #[error("ABS input {name} = {value} rejected: {reason}")]
-    InvalidInput { name: String, value: f64, reason: &'static str },
+    InvalidInput {
+        /// Input name.
+        name: String,
+        /// The value given.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// Per-wheel-end data of the wrong length.
     #[error("{what}: expected {expected} wheel ends, got {got}")]
-    ChannelCount { what: &'static str, expected: usize, got: usize },
+    ChannelCount {
+        /// Which data.
+        what: &'static str,
+        /// Wheel ends expected.
+        expected: usize,
+        /// Wheel ends given.
+        got: usize,
+    },
+    /// A restored controller state that is inconsistent.
     #[error("ABS state {what} = {value} is invalid")]
-    InvalidState { what: &'static str, value: String },
+    InvalidState {
+        /// Which state item.
+        what: &'static str,
+        /// The value found.
+        value: String,
+    },
+    /// The observer brake model rejected its parameters.
     #[error("observer brake model: {0}")]
     Brake(#[from] crate::vehicle::brake::BrakeError),
 }
@@ -72,36 +104,36 @@ pub enum AbsError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct AbsParams {
     /// Master switch; off = every channel passes the treadle.
-    pub enabled: bool,
+    pub(crate) enabled: bool,
     /// Effective rolling radius used to turn wheel spin into peripheral speed, m.
-    pub wheel_radius: f64,
+    pub(crate) wheel_radius: f64,
     /// Controller sampling period, s.
-    pub cycle_time: f64,
+    pub(crate) cycle_time: f64,
     /// -a: wheel-peripheral deceleration threshold (magnitude), m/s2.
-    pub decel_threshold: f64,
+    pub(crate) decel_threshold: f64,
     /// +a: re-acceleration threshold, m/s2.
-    pub accel_threshold: f64,
+    pub(crate) accel_threshold: f64,
     /// +A: high re-acceleration threshold, m/s2 (> +a).
-    pub accel_threshold_high: f64,
+    pub(crate) accel_threshold_high: f64,
     /// lambda_1: brake-slip switching threshold (magnitude of kappa), -.
-    pub slip_threshold: f64,
+    pub(crate) slip_threshold: f64,
     /// lambda_lock: deep brake slip that releases whatever the deceleration, -.
-    pub slip_lock: f64,
+    pub(crate) slip_lock: f64,
     /// Reference speed below which the ABS is passive, m/s.
-    pub min_speed: f64,
+    pub(crate) min_speed: f64,
     /// Treadle pressure below which the ABS is passive, Pa.
-    pub min_treadle: f64,
+    pub(crate) min_treadle: f64,
     /// Time constant of the low-pass on the differentiated wheel speed, s.
-    pub accel_filter_time: f64,
+    pub(crate) accel_filter_time: f64,
     /// Command increase rate in `ApplyFast`, Pa/s.
-    pub apply_rate: f64,
+    pub(crate) apply_rate: f64,
     /// Command increase rate in `Reapply` (mean of the stepped increase), Pa/s.
-    pub reapply_rate: f64,
+    pub(crate) reapply_rate: f64,
     /// Longest `HoldRecover` with slip above lambda_1 and no re-acceleration before a new
     /// release, s.
-    pub recover_time: f64,
+    pub(crate) recover_time: f64,
     /// Time at the treadle demand after which a re-applying channel leaves ABS control, s.
-    pub exit_time: f64,
+    pub(crate) exit_time: f64,
 }
 
 impl Default for AbsParams {
@@ -158,6 +190,7 @@ impl Default for AbsParams {
 }
 
 impl AbsParams {
+    /// Check every parameter's range.
     pub fn validate(&self) -> Result<(), AbsError> {
         let bad = |name: &str, value: f64, reason| Err(AbsError::InvalidParameter { name: name.to_string(), value, reason });
         for (name, v) in [
@@ -208,7 +241,7 @@ pub struct ChannelPneumatics {
 
 /// Control phase of a channel (the integer codes are the FMU's `abs.phase[k]`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Phase {
+pub(crate) enum Phase {
     Inactive = 0,
     Hold = 1,
     Release = 2,
@@ -218,10 +251,10 @@ pub enum Phase {
 }
 
 impl Phase {
-    pub fn code(self) -> u8 {
+    pub(crate) fn code(self) -> u8 {
         self as u8
     }
-    pub fn from_code(c: u8) -> Option<Phase> {
+    pub(crate) fn from_code(c: u8) -> Option<Phase> {
         Some(match c {
             0 => Phase::Inactive,
             1 => Phase::Hold,
@@ -237,19 +270,19 @@ impl Phase {
 /// Saveable state of one channel.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelState {
-    pub phase: Phase,
+    pub(crate) phase: Phase,
     /// Time in the current phase, s.
-    pub phase_time: f64,
+    pub(crate) phase_time: f64,
     /// Peripheral speed at the last sample, m/s (`None` before the first sample).
-    pub last_speed: Option<f64>,
+    pub(crate) last_speed: Option<f64>,
     /// Filtered peripheral acceleration, m/s2.
     pub accel: f64,
     /// Active command, Pa (used when the phase is not `Inactive`).
     pub command: f64,
     /// Observer: chamber pressure, Pa.
-    pub estimate: f64,
+    pub(crate) estimate: f64,
     /// Time spent at the treadle demand while re-applying, s.
-    pub at_demand_time: f64,
+    pub(crate) at_demand_time: f64,
 }
 
 impl Default for ChannelState {
@@ -261,11 +294,11 @@ impl Default for ChannelState {
 /// Saveable state of the controller.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AbsState {
-    pub channels: Vec<ChannelState>,
+    pub(crate) channels: Vec<ChannelState>,
     /// Time origin of the sampling grid, s.
-    pub start_time: f64,
+    pub(crate) start_time: f64,
     /// Index of the last sample taken (0: none yet).
-    pub samples: u64,
+    pub(crate) samples: u64,
     /// The treadle as received at the communication points (the observer's delay line).
     pub treadle: TreadleHistory,
 }
@@ -276,14 +309,14 @@ pub struct AbsInputs<'a> {
     /// Wheel spin per wheel end, rad/s (positive rolling forward).
     pub omega: &'a [f64],
     /// Reference (vehicle) speed, m/s.
-    pub vehicle_speed: f64,
+    pub(crate) vehicle_speed: f64,
     /// Treadle (foot-valve) pressure, Pa.
     pub treadle: f64,
 }
 
 /// The controller.
 #[derive(Debug, Clone, PartialEq)]
-pub struct AbsController {
+pub(crate) struct AbsController {
     params: AbsParams,
     pneumatics: Vec<ChannelPneumatics>,
     /// The observer's brake model: one "axle" per channel (delay, lag; no torque).
@@ -306,7 +339,7 @@ fn check_input(name: impl Fn() -> String, value: f64) -> Result<f64, AbsError> {
 
 impl AbsController {
     /// A controller for `pneumatics.len()` wheel ends.
-    pub fn new(params: AbsParams, pneumatics: Vec<ChannelPneumatics>) -> Result<AbsController, AbsError> {
+    pub(crate) fn new(params: AbsParams, pneumatics: Vec<ChannelPneumatics>) -> Result<AbsController, AbsError> {
         params.validate()?;
         for (k, p) in pneumatics.iter().enumerate() {
             if !(p.transport_delay.is_finite() && p.transport_delay >= 0.0) {
@@ -327,18 +360,15 @@ impl AbsController {
         Ok(AbsController { params, pneumatics, brakes, state: AbsState { channels: vec![ChannelState::default(); n], start_time: 0.0, samples: 0, treadle: TreadleHistory::default() } })
     }
 
-    pub fn params(&self) -> &AbsParams {
-        &self.params
-    }
-    pub fn channels(&self) -> usize {
+    pub(crate) fn channels(&self) -> usize {
         self.pneumatics.len()
     }
-    pub fn state(&self) -> &AbsState {
+    pub(crate) fn state(&self) -> &AbsState {
         &self.state
     }
 
     /// Replace the state (checked: channel count, finite values).
-    pub fn set_state(&mut self, state: AbsState) -> Result<(), AbsError> {
+    pub(crate) fn set_state(&mut self, state: AbsState) -> Result<(), AbsError> {
         if state.channels.len() != self.channels() {
             return Err(AbsError::ChannelCount { what: "ABS state", expected: self.channels(), got: state.channels.len() });
         }
@@ -357,7 +387,7 @@ impl AbsController {
     }
 
     /// Start (or restart) at `t0`: every channel inactive, no sample taken.
-    pub fn start(&mut self, t0: f64) {
+    pub(crate) fn start(&mut self, t0: f64) {
         let n = self.channels();
         self.state = AbsState { channels: vec![ChannelState::default(); n], start_time: t0, samples: 0, treadle: TreadleHistory::default() };
     }
@@ -368,7 +398,7 @@ impl AbsController {
     }
 
     /// Take every sample in `(t, t + h]` with the inputs held.
-    pub fn advance(&mut self, t: f64, h: f64, inputs: &AbsInputs<'_>) -> Result<(), AbsError> {
+    pub(crate) fn advance(&mut self, t: f64, h: f64, inputs: &AbsInputs<'_>) -> Result<(), AbsError> {
         self.check_inputs(inputs)?;
         // the treadle as received, held over the step (the observer's delay line)
         self.brakes.record_treadle(&mut self.state.treadle, t, inputs.treadle.max(0.0))?;
@@ -394,19 +424,19 @@ impl AbsController {
     }
 
     /// Brake slip magnitude -kappa of wheel `omega` at reference speed `v` (>= 0 braking).
-    pub fn brake_slip(&self, omega: f64, v: f64) -> f64 {
+    pub(crate) fn brake_slip(&self, omega: f64, v: f64) -> f64 {
         -self.slip(omega, v)
     }
 
     /// Longitudinal slip kappa = (omega r - v) / max(v, min_speed, 0.1 m/s), ISO sign.
-    pub fn slip(&self, omega: f64, v: f64) -> f64 {
+    pub(crate) fn slip(&self, omega: f64, v: f64) -> f64 {
         let denom = v.abs().max(self.params.min_speed).max(0.1);
         (omega * self.params.wheel_radius - v) / denom
     }
 
     /// The command of channel k as sent to the vehicle, and whether it overrides the
     /// treadle, given the live treadle pressure.
-    pub fn command(&self, k: usize, treadle: f64) -> (f64, bool) {
+    pub(crate) fn command(&self, k: usize, treadle: f64) -> (f64, bool) {
         let c = &self.state.channels[k];
         let treadle = treadle.max(0.0);
         match c.phase {
@@ -520,7 +550,7 @@ mod tests {
         let mut state = BrakeState { chamber_pressure: vec![0.0], history: TreadleHistory::default() };
         let mut abs = AbsController::new(AbsParams::default(), vec![pn]).unwrap();
         abs.start(0.0);
-        let h = abs.params().cycle_time;
+        let h = abs.params.cycle_time;
         let mut worst = 0.0f64;
         for k in 0..200 {
             let t = k as f64 * h;

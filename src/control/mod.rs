@@ -2,6 +2,7 @@
 //! the wheel-slip ABS of [`abs`]. Depends on nothing above it; the FMI wrappers live in
 //! `crate::fmi`.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod abs;
 pub mod rig;

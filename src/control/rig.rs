@@ -13,6 +13,7 @@
 //!   falling to `mu_lock` at lock (the shape of measured wet-road curves, Burckhardt's
 //!   model in Bosch's Automotive Handbook; the numbers are a wet road, engineering choice).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::abs::ChannelPneumatics;
 use std::collections::VecDeque;
@@ -25,25 +26,31 @@ pub struct QuarterRig {
     /// Wheel spin, rad/s.
     pub omega: f64,
     /// Chamber pressure, Pa.
-    pub chamber: f64,
+    pub(crate) chamber: f64,
     /// Rig time, s.
     pub time: f64,
     /// Treadle changes (time, Pa) of the last transport delay; 0 before the first.
     treadle_records: VecDeque<(f64, f64)>,
+    /// Vehicle mass carried by the wheel end, kg.
     pub mass: f64,
+    /// Wheel load, N.
     pub fz: f64,
+    /// Wheel spin inertia J, kg m².
     pub spin_inertia: f64,
+    /// Rolling radius r, m.
     pub radius: f64,
     /// Brake gain, N m/Pa.
     pub gain: f64,
     /// Push-out pressure, Pa.
-    pub pushout: f64,
+    pub(crate) pushout: f64,
     /// Pneumatic transport delay of the treadle, s.
     pub transport_delay: f64,
+    /// Chamber pressure lag time constant, s.
     pub chamber_lag: f64,
+    /// Peak friction coefficient of the mu(slip) curve.
     pub mu_peak: f64,
-    pub mu_lock: f64,
-    pub s_peak: f64,
+    pub(crate) mu_lock: f64,
+    pub(crate) s_peak: f64,
 }
 
 impl QuarterRig {
@@ -72,7 +79,7 @@ impl QuarterRig {
     }
 
     /// The rig's pneumatics, for a controller's observer.
-    pub fn pneumatics(&self) -> ChannelPneumatics {
+    pub(crate) fn pneumatics(&self) -> ChannelPneumatics {
         ChannelPneumatics { transport_delay: self.transport_delay, chamber_lag: self.chamber_lag }
     }
 

@@ -3,6 +3,7 @@
 //! rounded rectangle; every other row is a generic 8-arc section whose arc angles are
 //! reconstructed from the printed dimensions ([`super::reconstruct`]).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::eight_arc::EightArcParams;
 use super::reconstruct::{reconstruct, PrintedDimensions, Reconstruction};
@@ -14,7 +15,9 @@ const CATALOG_CSV: &str = include_str!("../../data/tank_catalog.csv");
 /// One printed row of tank_catalog.csv (lengths in m; `None` where the table is blank).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CatalogRow {
+    /// Catalog name (e.g. `circular`, `modified_oval`).
     pub name: String,
+    /// Where the row is printed (thesis section and table).
     pub source: String,
     /// Overall width H1.
     pub width: f64,
@@ -24,30 +27,42 @@ pub struct CatalogRow {
     pub radii: [Option<f64>; 5],
     /// Printed c.g. height of the full section above its lowest point.
     pub printed_cg_height: f64,
+    /// Printed perimeter, if the table gives one.
     pub printed_perimeter: Option<f64>,
-    pub note: String,
+    pub(crate) note: String,
 }
 
 /// How a row is turned into a section.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum SectionKind {
+    /// Circle of the row's width.
     Circle,
+    /// Ellipse of the row's width and height.
     Ellipse,
+    /// Rectangle of the row's width and height with rounded corners.
     RoundedRectangle,
     /// 8-arc section symmetric about both axes (a1 = a5, a2 = a4).
     SymmetricEightArc,
     /// General 8-arc section (MC306 area imposed; printed perimeter too if `perimeter_imposed`).
-    EightArc { perimeter_imposed: bool },
+    EightArc {
+        /// Whether the printed perimeter is imposed as well as the area.
+        perimeter_imposed: bool,
+    },
 }
 
 /// A catalogue entry: the printed row, the section built from it, and for 8-arc rows the
 /// reconstructed parameters with the reconstruction residuals.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CatalogEntry {
+    /// The printed row.
     pub row: CatalogRow,
+    /// How the section was built from it.
     pub kind: SectionKind,
+    /// The cross-section.
     pub section: Section,
+    /// The 8-arc parameters (8-arc rows only).
     pub params: Option<EightArcParams>,
+    /// The reconstruction that found them (8-arc rows only).
     pub reconstruction: Option<Reconstruction>,
 }
 

@@ -14,6 +14,7 @@
 //! tried). The section is translated vertically so its lowest point is at z = 0; y is kept as
 //! given (the file's y = 0 is the tank's centre line).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::{GeometryError, Section, Segment, Vec2};
 use serde::Deserialize;
@@ -25,11 +26,13 @@ use std::path::Path;
 pub struct SectionFile {
     /// Optional label.
     pub name: Option<String>,
+    /// Polygon vertices (y, z), m, counter-clockwise.
     pub polygon: Option<Vec<[f64; 2]>>,
+    /// Boundary segments, counter-clockwise.
     pub segments: Option<Vec<Segment>>,
     /// Refuse kinks between segments of an arc chain (default false).
     #[serde(default)]
-    pub tangent_continuous: bool,
+    pub(crate) tangent_continuous: bool,
 }
 
 fn file_err(path: &Path, reason: impl Into<String>) -> GeometryError {
@@ -48,7 +51,7 @@ pub fn parse(text: &str, ext: &str, path: &Path) -> Result<SectionFile, Geometry
 }
 
 /// Build the section described by a parsed file (lowest point moved to z = 0).
-pub fn build(file: &SectionFile, path: &Path) -> Result<Section, GeometryError> {
+pub(crate) fn build(file: &SectionFile, path: &Path) -> Result<Section, GeometryError> {
     let section = match (&file.polygon, &file.segments) {
         (Some(_), Some(_)) => return Err(file_err(path, "give either `polygon` or `segments`, not both")),
         (None, None) => return Err(file_err(path, "missing `polygon` or `segments`")),

@@ -14,6 +14,7 @@
 //! centre `P_{i-1} + R_i (-sin θ_{i-1}, cos θ_{i-1})`, which makes consecutive arcs tangent
 //! and reproduces the joint points of eq. 2.5 and the centres of eq. 2.6.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::{AreaMoments, GeometryError, Section, Segment, Vec2};
 use serde::{Deserialize, Serialize};
@@ -24,9 +25,9 @@ use std::f64::consts::PI;
 pub const MC306_AREA: f64 = 3.2586;
 
 /// Tolerance on `|a1+..+a5 - π|`, rad.
-pub const ANGLE_SUM_TOLERANCE: f64 = 1e-9;
+pub(crate) const ANGLE_SUM_TOLERANCE: f64 = 1e-9;
 /// Tolerance on the lateral position of the end of arc 5 (it must end on the centre line), m.
-pub const CENTRE_LINE_TOLERANCE: f64 = 1e-9;
+pub(crate) const CENTRE_LINE_TOLERANCE: f64 = 1e-9;
 /// Arcs 2-4 (and their mirrors) below this angle, rad, are left out of the section.
 const NEGLIGIBLE_ARC_ANGLE: f64 = 1e-12;
 
@@ -46,9 +47,9 @@ pub struct CharacteristicPoints {
     /// centre line when the section closes), eq. 2.5.
     pub joints: [Vec2; 6],
     /// Arc centres (Y_ci, Z_ci), eq. 2.6.
-    pub centres: [Vec2; 5],
+    pub(crate) centres: [Vec2; 5],
     /// Tangent direction after arc i, θ_i = a1 + .. + a_i (θ_0 = 0), rad.
-    pub tangent_angles: [f64; 6],
+    pub(crate) tangent_angles: [f64; 6],
 }
 
 /// The characteristic parameters of section 2.3.2, computed from the +y half in closed form.
@@ -71,12 +72,13 @@ pub struct Characteristics {
 }
 
 impl EightArcParams {
+    /// Parameters from the five radii R1..R5 (m) and half-angles a1..a5 (rad).
     pub fn new(radii: [f64; 5], angles: [f64; 5]) -> Self {
         Self { radii, angles }
     }
 
     /// Check finiteness, R_i > 0, a_i >= 0.
-    pub fn validate_values(&self) -> Result<(), GeometryError> {
+    pub(crate) fn validate_values(&self) -> Result<(), GeometryError> {
         const RN: [&str; 5] = ["R1", "R2", "R3", "R4", "R5"];
         const AN: [&str; 5] = ["a1", "a2", "a3", "a4", "a5"];
         for i in 0..5 {
@@ -115,7 +117,7 @@ impl EightArcParams {
 
     /// The five arcs of the +y half: arc 1 from the origin (its right half), arcs 2-4, and the
     /// right half of arc 5, as CCW segments (zero-angle arcs are skipped).
-    pub fn half_segments(&self) -> Vec<Segment> {
+    pub(crate) fn half_segments(&self) -> Vec<Segment> {
         let cp = self.characteristic_points();
         (0..5)
             .filter(|&i| self.angles[i] > 0.0)
@@ -197,7 +199,7 @@ impl EightArcParams {
     /// Newton on (a2, a4); among converged solutions with all angles positive the one with the
     /// smallest |a2 - a4| (the most regular shape) is returned. Errors name the inputs.
     #[allow(clippy::too_many_arguments)]
-    pub fn from_design_vector_with_area(r1: f64, a1: f64, r2: f64, r3: f64, r4: f64, r5: f64, a5: f64, area: f64) -> Result<Self, GeometryError> {
+    pub(crate) fn from_design_vector_with_area(r1: f64, a1: f64, r2: f64, r3: f64, r4: f64, r5: f64, a5: f64, area: f64) -> Result<Self, GeometryError> {
         let probe = EightArcParams::new([r1, r2, r3, r4, r5], [a1, 0.0, 0.0, 0.0, a5]);
         probe.validate_values()?;
         if !area.is_finite() {

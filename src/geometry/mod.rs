@@ -7,6 +7,7 @@
 //! computed exactly (closed-form Green's-theorem line integrals along each boundary piece and
 //! the chord), for any surface orientation: no case table (the thesis' Table 2.1) is needed.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 mod error;
 mod moments;

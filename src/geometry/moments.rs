@@ -1,5 +1,6 @@
 //! Area and first/second area moments of a plane region, about the tank-frame origin.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 use super::Vec2;
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, AddAssign, Mul, Sub};
@@ -8,11 +9,17 @@ use std::ops::{Add, AddAssign, Mul, Sub};
 /// `second_zz = ∫z² dA`, `second_yz = ∫yz dA`, all over the region, about the origin.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct AreaMoments {
+    /// ∫dA, m².
     pub area: f64,
+    /// ∫y dA, m³.
     pub first_y: f64,
+    /// ∫z dA, m³.
     pub first_z: f64,
+    /// ∫y² dA, m⁴.
     pub second_yy: f64,
+    /// ∫z² dA, m⁴.
     pub second_zz: f64,
+    /// ∫yz dA, m⁴.
     pub second_yz: f64,
 }
 
@@ -31,11 +38,6 @@ impl AreaMoments {
                 self.second_yz - self.area * c.y * c.z,
             ),
         }
-    }
-    /// Polar second moment about the centroid, ∫((y-ȳ)²+(z-z̄)²) dA (roll inertia per unit density and length).
-    pub fn central_polar(&self) -> f64 {
-        let (yy, zz, _) = self.central_second();
-        yy + zz
     }
 }
 
@@ -82,9 +84,13 @@ impl Mul<f64> for AreaMoments {
 /// offset) of the second moments, which the 3-D load shift integrates along the tank.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct ThirdMoments {
+    /// ∫y³ dA, m⁵.
     pub yyy: f64,
+    /// ∫y²z dA, m⁵.
     pub yyz: f64,
+    /// ∫yz² dA, m⁵.
     pub yzz: f64,
+    /// ∫z³ dA, m⁵.
     pub zzz: f64,
 }
 

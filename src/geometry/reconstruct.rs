@@ -14,6 +14,7 @@
 //! summing to π by construction). The start with the smallest residual is kept; all
 //! residuals (computed minus printed) are reported, not hidden.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::eight_arc::{EightArcParams, MC306_AREA};
 use super::GeometryError;
@@ -51,8 +52,11 @@ impl PrintedDimensions {
 /// One condition of the reconstruction: computed minus target.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Residual {
+    /// The condition and its unit (closure gap, height, area, ...).
     pub name: &'static str,
+    /// Imposed value.
     pub target: f64,
+    /// Value of the reconstructed section.
     pub computed: f64,
     /// computed - target (m, or m² for the area).
     pub residual: f64,
@@ -61,6 +65,7 @@ pub struct Residual {
 /// Result of a reconstruction.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Reconstruction {
+    /// The reconstructed 8-arc parameters.
     pub params: EightArcParams,
     /// Every imposed condition with its residual (closure first).
     pub residuals: Vec<Residual>,
@@ -68,6 +73,7 @@ pub struct Reconstruction {
     pub max_abs_residual: f64,
     /// Number of starting points tried, and how many ended within 1e-9 of the best cost.
     pub starts: usize,
+    /// Starts that ended within 1e-9 of the best cost.
     pub starts_at_best: usize,
 }
 

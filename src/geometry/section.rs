@@ -1,12 +1,13 @@
 //! A closed convex cross-section and its exact clipping by a liquid free surface.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 use super::segment::{line_area, line_green, line_green3, Station};
 use super::{AreaMoments, GeometryError, Segment, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Closure tolerance for consecutive segment end points, m.
-pub const CLOSURE_TOLERANCE: f64 = 1e-6;
+pub(crate) const CLOSURE_TOLERANCE: f64 = 1e-6;
 
 /// The liquid side of a free surface: the half-plane `normal · p ≤ offset`.
 ///
@@ -15,7 +16,9 @@ pub const CLOSURE_TOLERANCE: f64 = 1e-6;
 /// opposite to it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HalfPlane {
+    /// Unit "apparent up" normal of the free surface.
     pub normal: Vec2,
+    /// The surface is `normal · p = offset`, m; the liquid is `normal · p <= offset`.
     pub offset: f64,
 }
 
@@ -46,12 +49,12 @@ pub struct Clip {
     /// Wall tangent directions (not normalised) at the `surface` points, in the same order
     /// (`None` with `surface`, or from the general clip).
     #[serde(default)]
-    pub surface_tangents: Option<(Vec2, Vec2)>,
+    pub(crate) surface_tangents: Option<(Vec2, Vec2)>,
 }
 
 impl Clip {
     /// The whole section wetted (no free surface inside it).
-    pub fn whole(moments: AreaMoments) -> Self {
+    pub(crate) fn whole(moments: AreaMoments) -> Self {
         Clip { moments, surface: None, surface_length: 0.0, crossing_segments: None, surface_tangents: None }
     }
 }
@@ -60,7 +63,9 @@ impl Clip {
 /// whose crossings a nearby surface had ([`Clip::crossing_segments`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceSearchStart {
+    /// Starting surface offset, m.
     pub offset: f64,
+    /// Segments crossed by a nearby surface (entry, exit), if known.
     pub crossing_segments: Option<(usize, usize)>,
     /// The offset is expected very close to the answer (an interpolated exact solution):
     /// the first iterate takes the full moments, so it can finish the search.
@@ -283,6 +288,7 @@ impl Section {
         Self::from_segments(segs, false)
     }
 
+    /// The boundary segments, counter-clockwise.
     pub fn segments(&self) -> &[Segment] {
         &self.segments
     }
@@ -290,9 +296,11 @@ impl Section {
     pub fn full_moments(&self) -> AreaMoments {
         self.full
     }
+    /// Area, m².
     pub fn area(&self) -> f64 {
         self.full.area
     }
+    /// Perimeter, m.
     pub fn perimeter(&self) -> f64 {
         self.perimeter
     }
@@ -304,9 +312,10 @@ impl Section {
     pub fn height(&self) -> f64 {
         self.z_range.1 - self.z_range.0
     }
-    pub fn y_range(&self) -> (f64, f64) {
+    pub(crate) fn y_range(&self) -> (f64, f64) {
         self.y_range
     }
+    /// (min z, max z), m.
     pub fn z_range(&self) -> (f64, f64) {
         self.z_range
     }

@@ -7,6 +7,7 @@
 //! parameter), elliptic arcs exactly in closed form (trigonometric moments `∫cosᵐ t sinⁿ t dt`,
 //! m + n ≤ 4).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 use super::{AreaMoments, ThirdMoments, Vec2};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -16,24 +17,40 @@ use std::f64::consts::PI;
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Segment {
     /// Straight line from `start` to `end`; parameter s ∈ [0, 1].
-    Line { start: Vec2, end: Vec2 },
+    Line {
+        /// First point, m.
+        start: Vec2,
+        /// Last point, m.
+        end: Vec2,
+    },
     /// Elliptic arc `y = center.y + semi_y cos t`, `z = center.z + semi_z sin t` for
     /// t ∈ [start_angle, end_angle], end_angle > start_angle (counter-clockwise).
     /// A circular arc has `semi_y == semi_z == radius`.
-    Arc { center: Vec2, semi_y: f64, semi_z: f64, start_angle: f64, end_angle: f64 },
+    Arc {
+        /// Centre of the ellipse, m.
+        center: Vec2,
+        /// Semi-axis along y, m.
+        semi_y: f64,
+        /// Semi-axis along z, m.
+        semi_z: f64,
+        /// Parameter t at the start, rad.
+        start_angle: f64,
+        /// Parameter t at the end, rad.
+        end_angle: f64,
+    },
 }
 
 /// A parameter value on a segment with its sine and cosine (arcs; unused for lines), so that
 /// crossing points found algebraically need no further trigonometry.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Station {
+pub(crate) struct Station {
     pub t: f64,
     pub sin: f64,
     pub cos: f64,
 }
 
 impl Station {
-    pub fn new(t: f64) -> Self {
+    pub(crate) fn new(t: f64) -> Self {
         let (sin, cos) = t.sin_cos();
         Station { t, sin, cos }
     }
@@ -76,6 +93,7 @@ impl Segment {
         }
     }
 
+    /// The point at parameter `t` (s ∈ [0, 1] for a line, the angle for an arc).
     pub fn point(&self, t: f64) -> Vec2 {
         match *self {
             Segment::Line { start, end } => start + (end - start) * t,
@@ -83,9 +101,11 @@ impl Segment {
         }
     }
 
+    /// The first point.
     pub fn start(&self) -> Vec2 {
         self.point(self.range().0)
     }
+    /// The last point.
     pub fn end(&self) -> Vec2 {
         self.point(self.range().1)
     }
@@ -99,13 +119,13 @@ impl Segment {
     }
 
     /// Tangent direction angle (atan2 of dp/dt) at parameter t.
-    pub fn tangent_angle(&self, t: f64) -> f64 {
+    pub(crate) fn tangent_angle(&self, t: f64) -> f64 {
         let d = self.derivative(t);
         d.z.atan2(d.y)
     }
 
     /// Total counter-clockwise turning of the tangent along the segment (0 for a line).
-    pub fn turning(&self) -> f64 {
+    pub(crate) fn turning(&self) -> f64 {
         match *self {
             Segment::Line { .. } => 0.0,
             Segment::Arc { start_angle, end_angle, .. } => {
@@ -142,16 +162,12 @@ impl Segment {
     }
 
     /// Stations strictly inside the range where the segment crosses the line `n·p = offset`,
-    /// sorted ascending (at most two for a line or an arc of a convex boundary).
-    pub fn crossings(&self, normal: Vec2, offset: f64) -> ([Station; 2], usize) {
-        self.crossings_from(normal, offset, self.end_stations())
-    }
-
-    /// [`Segment::crossings`] with the segment's end stations given (cached by the section):
+    /// sorted ascending (at most two for a line or an arc of a convex boundary), given the
+    /// segment's end stations (cached by the section):
     /// an arc's candidate crossing directions come from the addition formulas, a cheap
     /// cross-product test drops those outside the arc, and one `atan2` (`angle_of`; the angle from the
     /// start) is taken per remaining crossing.
-    pub fn crossings_from(&self, normal: Vec2, offset: f64, stations: (Station, Station)) -> ([Station; 2], usize) {
+    pub(crate) fn crossings_from(&self, normal: Vec2, offset: f64, stations: (Station, Station)) -> ([Station; 2], usize) {
         let mut out = [Station::default(); 2];
         let mut count = 0;
         match *self {
@@ -215,7 +231,7 @@ impl Segment {
     }
 
     /// Point at a station (no trigonometry).
-    pub fn point_at(&self, st: Station) -> Vec2 {
+    pub(crate) fn point_at(&self, st: Station) -> Vec2 {
         match *self {
             Segment::Line { .. } => self.point(st.t),
             Segment::Arc { center, semi_y, semi_z, .. } => arc_point(center, semi_y, semi_z, st),
@@ -223,7 +239,7 @@ impl Segment {
     }
 
     /// Derivative dp/dt at a station (no trigonometry).
-    pub fn derivative_at(&self, st: Station) -> Vec2 {
+    pub(crate) fn derivative_at(&self, st: Station) -> Vec2 {
         match *self {
             Segment::Line { start, end } => end - start,
             Segment::Arc { semi_y, semi_z, .. } => Vec2::new(-semi_y * st.sin, semi_z * st.cos),
@@ -231,7 +247,7 @@ impl Segment {
     }
 
     /// Stations at the two ends of the parameter range.
-    pub fn end_stations(&self) -> (Station, Station) {
+    pub(crate) fn end_stations(&self) -> (Station, Station) {
         match *self {
             Segment::Line { .. } => (Station { t: 0.0, sin: 0.0, cos: 0.0 }, Station { t: 1.0, sin: 0.0, cos: 0.0 }),
             Segment::Arc { start_angle, end_angle, .. } => (Station::new(start_angle), Station::new(end_angle)),
@@ -239,7 +255,7 @@ impl Segment {
     }
 
     /// Green's-theorem contribution between two stations.
-    pub fn green_between(&self, a: Station, b: Station) -> AreaMoments {
+    pub(crate) fn green_between(&self, a: Station, b: Station) -> AreaMoments {
         match *self {
             Segment::Line { .. } => line_green(self.point(a.t), self.point(b.t)),
             Segment::Arc { center, semi_y, semi_z, .. } => arc_green(center, semi_y, semi_z, a, b),
@@ -247,7 +263,7 @@ impl Segment {
     }
 
     /// Area part of [`Segment::green_between`] alone, `∮ y dz` (the free-surface search).
-    pub fn area_between(&self, a: Station, b: Station) -> f64 {
+    pub(crate) fn area_between(&self, a: Station, b: Station) -> f64 {
         match *self {
             Segment::Line { .. } => line_area(self.point(a.t), self.point(b.t)),
             Segment::Arc { center, semi_y, semi_z, .. } => arc_area(center, semi_y, semi_z, a, b),
@@ -255,7 +271,7 @@ impl Segment {
     }
 
     /// Third-moment Green's contribution between two stations (see [`ThirdMoments`]).
-    pub fn green3_between(&self, a: Station, b: Station) -> ThirdMoments {
+    pub(crate) fn green3_between(&self, a: Station, b: Station) -> ThirdMoments {
         match *self {
             Segment::Line { .. } => line_green3(self.point(a.t), self.point(b.t)),
             Segment::Arc { center, semi_y, semi_z, .. } => arc_green3(center, semi_y, semi_z, a, b),
@@ -263,7 +279,7 @@ impl Segment {
     }
 
     /// Third-moment contribution of the whole segment.
-    pub fn green3_full(&self) -> ThirdMoments {
+    pub(crate) fn green3_full(&self) -> ThirdMoments {
         let (a, b) = self.end_stations();
         self.green3_between(a, b)
     }
@@ -277,7 +293,7 @@ impl Segment {
     /// trigonometry.
     /// An arc's extremes of `n·p` lie where its parameter direction (cos t, sin t) is
     /// ±(a n_y, b n_z)/ρ, with values n·c ± ρ; they count when that direction lies in the arc.
-    pub fn support_cached(&self, normal: Vec2, stations: (Station, Station), ends: (Vec2, Vec2)) -> (f64, f64) {
+    pub(crate) fn support_cached(&self, normal: Vec2, stations: (Station, Station), ends: (Vec2, Vec2)) -> (f64, f64) {
         let a = normal.dot(ends.0);
         let b = normal.dot(ends.1);
         let (mut lo, mut hi) = (a.min(b), a.max(b));
@@ -319,7 +335,7 @@ impl Segment {
     }
 
     /// Contribution of the whole segment.
-    pub fn green_full(&self) -> AreaMoments {
+    pub(crate) fn green_full(&self) -> AreaMoments {
         let (a, b) = self.range();
         self.green(a, b)
     }
@@ -338,6 +354,7 @@ impl Segment {
         }
     }
 
+    /// The same segment moved by `by`.
     pub fn translated(&self, by: Vec2) -> Segment {
         match *self {
             Segment::Line { start, end } => Segment::Line { start: start + by, end: end + by },
@@ -347,6 +364,7 @@ impl Segment {
         }
     }
 
+    /// True if every coordinate and angle is finite.
     pub fn is_finite(&self) -> bool {
         match *self {
             Segment::Line { start, end } => start.is_finite() && end.is_finite(),

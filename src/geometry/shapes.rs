@@ -1,6 +1,7 @@
 //! Conventional tank cross-sections of thesis section 2.2 (Figure 2.1), lowest point at the
 //! origin, symmetric about the z-axis.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::{GeometryError, Section, Segment, Vec2};
 use std::f64::consts::PI;

@@ -1,18 +1,24 @@
 //! A point or vector in the roll plane: `y` lateral (positive left), `z` up.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 use serde::{Deserialize, Serialize};
 use std::ops::{Add, Mul, Neg, Sub};
 
+/// A point or vector (y, z) in the roll plane, m.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Vec2 {
+    /// Lateral coordinate, positive left, m.
     pub y: f64,
+    /// Vertical coordinate, positive up, m.
     pub z: f64,
 }
 
 impl Vec2 {
+    /// The vector (y, z).
     pub const fn new(y: f64, z: f64) -> Self {
         Self { y, z }
     }
+    /// Dot product.
     pub fn dot(self, o: Vec2) -> f64 {
         self.y * o.y + self.z * o.z
     }
@@ -20,15 +26,13 @@ impl Vec2 {
     pub fn cross(self, o: Vec2) -> f64 {
         self.y * o.z - self.z * o.y
     }
+    /// Euclidean length.
     pub fn norm(self) -> f64 {
         self.y.hypot(self.z)
     }
+    /// True if both components are finite.
     pub fn is_finite(self) -> bool {
         self.y.is_finite() && self.z.is_finite()
-    }
-    /// Unit vector at angle `a` from +y towards +z.
-    pub fn from_angle(a: f64) -> Self {
-        Self::new(a.cos(), a.sin())
     }
 }
 

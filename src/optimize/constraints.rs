@@ -1,5 +1,6 @@
 //! Limit constraints of thesis section 2.5.2 (and the perimeter limit of 2.6.2).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::OptimizeError;
 use crate::geometry::eight_arc::{EightArcParams, MC306_AREA};
@@ -45,6 +46,7 @@ impl Default for DesignLimits {
 /// Equality or one-sided limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum ConstraintKind {
+    /// value = limit
     Equality,
     /// value <= limit
     Upper,
@@ -55,12 +57,15 @@ pub enum ConstraintKind {
 /// One constraint evaluated on a shape.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ConstraintValue {
+    /// Constraint name (as in section 2.5.2).
     pub name: String,
+    /// Equality or one-sided.
     pub kind: ConstraintKind,
+    /// Value of the constrained quantity.
     pub value: f64,
-    pub limit: f64,
+    pub(crate) limit: f64,
     /// Amount by which the constraint is violated (0 when satisfied), in the value's unit.
-    pub violation: f64,
+    pub(crate) violation: f64,
 }
 
 impl ConstraintValue {
@@ -142,7 +147,7 @@ impl DesignLimits {
     }
 
     /// All constraints on a section and its arc radii (R1..R5; None for non-arc sections).
-    pub fn evaluate_section(&self, section: &Section, radii: Option<[f64; 5]>) -> Vec<ConstraintValue> {
+    pub(crate) fn evaluate_section(&self, section: &Section, radii: Option<[f64; 5]>) -> Vec<ConstraintValue> {
         let mut v = vec![
             ConstraintValue::new("area A_c (m2)", ConstraintKind::Equality, section.area(), self.area),
             ConstraintValue::new("height H2 (m)", ConstraintKind::Upper, section.height(), self.max_height),

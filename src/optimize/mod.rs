@@ -17,6 +17,7 @@
 //! lowest point; a positive lateral acceleration (left turn) and positive roll (right side
 //! down) move the liquid toward -y, the outside of the turn.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod constraints;
 pub mod objectives;
@@ -30,20 +31,61 @@ use thiserror::Error;
 /// Typed optimisation errors; each names the offending value.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum OptimizeError {
+    /// A fill ratio outside (0, 1].
     #[error("fill ratio {0} is outside (0, 1]")]
     FillOutOfRange(f64),
+    /// A fill range that is empty or leaves (0, 1].
     #[error("fill range [{low}, {high}] is invalid: {reason}")]
-    InvalidFillRange { low: f64, high: f64, reason: &'static str },
+    InvalidFillRange {
+        /// Lowest fill.
+        low: f64,
+        /// Highest fill.
+        high: f64,
+        /// Why it is invalid.
+        reason: &'static str,
+    },
+    /// A parameter outside its valid range.
     #[error("invalid {what}: {value} ({reason})")]
-    InvalidParameter { what: &'static str, value: f64, reason: &'static str },
+    InvalidParameter {
+        /// Which parameter.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+        /// Why it is invalid.
+        reason: &'static str,
+    },
+    /// Design limits that no shape can meet.
     #[error("infeasible constraint set: {constraint} = {value} ({reason})")]
-    InfeasibleConstraints { constraint: &'static str, value: f64, reason: String },
+    InfeasibleConstraints {
+        /// The limit that cannot be met.
+        constraint: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why it cannot be met.
+        reason: String,
+    },
+    /// No start led to a shape that meets the limits.
     #[error("no feasible optimum found for {problem}: smallest constraint violation {violation:.3e} ({constraint})")]
-    NoFeasibleOptimum { problem: String, violation: f64, constraint: String },
+    NoFeasibleOptimum {
+        /// Problem name.
+        problem: String,
+        /// Smallest constraint violation found.
+        violation: f64,
+        /// The constraint violated most.
+        constraint: String,
+    },
+    /// A problem name not in the table.
     #[error("unknown problem {name:?}; known: {known}")]
-    UnknownProblem { name: String, known: String },
+    UnknownProblem {
+        /// The name given.
+        name: String,
+        /// The known names, comma-separated.
+        known: String,
+    },
+    /// A cross-section error.
     #[error(transparent)]
     Geometry(#[from] GeometryError),
+    /// A load-shift error.
     #[error(transparent)]
     Slosh(#[from] SloshError),
 }

@@ -7,6 +7,7 @@
 //! the thesis' Y_l is `-cg.y` here and the overturning moment M_o is positive when it rolls
 //! the tank toward the outside (right side down, the positive roll direction).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::OptimizeError;
 use crate::geometry::{catalog, shapes, Section};
@@ -68,8 +69,9 @@ impl Default for CargoParams {
 /// Fill ratios β (wetted area / section area) with their weights W_β (eqs 2.21, 2.23, 2.26).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FillSet {
+    /// Fill ratios β in (0, 1].
     pub fills: Vec<f64>,
-    pub weights: Vec<f64>,
+    pub(crate) weights: Vec<f64>,
 }
 
 fn check_fill(fill: f64) -> Result<f64, OptimizeError> {
@@ -127,7 +129,7 @@ impl FillSet {
         Ok(Self { fills, weights })
     }
 
-    pub fn is_single(&self) -> bool {
+    pub(crate) fn is_single(&self) -> bool {
         self.fills.len() == 1
     }
 }
@@ -141,7 +143,10 @@ pub enum ObjectiveKind {
     /// U_yz = γ1 |ΔY|* + γ2 |ΔZ|* + γ3 Z_cg* (eq. 2.22), range form (eq. 2.23); `gammas` =
     /// (γ1, γ2, γ3). Normalised by the modified-oval shifts at the same fill and load and by
     /// the c.g. height of the circle of identical area.
-    Weighted { gammas: [f64; 3] },
+    Weighted {
+        /// (γ1, γ2, γ3).
+        gammas: [f64; 3],
+    },
     /// U_m = M_o (eqs 2.24, 2.25), range form Σ W_β M_oβ (eq. 2.26), N·m for the whole tank.
     OverturningMoment,
 }
@@ -149,17 +154,18 @@ pub enum ObjectiveKind {
 /// Response of one section at one fill under the load case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FillResponse {
+    /// Fill ratio β.
     pub fill: f64,
     /// ΔY_l, m, signed (negative = toward -y, the outside of a left turn).
-    pub lateral_shift: f64,
+    pub(crate) lateral_shift: f64,
     /// ΔZ_l, m (positive = the liquid c.g. rises).
-    pub vertical_shift: f64,
+    pub(crate) vertical_shift: f64,
     /// Liquid c.g. height Z_l above the lowest point of the section, m.
     pub cg_height: f64,
     /// Liquid c.g. lateral position Y_l (tank frame, +y left), m.
-    pub cg_lateral: f64,
+    pub(crate) cg_lateral: f64,
     /// Moment arm L_o = M_o / W_l about the tank origin (eq. 2.27), m.
-    pub moment_arm: f64,
+    pub(crate) moment_arm: f64,
     /// Overturning moment M_o about the structure c.g. (eq. 2.25), N·m.
     pub overturning_moment: f64,
     /// Cargo weight W_l = ρ g β A L, N.
@@ -169,7 +175,7 @@ pub struct FillResponse {
 /// Moment arm L_o = M_o / W_l of eq. 2.27 about the tank origin, m:
 /// `L_o = Y_o (cos θ − a_y sin θ) + Z_l (sin θ + a_y cos θ)` with `Y_o = -Y_l` the c.g.
 /// position toward the outside of the turn (the thesis' lateral axis).
-pub fn moment_arm(shift: &RollPlaneShift, load: &LoadCase) -> f64 {
+pub(crate) fn moment_arm(shift: &RollPlaneShift, load: &LoadCase) -> f64 {
     moment_arm_about(shift, load, 0.0)
 }
 
@@ -213,22 +219,26 @@ pub fn moment_arm_curve(section: &Section, fills: &[f64], load: &LoadCase) -> Re
 /// Normalisation of eq. 2.22: ΔY_max, ΔZ_max of the modified-oval section at each fill (same
 /// load), Z_cg,max of the circle of identical area.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct WeightedReference {
+pub(crate) struct WeightedReference {
     /// (|ΔY_max|, |ΔZ_max|) per fill of the [`FillSet`], m.
-    pub shifts: Vec<(f64, f64)>,
+    pub(crate) shifts: Vec<(f64, f64)>,
     /// Cross-section c.g. height of the circle of the design area, m.
-    pub cg_height_max: f64,
+    pub(crate) cg_height_max: f64,
 }
 
 /// A fully specified objective: function, fills, load case and cargo.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Objective {
+    /// Which function is minimised.
     pub kind: ObjectiveKind,
+    /// Fills and their weights.
     pub fills: FillSet,
+    /// Lateral acceleration and roll of the load case.
     pub load: LoadCase,
+    /// Liquid density, tank length and moment reference point.
     pub cargo: CargoParams,
     /// Present for [`ObjectiveKind::Weighted`].
-    pub weighted_reference: Option<WeightedReference>,
+    pub(crate) weighted_reference: Option<WeightedReference>,
 }
 
 impl Objective {
@@ -283,11 +293,6 @@ impl Objective {
             (ObjectiveKind::OverturningMoment, true) => "2.24/2.25",
             (ObjectiveKind::OverturningMoment, false) => "2.26",
         }
-    }
-
-    /// Per-fill responses of `section`.
-    pub fn responses(&self, section: &Section) -> Result<Vec<FillResponse>, OptimizeError> {
-        self.fills.fills.iter().map(|&f| fill_response(section, f, &self.load, &self.cargo)).collect()
     }
 
     /// The objective value: Σ W_β u_β with u_β = |ΔY| (m), the weighted sum (dimensionless)

@@ -14,6 +14,7 @@
 //! 0.78 m) points to the lateral-shift range form (2.21) with Z_cg0 = its c.g. height, 0.78 m,
 //! and no perimeter limit (its L_p = 6.76 m); that is the problem solved here.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::constraints::{all_satisfied, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
 use super::objectives::{moment_arm_curve, CargoParams, FillSet, LoadCase, Objective, ObjectiveKind};
@@ -27,21 +28,26 @@ use serde::{Deserialize, Serialize};
 /// Z_cg0 values of Tables 2.3 and 2.4, m.
 pub const TABLE_ZCG0: [f64; 6] = [0.76, 0.80, 0.84, 0.88, 0.92, 0.96];
 /// Catalogue rows of Table 2.3 in the order of [`TABLE_ZCG0`].
-pub const TABLE_2_3_REFERENCES: [&str; 6] = ["zcg0_0.76", "zcg0_0.80", "OPT2", "zcg0_0.88", "OPT1", "zcg0_0.96"];
+pub(crate) const TABLE_2_3_REFERENCES: [&str; 6] = ["zcg0_0.76", "zcg0_0.80", "OPT2", "zcg0_0.88", "OPT1", "zcg0_0.96"];
 /// Catalogue rows of Table 2.4 in the order of [`TABLE_ZCG0`].
-pub const TABLE_2_4_REFERENCES: [&str; 6] = ["uzcg0_0.76", "OPT2u", "uzcg0_0.84", "OPT1u", "uzcg0_0.92", "uzcg0_0.96"];
+pub(crate) const TABLE_2_4_REFERENCES: [&str; 6] = ["uzcg0_0.76", "OPT2u", "uzcg0_0.84", "OPT1u", "uzcg0_0.92", "uzcg0_0.96"];
 /// Fills of Opt.1-5 (Table 2.2).
-pub const TABLE_2_2_FILLS: [f64; 5] = [0.4, 0.5, 0.6, 0.7, 1.0];
+pub(crate) const TABLE_2_2_FILLS: [f64; 5] = [0.4, 0.5, 0.6, 0.7, 1.0];
 /// The MC306 perimeter limit of section 2.6.2, m.
-pub const MC306_PERIMETER: f64 = 6.63;
+pub(crate) const MC306_PERIMETER: f64 = 6.63;
 
 /// One optimisation problem.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ShapeProblem {
+    /// Problem name (see [`problem_names`]).
     pub name: String,
+    /// One-line description.
     pub description: String,
+    /// Shape family searched.
     pub family: Family,
+    /// What is minimised.
     pub objective: Objective,
+    /// Design limits.
     pub limits: DesignLimits,
     /// Catalogue row of the thesis' printed optimum, if any.
     pub reference: Option<String>,
@@ -50,17 +56,24 @@ pub struct ShapeProblem {
 /// Characteristic parameters of a shape (section 2.3.2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ShapeSummary {
+    /// Overall width H1, m.
     pub width: f64,
+    /// Overall height H2, m.
     pub height: f64,
+    /// Perimeter, m.
     pub perimeter: f64,
+    /// Area, m².
     pub area: f64,
+    /// Centroid height above the lowest point, m.
     pub cg_height: f64,
+    /// R1..R5, m (8-arc shapes).
     pub radii: Option<[f64; 5]>,
     /// a1..a5, rad.
     pub angles: Option<[f64; 5]>,
 }
 
 impl ShapeSummary {
+    /// Summary of `section` (radii and angles from `params`, if given).
     pub fn new(section: &Section, params: Option<&EightArcParams>) -> Self {
         Self {
             width: section.width(),
@@ -77,9 +90,13 @@ impl ShapeSummary {
 /// The thesis' printed shape evaluated by our model.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ReferenceEvaluation {
+    /// Catalogue row name.
     pub name: String,
+    /// Its characteristic parameters.
     pub shape: ShapeSummary,
+    /// Its objective value.
     pub objective: f64,
+    /// Its constraint values.
     pub constraints: Vec<ConstraintValue>,
     /// Every constraint holds within 1e-6.
     pub feasible: bool,
@@ -93,18 +110,16 @@ pub const ROUNDING_TOLERANCE: f64 = 0.005;
 /// Solved problem with the side-by-side comparison.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ProblemReport {
+    /// The problem solved.
     pub problem: ShapeProblem,
+    /// Thesis equation number of the objective.
     pub equation: String,
+    /// Our optimum.
     pub optimum: Optimum,
+    /// Characteristic parameters of our optimum.
     pub shape: ShapeSummary,
+    /// The thesis' printed shape evaluated by our model, if the problem has one.
     pub reference: Option<ReferenceEvaluation>,
-}
-
-impl ProblemReport {
-    /// Our objective is at most the printed shape's (within 1e-9 relative).
-    pub fn not_worse_than_reference(&self) -> Option<bool> {
-        self.reference.as_ref().map(|r| self.optimum.objective <= r.objective * (1.0 + 1e-9) + 1e-12)
-    }
 }
 
 fn table_fills() -> Result<FillSet, OptimizeError> {
@@ -116,7 +131,7 @@ fn zcg_name(table: &str, z: f64) -> String {
 }
 
 /// All problem names accepted by [`named`] (groups and aliases included).
-pub fn problem_names() -> Vec<String> {
+pub(crate) fn problem_names() -> Vec<String> {
     let mut v: Vec<String> = (1..=5).map(|k| format!("opt{k}")).collect();
     v.extend(TABLE_ZCG0.iter().map(|&z| zcg_name("table2.3", z)));
     v.extend(TABLE_ZCG0.iter().map(|&z| zcg_name("table2.4", z)));
@@ -128,7 +143,7 @@ pub fn problem_names() -> Vec<String> {
 }
 
 /// Opt.k of Table 2.2: U_m at the k-th fill (k = 1..5).
-pub fn opt_problem(k: usize, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+pub(crate) fn opt_problem(k: usize, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
     let fill = *TABLE_2_2_FILLS.get(k.wrapping_sub(1)).ok_or(OptimizeError::InvalidParameter { what: "Opt. number", value: k as f64, reason: "must be 1..5" })?;
     let limits = DesignLimits::default();
     Ok(ShapeProblem {
@@ -143,7 +158,7 @@ pub fn opt_problem(k: usize, load: LoadCase, cargo: CargoParams) -> Result<Shape
 
 /// A row of Table 2.3 (`perimeter_limited`) or 2.4: U_y range form over 50-90 % fill with
 /// Z_cg <= `zcg0`.
-pub fn table_problem(zcg0: f64, perimeter_limited: bool, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+pub(crate) fn table_problem(zcg0: f64, perimeter_limited: bool, load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
     let limits = DesignLimits { max_perimeter: perimeter_limited.then_some(MC306_PERIMETER), max_cg_height: Some(zcg0), ..DesignLimits::default() };
     let (table, refs) = if perimeter_limited { ("table2.3", TABLE_2_3_REFERENCES) } else { ("table2.4", TABLE_2_4_REFERENCES) };
     let reference = TABLE_ZCG0.iter().position(|&z| (z - zcg0).abs() < 1e-9).map(|i| refs[i].to_string());
@@ -162,11 +177,11 @@ pub fn table_problem(zcg0: f64, perimeter_limited: bool, load: LoadCase, cargo: 
 }
 
 /// Z_cg0 of the optimal-oval problem, m: the printed c.g. height of Figure 2.17's shape.
-pub const OPTIMAL_OVAL_ZCG0: f64 = 0.78;
+pub(crate) const OPTIMAL_OVAL_ZCG0: f64 = 0.78;
 
 /// The symmetric optimal oval of Figure 2.17 (modified-oval family, U_y range form over
 /// 50-90 % fill with Z_cg <= 0.78 m, no perimeter limit).
-pub fn optimal_oval_problem(load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
+pub(crate) fn optimal_oval_problem(load: LoadCase, cargo: CargoParams) -> Result<ShapeProblem, OptimizeError> {
     let limits = DesignLimits { max_cg_height: Some(OPTIMAL_OVAL_ZCG0), ..DesignLimits::default() };
     Ok(ShapeProblem {
         name: "optimal_oval".into(),

@@ -30,6 +30,7 @@
 //! is not lost; the best result is polished again while that gains. A derivative-free
 //! cross-check runs Powell's COBYLA (`cobyla` crate) from the best start.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::constraints::{all_satisfied, worst, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
 use super::objectives::Objective;
@@ -195,6 +196,7 @@ pub struct SolverOptions {
     /// Number of SLSQP starts (the best `starts` of `candidates_per_start × starts` Halton
     /// shapes by constraint violation, after the circular and modified-oval seeds).
     pub starts: usize,
+    /// Halton candidates per start.
     pub candidates_per_start: usize,
     /// Seed of the random shift (Cranley-Patterson rotation, mod 1) of the Halton candidate
     /// shapes; 0 = the plain Halton sequence. Other seeds give other, equally spread start
@@ -209,6 +211,7 @@ pub struct SolverOptions {
     pub max_evaluations: usize,
     /// Run the COBYLA cross-check.
     pub cobyla_check: bool,
+    /// Objective evaluations allowed in the COBYLA cross-check.
     pub cobyla_max_evaluations: usize,
     /// Show a progress bar on stderr.
     pub progress: bool,
@@ -251,7 +254,7 @@ impl Default for SolverOptions {
 /// constraint at the best optimum, or at its evaluation limit still ~1e-2 m outside while
 /// approaching the best basin (OPT1 of Table 2.3: two starts of 16 stopped at 9e-3 m with
 /// U_y 8.79e-2, the others in a basin at 8.95e-2); a restart from there lands feasible.
-pub const POLISH_MAX_VIOLATION: f64 = 2e-2;
+pub(crate) const POLISH_MAX_VIOLATION: f64 = 2e-2;
 /// Below this violation (m) a polish restarts with every limit tightened by twice the
 /// violation (a point just outside an active limit, where SLSQP accepts the scaled limits to
 /// ~1e-7 relative); above it SLSQP restores feasibility itself from the untightened limits.
@@ -275,13 +278,17 @@ const HESSIAN_FLOOR: f64 = 1e-6;
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct LocalRun {
+    /// "SLSQP" or "COBYLA".
     pub solver: String,
+    /// Index of the start.
     pub start: usize,
     /// Objective value at the returned point (the objective's own unit).
     pub objective: f64,
     /// Largest constraint violation at the returned point.
     pub max_violation: f64,
+    /// Every constraint holds within 1e-6.
     pub feasible: bool,
+    /// The solver's termination status.
     pub status: String,
     /// Objective evaluations (including finite-difference ones).
     pub evaluations: usize,
@@ -292,17 +299,25 @@ pub struct LocalRun {
 /// Result of [`optimise`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Optimum {
+    /// Shape family searched.
     pub family: Family,
+    /// The optimal shape.
     pub params: EightArcParams,
+    /// Objective value at the optimum.
     pub objective: f64,
+    /// Constraint values at the optimum.
     pub constraints: Vec<ConstraintValue>,
+    /// Every constraint holds within 1e-6.
     pub feasible: bool,
     /// Which local solver produced the optimum ("SLSQP" or, if it did better, "COBYLA").
     pub solver: String,
+    /// Every SLSQP run (starts and polishes).
     pub runs: Vec<LocalRun>,
     /// The derivative-free cross-check from the best start.
     pub cobyla: Option<LocalRun>,
+    /// Objective evaluations of all runs.
     pub evaluations: usize,
+    /// Wall-clock time, s.
     pub elapsed_s: f64,
 }
 
@@ -1034,12 +1049,6 @@ fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
         }
     }
     out
-}
-
-/// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
-pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
-    let ev = Evaluator::new(family, objective, limits, default_fd_step());
-    ev.slsqp(0, &family.encode(start), max_evaluations)
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@
 //! `g (sin pitch, -sin roll cos pitch, -cos roll cos pitch)` (yaw-pitch-roll Euler
 //! sequence); `accel` is the tank's kinematic acceleration expressed in its own frame.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::tank3d::{apparent_up, LoadShift, Tank};
 use super::SloshError;
@@ -90,18 +91,17 @@ impl Cargo {
     pub fn mass(&self) -> f64 {
         self.mass
     }
+    /// Liquid density, kg/m³.
     pub fn density(&self) -> f64 {
         self.density
     }
+    /// Static or quasi-static load shift.
     pub fn mode(&self) -> CargoMode {
         self.mode
     }
+    /// The tank holding the liquid.
     pub fn tank(&self) -> &Tank {
         &self.tank
-    }
-    /// The level liquid at rest (per unit density).
-    pub fn static_load_shift(&self) -> &LoadShift {
-        &self.static_shift
     }
 
     /// The full quasi-static liquid state (per unit density) for `input`, whatever the mode.
@@ -144,7 +144,7 @@ pub fn gravity_in_tank_frame(roll: f64, pitch: f64) -> [f64; 3] {
 }
 
 /// Specific body force on the liquid `f = g_tank - a_tank`, m/s², checking the input.
-pub fn specific_force(input: &CargoInput) -> Result<[f64; 3], SloshError> {
+pub(crate) fn specific_force(input: &CargoInput) -> Result<[f64; 3], SloshError> {
     let names = ["tank acceleration x (m/s2)", "tank acceleration y (m/s2)", "tank acceleration z (m/s2)"];
     for (v, what) in input.accel.iter().zip(names) {
         if !v.is_finite() {

@@ -12,6 +12,7 @@
 //! `f = g_tank - a_tank` on the liquid (gravity expressed in the tank frame minus the
 //! tank's kinematic acceleration); the liquid lies on the side `f` points to.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::geometry::GeometryError;
 use thiserror::Error;
@@ -19,14 +20,38 @@ use thiserror::Error;
 /// Typed slosh-layer errors; each names the offending value.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SloshError {
+    /// A fill ratio outside (0, 1].
     #[error("fill ratio {0} is outside (0, 1]")]
     FillOutOfRange(f64),
+    /// A NaN or infinite input.
     #[error("non-finite {what}: {value}")]
-    NonFinite { what: &'static str, value: f64 },
+    NonFinite {
+        /// Which input.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A parameter outside its valid range.
     #[error("invalid {what}: {value} ({reason})")]
-    InvalidParameter { what: &'static str, value: f64, reason: &'static str },
+    InvalidParameter {
+        /// Which parameter.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+        /// Why it is invalid.
+        reason: &'static str,
+    },
+    /// A specific force too small to orient a free surface.
     #[error("no apparent gravity: specific force ({fx}, {fy}, {fz}) m/s2 is (nearly) zero, the free surface is undefined")]
-    NoApparentGravity { fx: f64, fy: f64, fz: f64 },
+    NoApparentGravity {
+        /// Longitudinal component, m/s².
+        fx: f64,
+        /// Lateral component, m/s².
+        fy: f64,
+        /// Vertical component, m/s².
+        fz: f64,
+    },
+    /// A cross-section error.
     #[error(transparent)]
     Geometry(#[from] GeometryError),
 }

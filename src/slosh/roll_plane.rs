@@ -11,6 +11,7 @@
 //! configuration table, Table 2.1), including surfaces wholly on one side of the centre line,
 //! nearly vertical surfaces and fills near 0 and 1.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::SloshError;
 use crate::geometry::{AreaMoments, Clip, HalfPlane, Section, SurfaceSearchStart, Vec2};
@@ -47,7 +48,7 @@ pub struct RollPlaneShift {
 }
 
 /// Check a fill ratio β: finite and in (0, 1].
-pub fn check_fill(fill: f64) -> Result<f64, SloshError> {
+pub(crate) fn check_fill(fill: f64) -> Result<f64, SloshError> {
     if !fill.is_finite() || !(fill > 0.0 && fill <= 1.0) {
         return Err(SloshError::FillOutOfRange(fill));
     }
@@ -64,14 +65,12 @@ fn wetted(section: &Section, area: f64, normal: Vec2, guess: Option<SurfaceSearc
 /// and owned (it does not borrow the section), and the start it gives the search of a tilted
 /// free surface.
 #[derive(Debug, Clone, Copy)]
-pub struct StaticLiquid {
+pub(crate) struct StaticLiquid {
     fill: f64,
     /// Wetted area β A, m².
     target_area: f64,
     /// Static liquid c.g. (eq. 2.16), m.
     cg: Vec2,
-    /// Static free-surface height h (eq. 2.15), m.
-    level: f64,
     /// Midpoint of the static free-surface chord (None at 100 % fill): a surface turning at
     /// constant area pivots about it to first order, so `normal · midpoint` starts the
     /// search of the tilted surface.
@@ -89,10 +88,10 @@ pub struct StaticLiquid {
 
 impl StaticLiquid {
     /// Solve the static liquid of `section` at fill ratio `fill` (β in (0, 1]).
-    pub fn solve(section: &Section, fill: f64) -> Result<Self, SloshError> {
+    pub(crate) fn solve(section: &Section, fill: f64) -> Result<Self, SloshError> {
         let fill = check_fill(fill)?;
         let target_area = fill * section.area();
-        let (level, clip) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
+        let (_, clip) = wetted(section, target_area, Vec2::new(0.0, 1.0), None)?;
         let cg = clip.moments.centroid().ok_or(SloshError::FillOutOfRange(fill))?;
         let pivot_rise = match (clip.surface, clip.surface_tangents) {
             (Some((first, second)), Some((t_first, t_second))) => {
@@ -102,23 +101,15 @@ impl StaticLiquid {
             }
             _ => 0.0,
         };
-        Ok(Self { fill, target_area, cg, level, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments, pivot_rise })
+        Ok(Self { fill, target_area, cg, chord_midpoint: clip.surface.map(|(a, b)| (a + b) * 0.5), crossing_segments: clip.crossing_segments, pivot_rise })
     }
-    pub fn fill(&self) -> f64 {
+    pub(crate) fn fill(&self) -> f64 {
         self.fill
-    }
-    /// Static liquid c.g., m.
-    pub fn cg(&self) -> Vec2 {
-        self.cg
-    }
-    /// Static free-surface height above the lowest point, m.
-    pub fn level(&self) -> f64 {
-        self.level
     }
 
     /// Wetted region of `section` (the one solved) under the free-surface unit normal
     /// `normal`, searched from the static chord midpoint: (offset, moments, surface chord).
-    pub fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
+    pub(crate) fn tilted(&self, section: &Section, normal: Vec2) -> Result<(f64, AreaMoments, Option<(Vec2, Vec2)>), SloshError> {
         self.tilted_from(section, normal, self.pivot_start(normal))
     }
 
@@ -217,16 +208,13 @@ impl<'a> RollPlane<'a> {
         let starts = if liquid.chord_midpoint.is_some() { Some(StartTable::build(section, &liquid)?) } else { None };
         Ok(Self { section, liquid, starts })
     }
+    /// Fill ratio β.
     pub fn fill(&self) -> f64 {
         self.liquid.fill
     }
     /// Static liquid c.g., m.
     pub fn static_cg(&self) -> Vec2 {
         self.liquid.cg
-    }
-    /// Static free-surface height above the lowest point, m.
-    pub fn static_level(&self) -> f64 {
-        self.liquid.level
     }
 
     /// Load shift at lateral acceleration `lateral_accel_g` (g, positive toward +y) and roll

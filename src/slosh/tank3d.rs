@@ -61,6 +61,7 @@
 //! is the 2-D clip times the length. `ρ -> 0` (surface perpendicular to the tank axis) is its
 //! own exact case: the liquid fills a full-section slab at one head.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::SloshError;
 use crate::geometry::{AreaMoments, HalfPlane, Section, Segment, ThirdMoments, Vec2};
@@ -72,7 +73,7 @@ use std::ops::{Add, AddAssign};
 /// to the empty/full section.
 const SUPPORT_SNAP: f64 = 1e-13;
 /// Gauss-Legendre points per smooth piece along `x` for the second moments.
-pub const DEFAULT_QUADRATURE_ORDER: usize = 12;
+pub(crate) const DEFAULT_QUADRATURE_ORDER: usize = 12;
 /// `ρ = |(u_y, u_z)|` below which the free surface is treated as exactly perpendicular to the
 /// tank axis (its roll-plane tilt is then below 1e-12 rad).
 const PERPENDICULAR_SURFACE_TOLERANCE: f64 = 1e-12;
@@ -228,10 +229,12 @@ pub struct SurfaceContact {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompartmentLiquid {
     /// (rear, front) x of the compartment, m.
-    pub x_range: (f64, f64),
+    pub(crate) x_range: (f64, f64),
     /// Fill ratio of the compartment.
     pub fill: f64,
+    /// The compartment's free surface.
     pub surface: FreeSurface,
+    /// Which walls the free surface meets.
     pub contact: SurfaceContact,
     /// Volume moments about the tank origin (per unit density).
     pub moments: VolumeMoments,
@@ -346,6 +349,7 @@ impl Tank {
         self
     }
 
+    /// The cross-section.
     pub fn section(&self) -> &Section {
         &self.section
     }
@@ -358,9 +362,10 @@ impl Tank {
         self.section.area() * self.length
     }
     /// Liquid volume (Σ fill x compartment volume), m³.
-    pub fn liquid_volume(&self) -> f64 {
+    pub(crate) fn liquid_volume(&self) -> f64 {
         self.compartments.iter().map(|c| c.fill * c.length).sum::<f64>() * self.section.area()
     }
+    /// The compartments, front to rear.
     pub fn compartments(&self) -> &[Compartment] {
         &self.compartments
     }
@@ -370,7 +375,7 @@ impl Tank {
     }
 
     /// The level, unaccelerated liquid (f = (0, 0, -g)).
-    pub fn static_load_shift(&self) -> LoadShift {
+    pub(crate) fn static_load_shift(&self) -> LoadShift {
         self.load_shift([0.0, 0.0, -crate::STANDARD_GRAVITY]).expect("standard gravity is a valid specific force")
     }
 
@@ -859,7 +864,7 @@ pub fn apparent_up(specific_force: [f64; 3]) -> Result<[f64; 3], SloshError> {
 }
 
 /// |f| (m/s²) below which the free-surface orientation is undefined: 1e-6 g.
-pub const NO_APPARENT_GRAVITY_THRESHOLD: f64 = 1e-6 * crate::STANDARD_GRAVITY;
+pub(crate) const NO_APPARENT_GRAVITY_THRESHOLD: f64 = 1e-6 * crate::STANDARD_GRAVITY;
 
 /// Gauss-Legendre rule on [0, 1].
 #[derive(Debug, Clone, PartialEq)]
