@@ -1,4 +1,4 @@
-//! Cargo loads (issue 2 part 4): mass, force, moment, rigid equivalent, bad input.
+//! Cargo loads: mass, force, moment, rigid equivalent, bad input.
 mod slosh3d_support;
 
 use slosh3d_support::{circle, eight_arc_like, rectangle};

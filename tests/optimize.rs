@@ -193,8 +193,8 @@ fn cobyla_cross_check_agrees_with_sqp_on_opt2() {
 /// Every thesis problem (Opt.1-5, Tables 2.3 and 2.4, the optimal oval) with the CLI's
 /// default solver settings: our optimum satisfies every constraint and is not worse than the
 /// thesis' printed shape under our model. About 20 s in release (the CLI run of
-/// `tankdyn optimize --problem all`; measured 15.8 s in the debug profile of Cargo.toml, which
-/// is as fast here as release). Not ignored: it is the CI check of issue 7's "Must show".
+/// `tankdyn optimize --problem all`). Not ignored: it is the CI check that the optimiser
+/// reproduces the thesis' optima.
 #[test]
 fn every_thesis_problem_is_reproduced() {
     let all = problems::named("all", load(), CargoParams::default()).unwrap();
@@ -209,9 +209,9 @@ fn every_thesis_problem_is_reproduced() {
 }
 
 /// Robustness of the multi-start: the best basin of `table2.4_zcg0_0.96` (U_y range 7.849e-2,
-/// thesis shape 8.148e-2) was once reached by a single start of 16, which a rounding-level
-/// change of the 2-D clip pushed 3e-6 m past the R5 <= 50 m limit (the solve then returned
-/// 8.727e-2). Under eight differently shifted Halton start sets every solve must reach the
+/// thesis shape 8.148e-2) is narrow, next to the R5 <= 50 m limit (the next basin gives
+/// 8.727e-2): a result that depends on one lucky start would break on a rounding-level
+/// change. Under eight differently shifted Halton start sets every solve must reach the
 /// best value found within 1e-4 relative, and beat the thesis shape by more than 3 %.
 #[test]
 fn multi_start_reaches_the_best_basin_from_shifted_start_sets() {
@@ -219,10 +219,8 @@ fn multi_start_reaches_the_best_basin_from_shifted_start_sets() {
 }
 
 /// The same with the finite-difference step halved and doubled: a rounding-level change of
-/// the gradients must not move the result to another local optimum. Before SLSQP ran on
-/// Hessian-preconditioned coordinates, 5 of 8 start sets missed the best value by up to
-/// 6e-3 relative at either step (3 in another local optimum at 7.896e-2, 2 stopped
-/// RoundoffLimited short of the best in its valley). Ignored: 16 solves, ~16 s in release;
+/// the gradients must not move the result to another local optimum (such as 7.896e-2) or
+/// stop it RoundoffLimited short of the best in its valley. Ignored: 16 solves, ~16 s in release;
 /// run with `cargo test --release --test optimize -- --ignored`.
 #[test]
 #[ignore = "16 solves, ~16 s in release (the default-step case runs unignored)"]

@@ -1,4 +1,4 @@
-//! 3-D quasi-static load shift (issue 2 part 3): closed forms, independent analytic and
+//! 3-D quasi-static load shift: closed forms, independent analytic and
 //! brute-force references, conservation, symmetry, the roll-plane limit.
 mod slosh3d_support;
 

@@ -1,4 +1,4 @@
-//! Control layer: controllers that act on the vehicle through its inputs (issue 6), e.g.
+//! Control layer: controllers that act on the vehicle through its inputs, e.g.
 //! the wheel-slip ABS of [`abs`]. Depends on nothing above it; the FMI wrappers live in
 //! `crate::fmi`.
 #![forbid(unsafe_code)]

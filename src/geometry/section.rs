@@ -643,40 +643,7 @@ impl Section {
                 (Clip::default(), A::default())
             };
         }
-        // Close the wetted boundary with the free-surface chord(s): each exit to the next entry.
-        let mut surface_length = 0.0;
-        let mut surface: Option<(Vec2, Vec2)> = None;
-        for i in 0..n_trans {
-            let (is_exit, p) = transitions[i];
-            if !is_exit {
-                continue;
-            }
-            let mut j = (i + 1) % n_trans;
-            let mut guard = 0;
-            while transitions[j].0 && guard < n_trans {
-                j = (j + 1) % n_trans;
-                guard += 1;
-            }
-            let q = transitions[j].1;
-            acc.add_chord(p, q);
-            surface_length += (q - p).norm();
-            // The chord runs exit → entry, i.e. along (normal.z, -normal.y) reversed; report
-            // the end points ordered along (normal.z, -normal.y)... keep the extreme ones.
-            let dir = Vec2::new(normal.z, -normal.y);
-            surface = Some(match surface {
-                None => if dir.dot(q - p) >= 0.0 { (p, q) } else { (q, p) },
-                Some((a, b)) => {
-                    let pts = [a, b, p, q];
-                    let mut mn = pts[0];
-                    let mut mx = pts[0];
-                    for x in pts {
-                        if dir.dot(x) < dir.dot(mn) { mn = x; }
-                        if dir.dot(x) > dir.dot(mx) { mx = x; }
-                    }
-                    (mn, mx)
-                }
-            });
-        }
+        let (surface, surface_length) = close_by_chords(&mut acc, &transitions[..n_trans], normal);
         (Clip { moments: acc.area_moments(), surface, surface_length, crossing_segments: None, surface_tangents: None }, acc)
     }
 
@@ -698,21 +665,9 @@ impl Section {
     /// the step is `-f / (L (1 - f A'' / (2 L²)))`; it falls back to bisection whenever a
     /// step leaves the bracket or fails to halve |f| (near empty/full, where L -> 0).
     pub fn offset_for_area_near(&self, normal: Vec2, target_area: f64, guess: Option<SurfaceSearchStart>) -> Result<(f64, Clip), GeometryError> {
-        let length2 = normal.dot(normal);
-        if !normal.is_finite() || !(length2 > 0.25) {
-            return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
-        }
-        let normal = if length2 == 1.0 { normal } else { normal * (1.0 / length2.sqrt()) };
-        if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
-            return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
-        }
-        if target_area >= self.full.area {
-            // Full: the whole section (clipping exactly at the support line can report a
-            // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
-            return Ok((self.support(normal).1, Clip::whole(self.full)));
-        }
-        if target_area <= 0.0 {
-            return Ok((self.support(normal).0, Clip::default()));
+        let normal = unit_normal(normal)?;
+        if let Some(done) = self.empty_or_full(normal, target_area)? {
+            return Ok(done);
         }
         // The Green's-theorem sums carry rounding of a few 1e-15 x the section area (measured
         // 2e-15..7e-15 relative on the catalogue sections); a tolerance below that floor never
@@ -778,16 +733,7 @@ impl Section {
             if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1.0) && lo.is_finite() && hi.is_finite() {
                 break;
             }
-            let length = clip.surface_length;
-            let step = if length > 0.0 {
-                // Halley: (f / L) / (1 - f A'' / (2 L²)) = f L / (L² - f A'' / 2); plain
-                // Newton f / L when the correction is not a modest one
-                let l2 = length * length;
-                let denominator = l2 - 0.5 * f * length_rate;
-                if denominator > 0.5 * l2 && denominator < 2.0 * l2 { f * length / denominator } else { f / length }
-            } else {
-                f64::NAN
-            };
+            let step = halley_step(f, clip.surface_length, length_rate);
             // Close enough: instead of clipping again at d - step, add the thin strip between
             // this chord and the moved one (chord ends slid along the wall tangents), exact
             // to O(slide^3) in every moment.
@@ -819,6 +765,23 @@ impl Section {
         }
         // Not converged (the bracket collapsed): the best iterate, with its full moments.
         Ok((best.0, self.clip(HalfPlane { normal, offset: best.0 })))
+    }
+
+    /// The wetted region when `target_area` is 0 or the whole section, None in between (an
+    /// area outside [0, A] is an error).
+    fn empty_or_full(&self, normal: Vec2, target_area: f64) -> Result<Option<(f64, Clip)>, GeometryError> {
+        if !target_area.is_finite() || target_area < 0.0 || target_area > self.full.area * (1.0 + 1e-15) {
+            return Err(GeometryError::AreaOutOfRange { target: target_area, total: self.full.area });
+        }
+        if target_area >= self.full.area {
+            // Full: the whole section (clipping exactly at the support line can report a
+            // spurious tangent crossing and a wrong centroid, e.g. y = 0.43 m for the circle).
+            return Ok(Some((self.support(normal).1, Clip::whole(self.full))));
+        }
+        if target_area <= 0.0 {
+            return Ok(Some((self.support(normal).0, Clip::default())));
+        }
+        Ok(None)
     }
 
     /// `clip` (surface `n·p = d`, crossings `entry`, `exit`) moved to `d + delta`: the wall
@@ -879,6 +842,70 @@ impl Section {
             }
         }
         pts
+    }
+}
+
+/// Closes the wetted boundary of a general clip with the free-surface chord(s), each exit of
+/// `transitions` ((is_exit, point) along the boundary) to the next entry, into `acc`:
+/// (surface chord end points ordered along (normal.z, -normal.y), total chord length).
+fn close_by_chords<A: GreenAccumulator>(acc: &mut A, transitions: &[(bool, Vec2)], normal: Vec2) -> (Option<(Vec2, Vec2)>, f64) {
+    let n_trans = transitions.len();
+    let mut surface_length = 0.0;
+    let mut surface: Option<(Vec2, Vec2)> = None;
+    for i in 0..n_trans {
+        let (is_exit, p) = transitions[i];
+        if !is_exit {
+            continue;
+        }
+        let mut j = (i + 1) % n_trans;
+        let mut guard = 0;
+        while transitions[j].0 && guard < n_trans {
+            j = (j + 1) % n_trans;
+            guard += 1;
+        }
+        let q = transitions[j].1;
+        acc.add_chord(p, q);
+        surface_length += (q - p).norm();
+        // The chord runs exit → entry, i.e. along (normal.z, -normal.y) reversed; report
+        // the end points ordered along (normal.z, -normal.y)... keep the extreme ones.
+        let dir = Vec2::new(normal.z, -normal.y);
+        surface = Some(match surface {
+            None => if dir.dot(q - p) >= 0.0 { (p, q) } else { (q, p) },
+            Some((a, b)) => {
+                let pts = [a, b, p, q];
+                let mut mn = pts[0];
+                let mut mx = pts[0];
+                for x in pts {
+                    if dir.dot(x) < dir.dot(mn) { mn = x; }
+                    if dir.dot(x) > dir.dot(mx) { mx = x; }
+                }
+                (mn, mx)
+            }
+        });
+    }
+    (surface, surface_length)
+}
+
+/// `normal` scaled to unit length (kept as given when already unit); a non-finite or short
+/// (|n| <= 0.5) normal is degenerate.
+fn unit_normal(normal: Vec2) -> Result<Vec2, GeometryError> {
+    let length2 = normal.dot(normal);
+    if !normal.is_finite() || !(length2 > 0.25) {
+        return Err(GeometryError::DegenerateNormal { ny: normal.y, nz: normal.z });
+    }
+    Ok(if length2 == 1.0 { normal } else { normal * (1.0 / length2.sqrt()) })
+}
+
+/// The Halley step of the wetted-area search at area error `f`, chord length `length` = A'
+/// and its rate `length_rate` = A'': (f / L) / (1 - f A'' / (2 L²)) = f L / (L² - f A'' / 2),
+/// plain Newton f / L when the correction is not a modest one; NaN without a chord.
+fn halley_step(f: f64, length: f64, length_rate: f64) -> f64 {
+    if length > 0.0 {
+        let l2 = length * length;
+        let denominator = l2 - 0.5 * f * length_rate;
+        if denominator > 0.5 * l2 && denominator < 2.0 * l2 { f * length / denominator } else { f / length }
+    } else {
+        f64::NAN
     }
 }
 

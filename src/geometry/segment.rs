@@ -524,8 +524,8 @@ pub(crate) fn line_green(p0: Vec2, p1: Vec2) -> AreaMoments {
 ///
 /// Nothing here is of the size of the centre or a power of the radius: a flat arc (radius
 /// 50 m, a few degrees) keeps full relative precision, where expanding the integrands about
-/// the centre (`∫cosᵐt sinⁿt dt`, the earlier form) cancelled terms of order R³ and left
-/// rounding noise of ~1e-10 in an optimiser's objective.
+/// the centre (`∫cosᵐt sinⁿt dt`) would cancel terms of order R³ and leave rounding noise
+/// of ~1e-10 in an optimiser's objective.
 fn arc_green(center: Vec2, a: f64, b: f64, st0: Station, st1: Station) -> AreaMoments {
     let (p0, p1) = (arc_point(center, a, b, st0), arc_point(center, a, b, st1));
     let seg = UnitCircleSegment::between(st0, st1);

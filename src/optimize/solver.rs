@@ -152,7 +152,7 @@ impl Family {
     /// first dropped. Raw radii multiplied by any k > 0 give the same shape (the area is set
     /// by similarity), so the raw vector has a direction along which nothing changes; the
     /// local solvers work on this reduced vector instead (with that direction in, BFGS
-    /// drifted along it and OPT1 of Table 2.3 needed 20000 evaluations instead of 2000).
+    /// drifts along it and needs about ten times the evaluations).
     fn reduce(self, x: &[f64]) -> Vec<f64> {
         let nr = self.radius_count();
         x[1..nr].iter().map(|r| (r / x[0]).ln()).chain(x[nr..].iter().copied()).collect()
@@ -483,8 +483,7 @@ impl<'a> Evaluator<'a> {
     /// the Hessian of the narrow curved valleys of the U_y range problems (condition numbers
     /// ~1e6): the QP steps overshot, line searches cut them to ~1 %, and after five BFGS
     /// resets SLSQP stopped RoundoffLimited short of the optimum, at points that moved with
-    /// the last digits of the objective (table2.4_zcg0_0.96 reached its best value from
-    /// 5 of 8 start sets with the FD step at 5e-6 or 2e-5 instead of 1e-5).
+    /// the last digits of the objective.
     /// The box about z0 becomes 2n linear constraints on w (an oblique T does not map boxes
     /// to boxes); points outside it are evaluated at their projection onto it.
     fn slsqp_in(&self, start: usize, x0: &[f64], max_evaluations: usize, trust: Option<f64>) -> LocalRun {
@@ -569,11 +568,8 @@ impl<'a> Evaluator<'a> {
     /// [`HESSIAN_STEP`] pointing into `bounds`, then [`Preconditioner::from_hessian`]; the
     /// identity if an evaluation fails (no closed section) or H is not finite. Costs
     /// n + n(n + 1)/2 objective evaluations (35 for the general family, ~1 % of a run).
-    /// (The Hessian of the Lagrangian, with least-squares multipliers of the nearly active
-    /// constraints, was tried: it made table2.3_zcg0_0.84 more consistent over start sets
-    /// but, estimated at the near-feasible starts of OPT1, lost its best basin: 8.951e-2
-    /// instead of 8.791e-2; restricted to points within 1e-4 m of feasibility it was no
-    /// better than the objective's Hessian.)
+    /// (Not the Hessian of the Lagrangian: estimated at the near-feasible starts of OPT1 it
+    /// leads away from the best basin, and near feasibility it is no better than this one.)
     fn preconditioner(&self, z0: &[f64], scale: f64, bounds: &[(f64, f64)]) -> Preconditioner {
         let n = z0.len();
         let identity = Preconditioner::identity(z0);
