@@ -878,6 +878,36 @@ fn candidates(family: Family, count: usize, shift_seed: u64) -> Vec<Vec<f64>> {
     out
 }
 
+/// The starting shapes of [`optimise`]: the two seeds, then the Halton candidates ranked by
+/// the penalty merit f / f_median + 10 × (largest constraint violation in m), `opts.starts`
+/// in all.
+fn ranked_starts(ev: &Evaluator, family: Family, opts: &SolverOptions) -> Vec<Vec<f64>> {
+    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
+    let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
+    let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
+    let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
+    fs.sort_by(f64::total_cmp);
+    let fmed = fs.get(fs.len() / 2).copied().filter(|v| *v > 0.0).unwrap_or(1.0);
+    let mut ranked: Vec<(f64, usize)> = scored.iter().map(|&(i, f, v)| (f / fmed + 10.0 * v, i)).collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut starts: Vec<Vec<f64>> = seeds.to_vec();
+    starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
+    starts.truncate(opts.starts.max(1));
+    starts
+}
+
+/// A progress bar of `len` local solves on stderr (hidden unless `show`).
+fn progress_bar(name: &str, show: bool, len: u64) -> indicatif::ProgressBar {
+    if show {
+        let b = indicatif::ProgressBar::new(len);
+        b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
+        b.set_prefix(name.to_string());
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    }
+}
+
 /// Minimise `objective` over `family` subject to `limits`. Errors: an infeasible constraint
 /// set (checked before solving) or no feasible local optimum.
 pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &DesignLimits, opts: &SolverOptions) -> Result<Optimum, OptimizeError> {
@@ -890,28 +920,8 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         return Err(OptimizeError::InvalidParameter { what: "relative finite-difference step", value: opts.fd_step, reason: "must be in (0, 0.1)" });
     }
     let ev = Evaluator::new(family, objective, limits, opts.fd_step);
-    // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
-    // f / f_median + 10 × (largest constraint violation in m).
-    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
-    let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
-    let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
-    let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
-    fs.sort_by(f64::total_cmp);
-    let fmed = fs.get(fs.len() / 2).copied().filter(|v| *v > 0.0).unwrap_or(1.0);
-    let mut ranked: Vec<(f64, usize)> = scored.iter().map(|&(i, f, v)| (f / fmed + 10.0 * v, i)).collect();
-    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let mut starts: Vec<Vec<f64>> = seeds.to_vec();
-    starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
-    starts.truncate(opts.starts.max(1));
-
-    let bar = if opts.progress {
-        let b = indicatif::ProgressBar::new((starts.len() + opts.polish_count) as u64 + opts.cobyla_check as u64);
-        b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
-        b.set_prefix(name.to_string());
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let starts = ranked_starts(&ev, family, opts);
+    let bar = progress_bar(name, opts.progress, (starts.len() + opts.polish_count) as u64 + opts.cobyla_check as u64);
     let mut runs = Vec::with_capacity(starts.len() + 1);
     let mut best: Option<LocalRun> = None;
     for (k, x0) in starts.iter().enumerate() {
@@ -949,8 +959,7 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         bar.inc(1);
     }
     // The best result polished again while that still improves it (SLSQP often stops
-    // RoundoffLimited short of the optimum of a narrow curved valley: table2.4_zcg0_0.96 went
-    // 7.961e-2 -> 7.861e-2 in one polish, 7.849e-2 after more).
+    // RoundoffLimited short of the optimum of a narrow curved valley).
     for _ in 0..REPOLISH_ROUNDS {
         let violation = if best.feasible { 0.0 } else { best.max_violation };
         let polish = ev.polish(best.start, &best.x, opts.max_evaluations, polish_margin(violation));
