@@ -30,6 +30,7 @@
 //! is not lost; the best result is polished again while that gains. A derivative-free
 //! cross-check runs Powell's COBYLA (`cobyla` crate) from the best start.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::constraints::{all_satisfied, worst, ConstraintValue, DesignLimits, FEASIBILITY_TOLERANCE};
 use super::objectives::Objective;
@@ -151,7 +152,7 @@ impl Family {
     /// first dropped. Raw radii multiplied by any k > 0 give the same shape (the area is set
     /// by similarity), so the raw vector has a direction along which nothing changes; the
     /// local solvers work on this reduced vector instead (with that direction in, BFGS
-    /// drifted along it and OPT1 of Table 2.3 needed 20000 evaluations instead of 2000).
+    /// drifts along it and needs about ten times the evaluations).
     fn reduce(self, x: &[f64]) -> Vec<f64> {
         let nr = self.radius_count();
         x[1..nr].iter().map(|r| (r / x[0]).ln()).chain(x[nr..].iter().copied()).collect()
@@ -195,6 +196,7 @@ pub struct SolverOptions {
     /// Number of SLSQP starts (the best `starts` of `candidates_per_start × starts` Halton
     /// shapes by constraint violation, after the circular and modified-oval seeds).
     pub starts: usize,
+    /// Halton candidates per start.
     pub candidates_per_start: usize,
     /// Seed of the random shift (Cranley-Patterson rotation, mod 1) of the Halton candidate
     /// shapes; 0 = the plain Halton sequence. Other seeds give other, equally spread start
@@ -209,6 +211,7 @@ pub struct SolverOptions {
     pub max_evaluations: usize,
     /// Run the COBYLA cross-check.
     pub cobyla_check: bool,
+    /// Objective evaluations allowed in the COBYLA cross-check.
     pub cobyla_max_evaluations: usize,
     /// Show a progress bar on stderr.
     pub progress: bool,
@@ -251,7 +254,7 @@ impl Default for SolverOptions {
 /// constraint at the best optimum, or at its evaluation limit still ~1e-2 m outside while
 /// approaching the best basin (OPT1 of Table 2.3: two starts of 16 stopped at 9e-3 m with
 /// U_y 8.79e-2, the others in a basin at 8.95e-2); a restart from there lands feasible.
-pub const POLISH_MAX_VIOLATION: f64 = 2e-2;
+pub(crate) const POLISH_MAX_VIOLATION: f64 = 2e-2;
 /// Below this violation (m) a polish restarts with every limit tightened by twice the
 /// violation (a point just outside an active limit, where SLSQP accepts the scaled limits to
 /// ~1e-7 relative); above it SLSQP restores feasibility itself from the untightened limits.
@@ -275,13 +278,17 @@ const HESSIAN_FLOOR: f64 = 1e-6;
 /// One local solve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct LocalRun {
+    /// "SLSQP" or "COBYLA".
     pub solver: String,
+    /// Index of the start.
     pub start: usize,
     /// Objective value at the returned point (the objective's own unit).
     pub objective: f64,
     /// Largest constraint violation at the returned point.
     pub max_violation: f64,
+    /// Every constraint holds within 1e-6.
     pub feasible: bool,
+    /// The solver's termination status.
     pub status: String,
     /// Objective evaluations (including finite-difference ones).
     pub evaluations: usize,
@@ -292,17 +299,25 @@ pub struct LocalRun {
 /// Result of [`optimise`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Optimum {
+    /// Shape family searched.
     pub family: Family,
+    /// The optimal shape.
     pub params: EightArcParams,
+    /// Objective value at the optimum.
     pub objective: f64,
+    /// Constraint values at the optimum.
     pub constraints: Vec<ConstraintValue>,
+    /// Every constraint holds within 1e-6.
     pub feasible: bool,
     /// Which local solver produced the optimum ("SLSQP" or, if it did better, "COBYLA").
     pub solver: String,
+    /// Every SLSQP run (starts and polishes).
     pub runs: Vec<LocalRun>,
     /// The derivative-free cross-check from the best start.
     pub cobyla: Option<LocalRun>,
+    /// Objective evaluations of all runs.
     pub evaluations: usize,
+    /// Wall-clock time, s.
     pub elapsed_s: f64,
 }
 
@@ -468,8 +483,7 @@ impl<'a> Evaluator<'a> {
     /// the Hessian of the narrow curved valleys of the U_y range problems (condition numbers
     /// ~1e6): the QP steps overshot, line searches cut them to ~1 %, and after five BFGS
     /// resets SLSQP stopped RoundoffLimited short of the optimum, at points that moved with
-    /// the last digits of the objective (table2.4_zcg0_0.96 reached its best value from
-    /// 5 of 8 start sets with the FD step at 5e-6 or 2e-5 instead of 1e-5).
+    /// the last digits of the objective.
     /// The box about z0 becomes 2n linear constraints on w (an oblique T does not map boxes
     /// to boxes); points outside it are evaluated at their projection onto it.
     fn slsqp_in(&self, start: usize, x0: &[f64], max_evaluations: usize, trust: Option<f64>) -> LocalRun {
@@ -554,11 +568,8 @@ impl<'a> Evaluator<'a> {
     /// [`HESSIAN_STEP`] pointing into `bounds`, then [`Preconditioner::from_hessian`]; the
     /// identity if an evaluation fails (no closed section) or H is not finite. Costs
     /// n + n(n + 1)/2 objective evaluations (35 for the general family, ~1 % of a run).
-    /// (The Hessian of the Lagrangian, with least-squares multipliers of the nearly active
-    /// constraints, was tried: it made table2.3_zcg0_0.84 more consistent over start sets
-    /// but, estimated at the near-feasible starts of OPT1, lost its best basin: 8.951e-2
-    /// instead of 8.791e-2; restricted to points within 1e-4 m of feasibility it was no
-    /// better than the objective's Hessian.)
+    /// (Not the Hessian of the Lagrangian: estimated at the near-feasible starts of OPT1 it
+    /// leads away from the best basin, and near feasibility it is no better than this one.)
     fn preconditioner(&self, z0: &[f64], scale: f64, bounds: &[(f64, f64)]) -> Preconditioner {
         let n = z0.len();
         let identity = Preconditioner::identity(z0);
@@ -867,6 +878,36 @@ fn candidates(family: Family, count: usize, shift_seed: u64) -> Vec<Vec<f64>> {
     out
 }
 
+/// The starting shapes of [`optimise`]: the two seeds, then the Halton candidates ranked by
+/// the penalty merit f / f_median + 10 × (largest constraint violation in m), `opts.starts`
+/// in all.
+fn ranked_starts(ev: &Evaluator, family: Family, opts: &SolverOptions) -> Vec<Vec<f64>> {
+    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
+    let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
+    let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
+    let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
+    fs.sort_by(f64::total_cmp);
+    let fmed = fs.get(fs.len() / 2).copied().filter(|v| *v > 0.0).unwrap_or(1.0);
+    let mut ranked: Vec<(f64, usize)> = scored.iter().map(|&(i, f, v)| (f / fmed + 10.0 * v, i)).collect();
+    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut starts: Vec<Vec<f64>> = seeds.to_vec();
+    starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
+    starts.truncate(opts.starts.max(1));
+    starts
+}
+
+/// A progress bar of `len` local solves on stderr (hidden unless `show`).
+fn progress_bar(name: &str, show: bool, len: u64) -> indicatif::ProgressBar {
+    if show {
+        let b = indicatif::ProgressBar::new(len);
+        b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
+        b.set_prefix(name.to_string());
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    }
+}
+
 /// Minimise `objective` over `family` subject to `limits`. Errors: an infeasible constraint
 /// set (checked before solving) or no feasible local optimum.
 pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &DesignLimits, opts: &SolverOptions) -> Result<Optimum, OptimizeError> {
@@ -879,28 +920,8 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         return Err(OptimizeError::InvalidParameter { what: "relative finite-difference step", value: opts.fd_step, reason: "must be in (0, 0.1)" });
     }
     let ev = Evaluator::new(family, objective, limits, opts.fd_step);
-    // Starting shapes: the two seeds, then the Halton candidates ranked by the penalty merit
-    // f / f_median + 10 × (largest constraint violation in m).
-    let cands = candidates(family, opts.starts * opts.candidates_per_start.max(1), opts.start_shift_seed);
-    let (seeds, rest) = cands.split_at(SEEDS.min(cands.len()));
-    let scored: Vec<(usize, f64, f64)> = rest.iter().enumerate().filter_map(|(i, x)| Some((i, ev.raw_objective(x)?, ev.violation(x)))).collect();
-    let mut fs: Vec<f64> = scored.iter().map(|s| s.1.abs()).collect();
-    fs.sort_by(f64::total_cmp);
-    let fmed = fs.get(fs.len() / 2).copied().filter(|v| *v > 0.0).unwrap_or(1.0);
-    let mut ranked: Vec<(f64, usize)> = scored.iter().map(|&(i, f, v)| (f / fmed + 10.0 * v, i)).collect();
-    ranked.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let mut starts: Vec<Vec<f64>> = seeds.to_vec();
-    starts.extend(ranked.iter().map(|&(_, i)| rest[i].clone()));
-    starts.truncate(opts.starts.max(1));
-
-    let bar = if opts.progress {
-        let b = indicatif::ProgressBar::new((starts.len() + opts.polish_count) as u64 + opts.cobyla_check as u64);
-        b.set_style(indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} local solves, {elapsed} {msg}").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()).progress_chars("=> "));
-        b.set_prefix(name.to_string());
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let starts = ranked_starts(&ev, family, opts);
+    let bar = progress_bar(name, opts.progress, (starts.len() + opts.polish_count) as u64 + opts.cobyla_check as u64);
     let mut runs = Vec::with_capacity(starts.len() + 1);
     let mut best: Option<LocalRun> = None;
     for (k, x0) in starts.iter().enumerate() {
@@ -938,8 +959,7 @@ pub fn optimise(name: &str, family: Family, objective: &Objective, limits: &Desi
         bar.inc(1);
     }
     // The best result polished again while that still improves it (SLSQP often stops
-    // RoundoffLimited short of the optimum of a narrow curved valley: table2.4_zcg0_0.96 went
-    // 7.961e-2 -> 7.861e-2 in one polish, 7.849e-2 after more).
+    // RoundoffLimited short of the optimum of a narrow curved valley).
     for _ in 0..REPOLISH_ROUNDS {
         let violation = if best.feasible { 0.0 } else { best.max_violation };
         let polish = ev.polish(best.start, &best.x, opts.max_evaluations, polish_margin(violation));
@@ -1036,12 +1056,6 @@ fn polish_points(runs: &[LocalRun], count: usize) -> Vec<&LocalRun> {
     out
 }
 
-/// Run one SLSQP solve from the given shape (diagnostics, tests and benchmarks).
-pub fn local_solve(family: Family, objective: &Objective, limits: &DesignLimits, start: &EightArcParams, max_evaluations: usize) -> LocalRun {
-    let ev = Evaluator::new(family, objective, limits, default_fd_step());
-    ev.slsqp(0, &family.encode(start), max_evaluations)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1130,10 +1144,19 @@ mod tests {
         let tight: Vec<(f64, f64)> = z0.iter().map(|z| (z - 0.05, z + 0.15)).collect();
         assert!(p.z(&w, &tight).iter().zip(&tight).all(|(v, b)| (b.0..=b.1).contains(v)));
         let wb = p.w_bounds(&tight);
-        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0), by solving T w = z - z0
-        let mut t: Vec<f64> = p.t.iter().flatten().copied().collect();
-        let mut wc = vec![0.15; 7];
-        assert!(crate::vehicle::bodies::solve_in_place(7, &mut t, &mut wc));
+        // the preimage of the far corner z0 + 0.15: w = T⁻¹ (z - z0); the columns of T = V S
+        // are orthogonal, so w_c = (column c · (z - z0)) / ‖column c‖²
+        let d = [0.15; 7];
+        let wc: Vec<f64> = (0..7)
+            .map(|c| {
+                let dot: f64 = p.t.iter().zip(&d).map(|(row, di)| row[c] * di).sum();
+                dot / p.t.iter().map(|row| row[c] * row[c]).sum::<f64>()
+            })
+            .collect();
+        for (row, di) in p.t.iter().zip(&d) {
+            let back: f64 = row.iter().zip(&wc).map(|(a, w)| a * w).sum();
+            assert!((back - di).abs() < 1e-12, "T w = {back} vs {di}");
+        }
         for (v, b) in wc.iter().zip(&wb) {
             assert!(*v >= b.0 && *v <= b.1, "{v} outside {b:?}");
         }
