@@ -26,8 +26,9 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("vehicle", &["slosh"]),
     ("control", &["vehicle"]),
     ("simulation", &["control"]),
-    ("fmi", &["simulation"]),
     ("plot", &["geometry"]),
+    // fmi/drawing.rs renders each FMU's model.png (ModelInfo::draw) with the plot helpers
+    ("fmi", &["simulation", "plot"]),
     ("reference", &["fmi"]),
     ("packaging", &["reference", "plot"]),
     ("cli", &["packaging", "rollover", "optimize"]),
@@ -49,7 +50,7 @@ const C_NAMES: &[&str] = &["c_char", "c_schar", "c_uchar", "c_int", "c_uint", "c
 
 /// Known violations in files this check's author does not own, each to be fixed by its owner
 /// (then the entry must go: a listed gap that no longer occurs fails the check).
-const KNOWN_GAPS: &[(&str, Rule)] = &[("src/cli/mod.rs", Rule::ForbidUnsafe)];
+const KNOWN_GAPS: &[(&str, Rule)] = &[];
 
 /// What a violation breaks.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,4 +1,5 @@
 //! Subcommand dispatch. Each subcommand lives in its own file.
+#![forbid(unsafe_code)]
 #![deny(missing_docs)]
 use clap::{Parser, Subcommand};
 
