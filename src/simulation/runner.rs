@@ -51,7 +51,7 @@ pub fn run<T: TireForceModel>(model: &VehicleModel<T>, maneuver: &Maneuver, inte
     let inputs = |t: f64| {
         let (s, p) = maneuver.inputs(t);
         let mut u = VehicleInputs::new(s, p);
-        u.delayed_treadle = model.params.axles.iter().map(|a| maneuver.inputs(t - a.brake_delay).1).collect();
+        u.delayed_treadle = model.params().axles.iter().map(|a| maneuver.inputs(t - a.brake_delay).1).collect();
         u
     };
     let static_fz = stepper.static_fz.clone();

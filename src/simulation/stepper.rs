@@ -25,6 +25,7 @@ use crate::simulation::integrator::{rk4_step, rk4_step_from};
 use crate::vehicle::brake::TreadleHistory;
 use crate::vehicle::equilibrium::initial_state;
 use crate::vehicle::model::{Evaluation, ModelError, VehicleInputs, VehicleModel};
+use crate::vehicle::state::StateView;
 use crate::vehicle::tire_force::TireForceModel;
 
 /// Forward speed at or above which the full internal step is used, m/s.
@@ -35,7 +36,7 @@ pub const MIN_STEP_FRACTION: f64 = 0.1;
 /// The RK4 sub-step at state `x`: `internal_step * clamp(V / 15 m/s, 0.1, 1)`, V the tractor's
 /// forward (body x) speed.
 pub fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_step: f64) -> f64 {
-    let v = x[model.layout.body(0) + 6].abs();
+    let v = StateView::new(model.layout(), x).body(0).velocity[0].abs();
     let fraction = if v.is_finite() { (v / FULL_STEP_SPEED).clamp(MIN_STEP_FRACTION, 1.0) } else { MIN_STEP_FRACTION };
     internal_step * fraction
 }
@@ -87,7 +88,7 @@ impl Stepper {
     /// `inputs` with each axle's delayed treadle command at time `t` from the history.
     pub fn delayed_inputs<T: TireForceModel>(&self, model: &VehicleModel<T>, inputs: &VehicleInputs, t: f64) -> VehicleInputs {
         let mut u = inputs.clone();
-        u.delayed_treadle = (0..model.params.axles.len()).map(|i| model.brakes.axle_command(&self.treadle, i, t)).collect();
+        u.delayed_treadle = (0..model.params().axles.len()).map(|i| model.brakes().axle_command(&self.treadle, i, t)).collect();
         u
     }
 
@@ -107,10 +108,10 @@ impl Stepper {
     pub fn advance<T: TireForceModel>(&mut self, model: &VehicleModel<T>, inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped> {
         let t_end = self.t + h;
         // a negative (gauge) treadle acts as 0
-        model.brakes.record_treadle(&mut self.treadle, self.t, inputs.treadle_pressure.max(0.0)).map_err(|e| Stopped { time: self.t, reason: e.into() })?;
+        model.brakes().record_treadle(&mut self.treadle, self.t, inputs.treadle_pressure.max(0.0)).map_err(|e| Stopped { time: self.t, reason: e.into() })?;
         loop {
             // up to the next jump of a delayed axle command (constant in between)
-            let segment_end = match model.brakes.next_command_change(&self.treadle, self.t) {
+            let segment_end = match model.brakes().next_command_change(&self.treadle, self.t) {
                 Some(te) if te < t_end - 1e-12 * (1.0 + t_end.abs()) => te,
                 _ => t_end,
             };
@@ -222,11 +223,11 @@ mod tests {
             let t0 = k as f64 * 0.01;
             let u = VehicleInputs::new(0.0, if t0 >= 1.0 { p } else { 0.0 });
             st.advance(&m, &u, (k + 1) as f64 * 0.01 - st.t).unwrap();
-            for (i, a) in m.params.axles.iter().enumerate() {
+            for (i, a) in m.params().axles.iter().enumerate() {
                 let since = st.t - 1.0 - a.brake_delay;
                 let exact = if since > 0.0 { p * (1.0 - (-since / a.brake_time_constant).exp()) } else { 0.0 };
                 for side in 0..2 {
-                    worst = worst.max((st.x[m.layout.brake(2 * i + side)] - exact).abs());
+                    worst = worst.max((StateView::new(m.layout(), &st.x).chamber_pressure(2 * i + side) - exact).abs());
                 }
             }
         }

@@ -1,8 +1,9 @@
-//! Vehicle layer: tires, suspension, brakes and the bodies of the tractor-semitrailer
-//! (issue 5). The dynamic model's right-hand side is [`model::VehicleModel::derivatives`];
-//! equations and sources in docs/vehicle-model.md. Sign conventions are ISO 8855 (x forward,
-//! y left, z up) unless a variable's doc says otherwise.
+//! Vehicle layer: tires, suspension, brakes and the bodies of the tractor-semitrailer.
+//! The dynamic model's right-hand side is [`model::VehicleModel::derivatives`] over the state
+//! of [`state`]; equations and sources in docs/vehicle-model.md. Sign conventions are ISO 8855
+//! (x forward, y left, z up) unless a variable's doc says otherwise.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod bodies;
 pub mod brake;
@@ -10,7 +11,11 @@ pub mod cargo_link;
 pub mod equilibrium;
 pub mod model;
 pub mod outputs;
+#[allow(missing_docs)]
 pub mod params;
+pub mod state;
 pub mod suspension;
+#[allow(missing_docs)]
 pub mod tire;
+#[allow(missing_docs)]
 pub mod tire_force;

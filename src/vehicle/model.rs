@@ -1,4 +1,4 @@
-//! Right-hand side of the dynamic tractor-tank-semitrailer model (issue 5 items 1, 3, 5, 6).
+//! Right-hand side of the dynamic tractor-tank-semitrailer model.
 //!
 //! `VehicleModel::derivatives(t, state, inputs) -> state_dot` knows nothing of integrators or
 //! FMI. Equations, their sources and the approximations are in docs/vehicle-model.md.
@@ -10,27 +10,44 @@
 //! trailer-structure torsional spring-damper. Axles: bounce and roll DOFs each (earth
 //! vertical), following their body in the ground plane (their horizontal inertia is added to
 //! the body's mass matrix at the roll centre). Wheel ends: spin. Brakes (`vehicle::brake`): a
-//! chamber lag per wheel end fed by the delayed treadle (an input) or the ABS override. Cargo: `CargoSource` (rigid or quasi-static liquid) with a filtered tank
-//! acceleration. Speed: free, or a PI drive-torque controller on the driven axles.
+//! chamber lag per wheel end fed by the delayed treadle (an input) or the ABS override.
+//! Cargo: `CargoSource` (rigid or quasi-static liquid) with a filtered tank acceleration.
+//! Speed: free, or a PI drive-torque controller on the driven axles.
+//!
+//! [`VehicleModel::evaluate`] runs the subsystem steps in the order of the document: body
+//! kinematics, mass properties (with the cargo), suspension compressions and spring forces,
+//! drive torque, then per axle the tire contacts, wheel spin and brake chambers and the axle
+//! forces, then aerodynamic drag, fifth-wheel roll coupling, the kingpin constraint solve,
+//! axle roll and the cargo loop filter. The state is read and the derivative written through
+//! the named blocks of [`crate::vehicle::state`].
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::slosh::SloshError;
-use crate::vehicle::brake::BrakeSystem;
 use crate::vehicle::bodies::*;
+use crate::vehicle::brake::BrakeSystem;
 use crate::vehicle::cargo_link::{CargoSource, CargoState};
-use crate::vehicle::params::{Unit, VehicleParams};
+use crate::vehicle::params::{AxleParams, Unit, VehicleParams};
+pub use crate::vehicle::state::Layout;
+use crate::vehicle::state::{AxleState, StateRates, StateView};
 use crate::vehicle::suspension::{tandem_side_forces, TandemSharing};
 use crate::vehicle::tire_force::TireForceModel;
 
+#[cfg(test)]
+mod tests;
+
 const G: f64 = crate::STANDARD_GRAVITY;
 
-/// Speed mode (issue 5 item 6).
+/// Speed mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SpeedMode {
     /// No drive torque: rolling and braking.
     Free,
-    /// PI drive controller on the driven axles holding the tractor's forward speed (m/s).
-    Constant { target: f64 },
+    /// PI drive controller on the driven axles holding the tractor's forward speed.
+    Constant {
+        /// Target forward speed, m/s.
+        target: f64,
+    },
 }
 
 /// Inputs at one instant.
@@ -52,6 +69,7 @@ pub struct VehicleInputs {
 }
 
 impl VehicleInputs {
+    /// Steer (rad) and treadle pressure (Pa), no ABS override, the treadle held forever.
     pub fn new(steer: f64, treadle_pressure: f64) -> Self {
         Self { steer, treadle_pressure, pressure_override: Vec::new(), delayed_treadle: Vec::new() }
     }
@@ -60,69 +78,63 @@ impl VehicleInputs {
 /// Errors of the right-hand side.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModelError {
+    /// The state vector does not have the layout's length.
     #[error("state has {got} entries, the model needs {expected}")]
-    StateLength { got: usize, expected: usize },
+    StateLength {
+        /// Entries given.
+        got: usize,
+        /// Entries of the layout.
+        expected: usize,
+    },
+    /// A state entry, input or derived quantity is NaN or infinite.
     #[error("non-finite {what} = {value}")]
-    NonFinite { what: &'static str, value: f64 },
+    NonFinite {
+        /// Which quantity.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A body's roll or pitch left the model's valid range.
     #[error("{body} {angle} = {value} rad is outside the model's valid range (|angle| <= {limit} rad)")]
-    OutOfValidRange { body: &'static str, angle: &'static str, value: f64, limit: f64 },
+    OutOfValidRange {
+        /// "tractor" or "trailer".
+        body: &'static str,
+        /// "roll" or "pitch".
+        angle: &'static str,
+        /// The angle, rad.
+        value: f64,
+        /// The limit, rad.
+        limit: f64,
+    },
+    /// A linear system of the evaluation is singular.
     #[error("singular {what} matrix")]
-    Singular { what: &'static str },
+    Singular {
+        /// Which system.
+        what: &'static str,
+    },
+    /// The cargo model failed.
     #[error("cargo: {0}")]
     Cargo(#[from] SloshError),
+    /// The static equilibrium's Newton iteration failed.
     #[error("static equilibrium did not converge: residual {residual} after {iterations} iterations")]
-    NoEquilibrium { residual: f64, iterations: usize },
+    NoEquilibrium {
+        /// Largest residual left.
+        residual: f64,
+        /// Newton iterations made.
+        iterations: usize,
+    },
+    /// Invalid vehicle parameters.
     #[error("parameters: {0}")]
     Params(#[from] crate::vehicle::params::ParamsError),
+    /// Invalid brake parameters or inputs.
     #[error("brakes: {0}")]
     Brake(#[from] crate::vehicle::brake::BrakeError),
-}
-
-/// Index layout of the state vector.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Layout {
-    pub axles: usize,
-}
-
-impl Layout {
-    /// Body `b` (0 tractor, 1 trailer): X, Y, Z (earth, m, of the sprung c.g.), roll, pitch,
-    /// yaw (rad), u, v, w (m/s body frame), p, q, r (rad/s body frame).
-    pub fn body(&self, b: usize) -> usize {
-        12 * b
-    }
-    /// Axle `i`: centre height above ground (m), roll (rad, absolute), their rates.
-    pub fn axle(&self, i: usize) -> usize {
-        24 + 4 * i
-    }
-    /// Wheel-end spin speed, rad/s (`k = 2 i` left, `2 i + 1` right).
-    pub fn wheel(&self, k: usize) -> usize {
-        24 + 4 * self.axles + k
-    }
-    /// Brake chamber pressure of wheel end `k`, Pa (gauge).
-    pub fn brake(&self, k: usize) -> usize {
-        24 + 6 * self.axles + k
-    }
-    /// Filtered tank kinematic acceleration (tank frame, m/s2), 3 entries.
-    pub fn cargo_filter(&self) -> usize {
-        24 + 8 * self.axles
-    }
-    /// Integral of the speed error (m), for the constant-speed controller.
-    pub fn speed_integral(&self) -> usize {
-        24 + 8 * self.axles + 3
-    }
-    /// Interleaf friction state (N) of the spring on side s of axle i, `k = 2 i + s` (s 0 left,
-    /// 1 right; an equalised tandem uses its front axle's).
-    pub fn friction(&self, k: usize) -> usize {
-        24 + 8 * self.axles + 4 + k
-    }
-    pub fn len(&self) -> usize {
-        24 + 10 * self.axles + 4
-    }
 }
 
 /// Everything computed in one evaluation (state derivative plus the outputs' ingredients).
 #[derive(Debug, Clone)]
 pub struct Evaluation {
+    /// The state derivative (layout of the state).
     pub state_dot: Vec<f64>,
     /// Tire normal load per wheel end, N.
     pub wheel_fz: Vec<f64>,
@@ -146,9 +158,10 @@ pub struct Evaluation {
     pub drive_torque: f64,
 }
 
-/// Body-frame geometry precomputed from the parameters.
+/// Body-frame geometry of one axle, precomputed from the parameters.
 #[derive(Debug, Clone)]
 struct AxleGeom {
+    /// 0 tractor, 1 trailer.
     body: usize,
     /// axle centre (free geometry) relative to the body origin, body frame
     x_rel: f64,
@@ -157,21 +170,178 @@ struct AxleGeom {
     z_ground_rel: f64,
 }
 
-/// The vehicle right-hand side.
+impl AxleGeom {
+    /// The roll-centre point (body frame), where the axle's horizontal inertia and link act.
+    fn roll_centre(&self) -> V3 {
+        [self.x_rel, 0.0, self.z_rc_rel]
+    }
+}
+
+/// Where an axle's spring sides take their load: alone, or shared in a tandem.
+#[derive(Debug, Clone, Copy)]
+enum SpringGroup {
+    /// The axle's own springs.
+    Single,
+    /// Front axle of an equalised tandem: computes both axles' forces.
+    TandemFront(TandemSharing),
+    /// Rear axle of a tandem: its forces come with the front axle's.
+    TandemRear,
+}
+
+/// One sprung body's kinematics at this instant.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BodyKinematics {
+    /// Earth-frame position of the sprung c.g., m.
+    pub(crate) position: V3,
+    /// `[roll, pitch, yaw]`, rad.
+    pub(crate) euler: V3,
+    /// Body to earth, `Rz Ry Rx`.
+    pub(crate) rotation: M3,
+    /// Body to heading frame, `Ry Rx` (yaw removed).
+    pub(crate) tilt: M3,
+    /// Body-frame velocity, m/s.
+    pub(crate) velocity: V3,
+    /// Body-frame angular velocity, rad/s.
+    pub(crate) angular_velocity: V3,
+}
+
+impl BodyKinematics {
+    /// A heading-frame vector in the body frame.
+    fn heading_to_body(&self, f: V3) -> V3 {
+        mat_t_vec(&self.tilt, f)
+    }
+    /// A body-frame vector in the heading frame.
+    fn body_to_heading(&self, v: V3) -> V3 {
+        mat_vec(&self.tilt, v)
+    }
+    /// Body-frame velocity of the body point `r`.
+    fn point_velocity(&self, r: V3) -> V3 {
+        add(self.velocity, cross(self.angular_velocity, r))
+    }
+    /// Body-frame acceleration of the body point `r` for the body rates `nudot`.
+    fn point_accel(&self, nudot: &[f64; 6], r: V3) -> V3 {
+        point_accel(nudot, self.angular_velocity, self.velocity, r)
+    }
+}
+
+/// The two bodies' Newton-Euler equations `M nu' = f` before the kingpin force.
+#[derive(Debug, Clone)]
+pub(crate) struct SprungEquations {
+    /// Row-major 6x6 mass matrices (with the axles' horizontal inertia).
+    pub(crate) mass_matrix: [[f64; 36]; 2],
+    /// Generalised forces minus the velocity terms (body frame, about the c.g.).
+    pub(crate) force: [[f64; 6]; 2],
+}
+
+/// The two spring sides (0 left, 1 right) of one axle.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct SpringForces {
+    /// Body-fixed spring points (free-geometry axle-centre height), body frame, m.
+    pub(crate) top: [V3; 2],
+    /// Compression from the free length, m.
+    pub(crate) compression: [f64; 2],
+    /// Its rate, m/s.
+    pub(crate) compression_rate: [f64; 2],
+    /// Spring force, N, + in compression.
+    pub(crate) force: [f64; 2],
+}
+
+/// Drive torque of the speed controller and the wheel ends sharing it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Drive {
+    /// Total drive torque, N m.
+    pub(crate) torque: f64,
+    /// Driven wheel ends.
+    pub(crate) wheel_ends: usize,
+}
+
+/// Tire contact of one wheel end (all tires of it).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct WheelContact {
+    /// Normal load, N.
+    pub(crate) fz: f64,
+    /// Roll moment of the normal load about the axle centre, N m (contact under the
+    /// cambered wheel).
+    pub(crate) roll_moment: f64,
+    /// Longitudinal slip.
+    pub(crate) slip: f64,
+    /// Slip angle, rad.
+    pub(crate) slip_angle: f64,
+    /// Effective rolling radius, m.
+    pub(crate) rolling_radius: f64,
+    /// Wheel-frame longitudinal force, N.
+    pub(crate) fx: f64,
+    /// Aligning moment, N m.
+    pub(crate) mz: f64,
+    /// Heading-frame (x, y) force, N.
+    pub(crate) force_heading: [f64; 2],
+    /// Ground point below the wheel (body frame), where Fx acts on the body.
+    pub(crate) ground_point: V3,
+}
+
+/// The roll-centre link of one axle, carried to the axle-roll step after the kingpin solve.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct AxleLink {
+    /// Roll-centre height above the axle centre, m.
+    pub(crate) rc_above_axle: f64,
+    /// Roll moment on the axle without its own lateral inertia, N m.
+    pub(crate) roll_moment: f64,
+}
+
+/// The fifth-wheel roll torque on each body (body frame).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct FifthWheelRoll {
+    /// Torque about the trailer's x axis, N m.
+    pub(crate) trailer_x: f64,
+    /// The reaction on the tractor, body frame, N m.
+    pub(crate) tractor: V3,
+}
+
+/// The solved kingpin constraint.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct KingpinSolution {
+    /// Kingpin force on the trailer (earth frame), N.
+    pub(crate) force: V3,
+    /// Body rates `(v', w')` of each body with the kingpin force.
+    pub(crate) nudot: [[f64; 6]; 2],
+}
+
+/// Per-wheel-end results of one evaluation, moved into the [`Evaluation`].
+struct WheelResults {
+    fz: Vec<f64>,
+    slip: Vec<f64>,
+    slip_angle: Vec<f64>,
+    rolling_radius: Vec<f64>,
+    force: Vec<[f64; 2]>,
+}
+
+impl WheelResults {
+    fn zero(n: usize) -> Self {
+        Self { fz: vec![0.0; n], slip: vec![0.0; n], slip_angle: vec![0.0; n], rolling_radius: vec![0.0; n], force: vec![[0.0; 2]; n] }
+    }
+    fn record(&mut self, k: usize, c: &WheelContact) {
+        self.fz[k] = c.fz;
+        self.slip[k] = c.slip;
+        self.slip_angle[k] = c.slip_angle;
+        self.rolling_radius[k] = c.rolling_radius;
+        self.force[k] = c.force_heading;
+    }
+}
+
+/// The vehicle right-hand side. Built once from its parameters (the derived geometry stays
+/// consistent with them: the parts are read-only).
 pub struct VehicleModel<T: TireForceModel> {
-    pub params: VehicleParams,
-    pub tire: T,
-    pub cargo: Box<dyn CargoSource>,
-    /// Road friction scale.
-    pub mu: f64,
-    pub speed_mode: SpeedMode,
-    pub layout: Layout,
-    /// The air brakes (delay, chamber lag, torque) of `params`.
-    pub brakes: BrakeSystem,
+    params: VehicleParams,
+    tire: T,
+    cargo: Box<dyn CargoSource>,
+    mu: f64,
+    speed_mode: SpeedMode,
+    layout: Layout,
+    brakes: BrakeSystem,
     geom: Vec<AxleGeom>,
     kingpin: [V3; 2],
     tank_origin: V3,
-    tandem_of: Vec<Option<(usize, TandemSharing, usize)>>,
+    springs: Vec<SpringGroup>,
 }
 
 fn check_finite(what: &'static str, v: f64) -> Result<(), ModelError> {
@@ -182,7 +352,40 @@ fn check_finite(what: &'static str, v: f64) -> Result<(), ModelError> {
     }
 }
 
+/// Lateral offset of side `s` (0 left, 1 right) of a pair `spread` apart.
+fn side_offset(spread: f64, s: usize) -> f64 {
+    if s == 0 {
+        0.5 * spread
+    } else {
+        -0.5 * spread
+    }
+}
+
+/// Step 1, body kinematics: rotations, the position and Euler-angle rates.
+fn body_kinematics(state: &StateView, rates: &mut StateRates) -> [BodyKinematics; 2] {
+    let one = |b: usize, rates: &mut StateRates| {
+        let s = state.body(b);
+        let [roll, pitch, yaw] = s.euler;
+        let rot = rotation(roll, pitch, yaw);
+        rates.set_body_kinematics(b, mat_vec(&rot, s.velocity), euler_rates(roll, pitch, s.angular_velocity));
+        (s, rot)
+    };
+    let (s0, rot0) = one(0, rates);
+    let (s1, rot1) = one(1, rates);
+    // heading frame -> body frame rotation: R^T Rz(yaw) = (Ry Rx)^T (once per body)
+    let kin = |s: crate::vehicle::state::BodyState, rot: M3| BodyKinematics {
+        position: s.position,
+        euler: s.euler,
+        rotation: rot,
+        tilt: rotation(s.euler[0], s.euler[1], 0.0),
+        velocity: s.velocity,
+        angular_velocity: s.angular_velocity,
+    };
+    [kin(s0, rot0), kin(s1, rot1)]
+}
+
 impl<T: TireForceModel> VehicleModel<T> {
+    /// The model of `params` with a tire, a cargo, the road friction scale `mu` and a speed mode.
     pub fn new(params: VehicleParams, tire: T, cargo: Box<dyn CargoSource>, mu: f64, speed_mode: SpeedMode) -> Result<Self, ModelError> {
         params.validate()?;
         if !(mu > 0.0 && mu.is_finite()) {
@@ -213,17 +416,46 @@ impl<T: TireForceModel> VehicleModel<T> {
             [-params.trailer.cg_x, 0.0, fw.height - params.trailer.cg_height],
         ];
         let tank_origin = [params.tank.x - params.trailer.cg_x, 0.0, params.tank.bottom_height - params.trailer.cg_height];
-        let mut tandem_of = vec![None; params.axles.len()];
+        let mut springs = vec![SpringGroup::Single; params.axles.len()];
         for (front, sharing) in &params.tandems {
-            tandem_of[*front] = Some((*front, *sharing, 0));
-            tandem_of[front + 1] = Some((*front, *sharing, 1));
+            springs[*front] = SpringGroup::TandemFront(*sharing);
+            springs[front + 1] = SpringGroup::TandemRear;
         }
         if let SpeedMode::Constant { target } = speed_mode {
             check_finite("speed.initial", target)?;
         }
         let layout = Layout { axles: params.axles.len() };
         let brakes = BrakeSystem::new(params.brake_params())?;
-        Ok(Self { params, tire, cargo, mu, speed_mode, layout, brakes, geom, kingpin, tank_origin, tandem_of })
+        Ok(Self { params, tire, cargo, mu, speed_mode, layout, brakes, geom, kingpin, tank_origin, springs })
+    }
+
+    /// The vehicle parameters the model was built from.
+    pub fn params(&self) -> &VehicleParams {
+        &self.params
+    }
+    /// The tire-force model.
+    pub fn tire(&self) -> &T {
+        &self.tire
+    }
+    /// The cargo model.
+    pub fn cargo(&self) -> &dyn CargoSource {
+        self.cargo.as_ref()
+    }
+    /// The state vector's layout.
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+    /// Road friction scale.
+    pub fn mu(&self) -> f64 {
+        self.mu
+    }
+    /// Speed mode.
+    pub fn speed_mode(&self) -> SpeedMode {
+        self.speed_mode
+    }
+    /// The air brakes (delay, chamber lag, torque) of the parameters.
+    pub fn brakes(&self) -> &BrakeSystem {
+        &self.brakes
     }
 
     /// Total mass including cargo, kg.
@@ -246,62 +478,82 @@ impl<T: TireForceModel> VehicleModel<T> {
         Ok(self.evaluate(t, state, inputs)?.state_dot)
     }
 
-    /// Full evaluation of the right-hand side.
+    /// Full evaluation of the right-hand side (docs/vehicle-model.md, in its order).
     pub fn evaluate(&self, _t: f64, x: &[f64], inputs: &VehicleInputs) -> Result<Evaluation, ModelError> {
-        let lay = self.layout;
-        let p = &self.params;
-        let na = p.axles.len();
-        let nw = 2 * na;
-        if x.len() != lay.len() {
-            return Err(ModelError::StateLength { got: x.len(), expected: lay.len() });
+        let state = self.checked_state(x, inputs)?;
+        let mut rates = StateRates::zero(self.layout);
+        let kin = body_kinematics(&state, &mut rates);
+        let cargo = self.cargo.state(state.cargo_filter(), kin[1].euler[0], kin[1].euler[1])?;
+        let mut eq = self.mass_properties(&kin, &cargo);
+        let mut springs = self.spring_compressions(&state, &kin);
+        self.spring_forces(&state, &mut springs, &mut rates);
+        let drive = self.drive_torque(&state, &mut rates);
+        let mut wheels = WheelResults::zero(self.layout.wheel_ends());
+        let mut links = Vec::with_capacity(self.layout.axles);
+        for i in 0..self.layout.axles {
+            links.push(self.axle_with_wheels(i, &state, &kin, inputs, drive, &springs[i], &mut eq, &mut wheels, &mut rates)?);
+        }
+        self.aerodynamic_drag(&kin[0], &mut eq.force[0]);
+        let fifth_wheel = self.fifth_wheel_roll(&kin);
+        eq.force[1][3] += fifth_wheel.trailer_x;
+        for k in 0..3 {
+            eq.force[0][3 + k] += fifth_wheel.tractor[k];
+        }
+        let kp = self.kingpin_constraint(&kin, &eq)?;
+        for b in 0..2 {
+            rates.set_body_accelerations(b, &kp.nudot[b]);
+        }
+        self.axle_roll(&kin, &kp.nudot, &links, &mut rates);
+        let tank_accel = self.cargo_filter(&state, &kin[1], &kp.nudot[1], &mut rates);
+        let state_dot = rates.into_vec();
+        for &v in &state_dot {
+            check_finite("state derivative", v)?;
+        }
+        let body_accel = |b: usize| add([kp.nudot[b][0], kp.nudot[b][1], kp.nudot[b][2]], cross(kin[b].angular_velocity, kin[b].velocity));
+        Ok(Evaluation {
+            state_dot,
+            wheel_fz: wheels.fz,
+            wheel_slip: wheels.slip,
+            wheel_slip_angle: wheels.slip_angle,
+            wheel_rolling_radius: wheels.rolling_radius,
+            wheel_force: wheels.force,
+            body_accel: [body_accel(0), body_accel(1)],
+            kingpin_force: kp.force,
+            cargo,
+            tank_accel,
+            drive_torque: drive.torque,
+        })
+    }
+
+    /// The state as a view, after checking its length, finiteness, the inputs and the bodies'
+    /// roll and pitch against the valid range.
+    fn checked_state<'a>(&self, x: &'a [f64], inputs: &VehicleInputs) -> Result<StateView<'a>, ModelError> {
+        if x.len() != self.layout.len() {
+            return Err(ModelError::StateLength { got: x.len(), expected: self.layout.len() });
         }
         for &v in x {
             check_finite("state entry", v)?;
         }
         check_finite("steer", inputs.steer)?;
         check_finite("brake.treadle_pressure", inputs.treadle_pressure)?;
-        let names = ["tractor", "trailer"];
-        for b in 0..2 {
-            let o = lay.body(b);
-            for (k, ang) in [(3, "roll"), (4, "pitch")] {
-                if x[o + k].abs() > p.max_body_angle {
-                    return Err(ModelError::OutOfValidRange { body: names[b], angle: ang, value: x[o + k], limit: p.max_body_angle });
+        let state = StateView::new(self.layout, x);
+        let limit = self.params.max_body_angle;
+        for (b, body) in ["tractor", "trailer"].into_iter().enumerate() {
+            let euler = state.body(b).euler;
+            for (k, angle) in [(0, "roll"), (1, "pitch")] {
+                if euler[k].abs() > limit {
+                    return Err(ModelError::OutOfValidRange { body, angle, value: euler[k], limit });
                 }
             }
         }
-        let mut dx = vec![0.0; lay.len()];
+        Ok(state)
+    }
 
-        // --- body kinematics
-        let mut rot = [[[0.0; 3]; 3]; 2];
-        let mut vel = [[0.0; 3]; 2];
-        let mut omg = [[0.0; 3]; 2];
-        for b in 0..2 {
-            let o = lay.body(b);
-            rot[b] = rotation(x[o + 3], x[o + 4], x[o + 5]);
-            vel[b] = [x[o + 6], x[o + 7], x[o + 8]];
-            omg[b] = [x[o + 9], x[o + 10], x[o + 11]];
-            let ve = mat_vec(&rot[b], vel[b]);
-            dx[o] = ve[0];
-            dx[o + 1] = ve[1];
-            dx[o + 2] = ve[2];
-            let er = euler_rates(x[o + 3], x[o + 4], omg[b]);
-            dx[o + 3] = er[0];
-            dx[o + 4] = er[1];
-            dx[o + 5] = er[2];
-        }
-        // heading frame -> body frame rotation: R^T Rz(yaw) = (Ry Rx)^T (once per body)
-        let rp = [
-            rotation(x[lay.body(0) + 3], x[lay.body(0) + 4], 0.0),
-            rotation(x[lay.body(1) + 3], x[lay.body(1) + 4], 0.0),
-        ];
-        let heading_to_body = |b: usize, f: V3| -> V3 { mat_t_vec(&rp[b], f) };
-        let body_to_heading = |b: usize, v: V3| -> V3 { mat_vec(&rp[b], v) };
-
-        // --- mass properties
-        let cf = lay.cargo_filter();
-        let trailer_roll = x[lay.body(1) + 3];
-        let trailer_pitch = x[lay.body(1) + 4];
-        let cargo = self.cargo.state([x[cf], x[cf + 1], x[cf + 2]], trailer_roll, trailer_pitch)?;
+    /// Step 2, mass properties: each body's mass matrix (the trailer's with the cargo at its
+    /// instantaneous c.g., both with their axles' horizontal inertia at the roll centres),
+    /// the velocity terms and gravity.
+    pub(crate) fn mass_properties(&self, kin: &[BodyKinematics; 2], cargo: &CargoState) -> SprungEquations {
+        let p = &self.params;
         let mut mp = [MassProperties::zero(), MassProperties::zero()];
         for (b, s) in [&p.tractor, &p.trailer].iter().enumerate() {
             let i = [[s.inertia[0], 0.0, s.inertia_xz], [0.0, s.inertia[1], 0.0], [s.inertia_xz, 0.0, s.inertia[2]]];
@@ -311,231 +563,261 @@ impl<T: TireForceModel> VehicleModel<T> {
         if cargo.mass > 0.0 {
             mp[1].add_part(cargo.mass, cargo_cg_body, &cargo.inertia_cg);
         }
-        let mut mm = [mp[0].matrix(), mp[1].matrix()];
-        let mut gen = [[0.0; 6]; 2];
+        let mut mass_matrix = [mp[0].matrix(), mp[1].matrix()];
+        let mut force = [[0.0; 6]; 2];
         for b in 0..2 {
-            let bias = mp[b].bias(vel[b], omg[b]);
+            let bias = mp[b].bias(kin[b].velocity, kin[b].angular_velocity);
             for k in 0..6 {
-                gen[b][k] = -bias[k];
+                force[b][k] = -bias[k];
             }
             // gravity on the sprung mass (+ cargo) at its c.g.
-            let g_body = mat_t_vec(&rot[b], [0.0, 0.0, -G]);
-            add6(&mut gen[b], wrench(scale(mp[b].mass, g_body), mp[b].cg()));
+            let g_body = mat_t_vec(&kin[b].rotation, [0.0, 0.0, -G]);
+            add6(&mut force[b], wrench(scale(mp[b].mass, g_body), mp[b].cg()));
         }
-        for (i, a) in p.axles.iter().enumerate() {
-            let gm = &self.geom[i];
-            let r = [gm.x_rel, 0.0, gm.z_rc_rel];
-            add_horizontal_point_mass(&mut mm[gm.body], a.unsprung_mass, r);
+        for (a, gm) in p.axles.iter().zip(&self.geom) {
+            let r = gm.roll_centre();
             let b = gm.body;
-            let c = point_bias_accel(omg[b], vel[b], r);
-            add6(&mut gen[b], wrench([-a.unsprung_mass * c[0], -a.unsprung_mass * c[1], 0.0], r));
+            add_horizontal_point_mass(&mut mass_matrix[b], a.unsprung_mass, r);
+            let c = point_bias_accel(kin[b].angular_velocity, kin[b].velocity, r);
+            add6(&mut force[b], wrench([-a.unsprung_mass * c[0], -a.unsprung_mass * c[1], 0.0], r));
         }
+        SprungEquations { mass_matrix, force }
+    }
 
-        // --- suspension compressions
-        let mut comp = vec![[0.0; 2]; na]; // [left, right]
-        let mut comp_rate = vec![[0.0; 2]; na];
-        let mut top_pts = vec![[[0.0; 3]; 2]; na];
-        for (i, a) in p.axles.iter().enumerate() {
-            let gm = &self.geom[i];
-            let b = gm.body;
-            let ob = lay.body(b);
-            let oa = lay.axle(i);
-            let (za, phia, zad, phiad) = (x[oa], x[oa + 1], x[oa + 2], x[oa + 3]);
+    /// Step 3a, suspension compressions: each spring side's compression and its rate, between
+    /// its body-fixed point and its seat on the rolled axle (forces 0 until step 3b).
+    pub(crate) fn spring_compressions(&self, state: &StateView, kin: &[BodyKinematics; 2]) -> Vec<SpringForces> {
+        let mut springs = vec![SpringForces::default(); self.layout.axles];
+        for (i, (a, gm)) in self.params.axles.iter().zip(&self.geom).enumerate() {
+            let body = &kin[gm.body];
+            let axle = state.axle(i);
             for s in 0..2 {
-                let ys = if s == 0 { 0.5 * a.spring_spread } else { -0.5 * a.spring_spread };
+                let ys = side_offset(a.spring_spread, s);
                 let pt = [gm.x_rel, ys, gm.z_centre_rel];
-                top_pts[i][s] = pt;
-                let ztop = x[ob + 2] + mat_vec(&rot[b], pt)[2];
-                let ztop_rate = mat_vec(&rot[b], add(vel[b], cross(omg[b], pt)))[2];
-                let zbot = za + ys * phia.sin();
-                let zbot_rate = zad + ys * phia.cos() * phiad;
-                comp[i][s] = zbot - ztop;
-                comp_rate[i][s] = zbot_rate - ztop_rate;
+                springs[i].top[s] = pt;
+                let ztop = body.position[2] + mat_vec(&body.rotation, pt)[2];
+                let ztop_rate = mat_vec(&body.rotation, body.point_velocity(pt))[2];
+                let zbot = axle.height + ys * axle.roll.sin();
+                let zbot_rate = axle.height_rate + ys * axle.roll.cos() * axle.roll_rate;
+                springs[i].compression[s] = zbot - ztop;
+                springs[i].compression_rate[s] = zbot_rate - ztop_rate;
             }
         }
-        let mut spring_force = vec![[0.0; 2]; na];
-        for i in 0..na {
-            match self.tandem_of[i] {
-                Some((front, sharing, 0)) => {
-                    for s in 0..2 {
-                        let (kf, kr) = (lay.friction(2 * front + s), lay.friction(2 * (front + 1) + s));
-                        let (f, df) = tandem_side_forces(
-                            &p.axles[front].spring,
-                            sharing,
-                            [comp[front][s], comp[front + 1][s]],
-                            [comp_rate[front][s], comp_rate[front + 1][s]],
-                            [x[kf], x[kr]],
-                        );
-                        spring_force[front][s] = f[0];
-                        spring_force[front + 1][s] = f[1];
-                        dx[kf] = df[0];
-                        dx[kr] = df[1];
-                    }
-                }
-                Some(_) => {}
-                None => {
-                    for s in 0..2 {
-                        let kf = lay.friction(2 * i + s);
-                        let sp = &p.axles[i].spring;
-                        spring_force[i][s] = sp.force(comp[i][s], comp_rate[i][s], x[kf]);
-                        dx[kf] = sp.friction_rate(comp[i][s], comp_rate[i][s], x[kf]);
-                    }
-                }
-            }
-        }
+        springs
+    }
 
-        // --- drive torque
-        let u_tractor = x[lay.body(0) + 6];
-        let m_total = self.total_mass();
-        let n_driven = p.axles.iter().filter(|a| a.driven).count() * 2;
-        let r0 = p.tire.free_radius;
-        let drive_torque = match self.speed_mode {
+    /// Step 3b, spring forces and the interleaf friction rates (an equalised tandem shares
+    /// its load between its two axles, with the front axle's friction states).
+    pub(crate) fn spring_forces(&self, state: &StateView, springs: &mut [SpringForces], rates: &mut StateRates) {
+        for i in 0..springs.len() {
+            match self.springs[i] {
+                SpringGroup::TandemFront(sharing) => {
+                    let (front, rear) = (i, i + 1);
+                    for s in 0..2 {
+                        let (kf, kr) = (2 * front + s, 2 * rear + s);
+                        let (f, df) = tandem_side_forces(
+                            &self.params.axles[front].spring,
+                            sharing,
+                            [springs[front].compression[s], springs[rear].compression[s]],
+                            [springs[front].compression_rate[s], springs[rear].compression_rate[s]],
+                            [state.spring_friction(kf), state.spring_friction(kr)],
+                        );
+                        springs[front].force[s] = f[0];
+                        springs[rear].force[s] = f[1];
+                        rates.set_spring_friction_rate(kf, df[0]);
+                        rates.set_spring_friction_rate(kr, df[1]);
+                    }
+                }
+                SpringGroup::TandemRear => {}
+                SpringGroup::Single => {
+                    let sp = &self.params.axles[i].spring;
+                    for s in 0..2 {
+                        let k = 2 * i + s;
+                        let (c, c_rate, friction) = (springs[i].compression[s], springs[i].compression_rate[s], state.spring_friction(k));
+                        springs[i].force[s] = sp.force(c, c_rate, friction);
+                        rates.set_spring_friction_rate(k, sp.friction_rate(c, c_rate, friction));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Step 4, drive torque: 0 (free) or the PI speed controller's (and its integral's rate).
+    pub(crate) fn drive_torque(&self, state: &StateView, rates: &mut StateRates) -> Drive {
+        let p = &self.params;
+        let wheel_ends = p.axles.iter().filter(|a| a.driven).count() * 2;
+        let torque = match self.speed_mode {
             SpeedMode::Free => 0.0,
             SpeedMode::Constant { target } => {
-                let e = target - u_tractor;
-                dx[lay.speed_integral()] = e;
-                m_total * r0 * (p.speed_controller.kp * e + p.speed_controller.ki * x[lay.speed_integral()])
+                let e = target - state.body(0).velocity[0];
+                rates.set_speed_integral_rate(e);
+                self.total_mass() * p.tire.free_radius * (p.speed_controller.kp * e + p.speed_controller.ki * state.speed_integral())
             }
         };
+        Drive { torque, wheel_ends }
+    }
 
-        // --- wheels, tires, axles
-        let mut wheel_fz = vec![0.0; nw];
-        let mut wheel_slip = vec![0.0; nw];
-        let mut wheel_alpha = vec![0.0; nw];
-        let mut wheel_r_eff = vec![0.0; nw];
-        let mut wheel_force = vec![[0.0; 2]; nw];
-        // per axle: roll-centre height above the axle centre (m), roll moment without the
-        // axle's own lateral inertia (N m)
-        let mut axle_link = vec![(0.0, 0.0); na];
-        let kt = p.tire.vertical_stiffness;
-        let ct = p.tire.vertical_damping;
-        for (i, a) in p.axles.iter().enumerate() {
-            let gm = &self.geom[i];
-            let b = gm.body;
-            let oa = lay.axle(i);
-            let (za, phia, zad, phiad) = (x[oa], x[oa + 1], x[oa + 2], x[oa + 3]);
-            let nt = a.tires_per_wheel_end as f64;
-            let delta = if a.steered { inputs.steer } else { 0.0 };
-            let (sd, cd) = delta.sin_cos();
-            let mut fz_sum = 0.0;
-            let mut roll_m = 0.0;
-            let mut fy_sum = 0.0;
-            for s in 0..2 {
-                let k = 2 * i + s;
-                let yw = if s == 0 { 0.5 * a.track } else { -0.5 * a.track };
-                let zw = za + yw * phia.sin();
-                let zw_rate = zad + yw * phia.cos() * phiad;
-                let defl = r0 - zw;
-                let fz = if defl > 0.0 { (nt * (kt * defl - ct * zw_rate)).max(0.0) } else { 0.0 };
-                wheel_fz[k] = fz;
-                fz_sum += fz;
-                // the contact lies under the cambered wheel's lowest point: the wheel centre
-                // plus its height times sin(roll) (rigid-disc kinematics, Kang 2001 eq. 3.6's
-                // R_i theta_ui term)
-                roll_m += (yw * phia.cos() + zw * phia.sin()) * fz;
-                // wheel-centre velocity over ground in the heading frame
-                let pw = [gm.x_rel, yw, gm.z_centre_rel];
-                let vh = body_to_heading(b, add(vel[b], cross(omg[b], pw)));
-                let vx = cd * vh[0] + sd * vh[1];
-                let vy = -sd * vh[0] + cd * vh[1];
-                let r_eff = r0 - defl.max(0.0) / 3.0;
-                let omega = x[lay.wheel(k)];
-                let vref = vx.abs().max(p.tire.low_speed);
-                let kappa = (omega * r_eff - vx) / vref;
-                let alpha = (-vy / vref).atan();
-                // Right-side tires are mounted mirrored (MF-Tyre TYRESIDE = RIGHT): the tire
-                // sees the mirrored slip angle and its Fy, Mz are mirrored back, so ply-steer
-                // and conicity shifts of the .tir cancel between the sides.
-                let (fx_t, fy_t, mz_t) = if s == 0 {
-                    self.tire.forces(fz / nt, kappa, alpha, self.mu)
-                } else {
-                    let (fx_m, fy_m, mz_m) = self.tire.forces(fz / nt, kappa, -alpha, self.mu);
-                    (fx_m, -fy_m, -mz_m)
-                };
-                let (fx, fy, mz) = (nt * fx_t, nt * fy_t, nt * mz_t);
-                wheel_slip[k] = kappa;
-                wheel_alpha[k] = alpha;
-                wheel_r_eff[k] = r_eff;
-                let fxh = cd * fx - sd * fy;
-                let fyh = sd * fx + cd * fy;
-                wheel_force[k] = [fxh, fyh];
-                fy_sum += fyh;
-                // forces on the body: Fx at the ground point, Mz; Fy reaches it through the
-                // roll-centre link below
-                add6(&mut gen[b], wrench(heading_to_body(b, [fxh, 0.0, 0.0]), [gm.x_rel, yw, gm.z_ground_rel]));
-                let mzb = heading_to_body(b, [0.0, 0.0, mz]);
-                add6(&mut gen[b], [0.0, 0.0, 0.0, mzb[0], mzb[1], mzb[2]]);
-                // wheel spin
-                let ob = lay.brake(k);
-                let p_ch = x[ob];
-                let t_brake = self.brakes.torque(k, p_ch);
-                let spin_sign = (omega / 0.5).tanh();
-                let t_rr = p.tire.rolling_resistance * fz * r_eff;
-                let t_drive = if a.driven && n_driven > 0 { drive_torque / n_driven as f64 } else { 0.0 };
-                dx[lay.wheel(k)] = (t_drive - (t_brake + t_rr) * spin_sign - fx * r_eff) / a.spin_inertia;
-                // brake chamber: the delayed treadle (or the ABS override) through the lag
-                let axle_command = inputs.delayed_treadle.get(i).copied().unwrap_or(inputs.treadle_pressure);
-                // negative (gauge) commands act as 0
-                let over = inputs.pressure_override.get(k).copied().flatten().map(|p| p.max(0.0));
-                let cmd = self.brakes.wheel_end_command(axle_command.max(0.0), over)?;
-                dx[ob] = self.brakes.chamber_rate(i, cmd, p_ch);
-            }
-            // Suspension forces in the axle frame, as the static roll model (Kang 2001 eqs.
-            // 3.1, 3.6-3.7): each spring pushes along the axle normal n = (0, -sin, cos)
-            // (heading frame) on the line through its body-fixed point; the roll-centre link
-            // (a body-fixed point the axle follows horizontally) carries the rest of the
-            // lateral force along the axle t = (0, cos, sin). The same lines act on body and
-            // axle (action = reaction), so the suspension puts no net roll moment on the
-            // vehicle. Moments on the axle are about its centre, lever arms from the body
-            // points' heading-frame positions relative to the roll centre.
-            let (sa, ca) = phia.sin_cos();
-            let rc_pt = [gm.x_rel, 0.0, gm.z_rc_rel];
-            let rc_h = body_to_heading(b, rc_pt);
-            let rc_above_axle = x[lay.body(b) + 2] + mat_vec(&rot[b], rc_pt)[2] - za;
-            let mut spring_lateral = 0.0;
-            let mut spring_vertical = 0.0;
-            for s in 0..2 {
-                let f = spring_force[i][s];
-                spring_lateral -= f * sa;
-                spring_vertical += f * ca;
-                add6(&mut gen[b], wrench(heading_to_body(b, [0.0, -f * sa, f * ca]), top_pts[i][s]));
-                let pt = body_to_heading(b, top_pts[i][s]);
-                let (y_rel, z_rel) = (pt[1] - rc_h[1], rc_above_axle + pt[2] - rc_h[2]);
-                roll_m -= f * (y_rel * ca + z_rel * sa);
-            }
-            // roll-centre link force along the axle: the axle's lateral balance (its lateral
-            // inertia is in the body's mass matrix; its moment is added once the body
-            // accelerations are known, below)
-            let link = (fy_sum - spring_lateral) / ca;
-            add6(&mut gen[b], wrench(heading_to_body(b, [0.0, link * ca, link * sa]), rc_pt));
-            roll_m += za * fy_sum + rc_above_axle * link * ca;
-            axle_link[i] = (rc_above_axle, roll_m);
-            dx[oa] = zad;
-            dx[oa + 1] = phiad;
-            dx[oa + 2] = (fz_sum - spring_vertical - link * sa) / a.unsprung_mass - G;
+    /// Steps 5-7 for axle `i`: its two tire contacts (forces on the body), wheel spins and
+    /// brake chambers, then the axle's suspension and link forces and its bounce.
+    #[allow(clippy::too_many_arguments)]
+    fn axle_with_wheels(
+        &self,
+        i: usize,
+        state: &StateView,
+        kin: &[BodyKinematics; 2],
+        inputs: &VehicleInputs,
+        drive: Drive,
+        springs: &SpringForces,
+        eq: &mut SprungEquations,
+        wheels: &mut WheelResults,
+        rates: &mut StateRates,
+    ) -> Result<AxleLink, ModelError> {
+        let a = &self.params.axles[i];
+        let b = self.geom[i].body;
+        let axle = state.axle(i);
+        let steer = if a.steered { inputs.steer } else { 0.0 };
+        let steer_sin_cos = steer.sin_cos();
+        let mut wheel_end = |s: usize| -> Result<WheelContact, ModelError> {
+            let k = 2 * i + s;
+            let omega = state.wheel_spin(k);
+            let c = self.tire_contact(i, s, &axle, &kin[b], steer_sin_cos, omega);
+            apply_tire_forces(&mut eq.force[b], &kin[b], &c);
+            wheels.record(k, &c);
+            let p_ch = state.chamber_pressure(k);
+            rates.set_wheel_spin_acceleration(k, self.wheel_spin_acceleration(a, k, &c, omega, p_ch, drive));
+            rates.set_chamber_pressure_rate(k, self.brake_chamber_rate(i, k, inputs, p_ch)?);
+            Ok(c)
+        };
+        let contacts = [wheel_end(0)?, wheel_end(1)?];
+        Ok(self.axle_forces(i, &axle, &kin[b], &contacts, springs, &mut eq.force[b], rates))
+    }
+
+    /// Step 5, tire contact and slip of wheel end `2 i + s` (all its tires): normal load from
+    /// the tire deflection, slips from the wheel-centre velocity and the spin `omega`, forces
+    /// from the tire model; `steer_sin_cos` of the axle's road-wheel angle.
+    pub(crate) fn tire_contact(&self, i: usize, s: usize, axle: &AxleState, body: &BodyKinematics, steer_sin_cos: (f64, f64), omega: f64) -> WheelContact {
+        let p = &self.params;
+        let (a, gm) = (&p.axles[i], &self.geom[i]);
+        let (r0, kt, ct) = (p.tire.free_radius, p.tire.vertical_stiffness, p.tire.vertical_damping);
+        let (sd, cd) = steer_sin_cos;
+        let nt = a.tires_per_wheel_end as f64;
+        let yw = side_offset(a.track, s);
+        let zw = axle.height + yw * axle.roll.sin();
+        let zw_rate = axle.height_rate + yw * axle.roll.cos() * axle.roll_rate;
+        let defl = r0 - zw;
+        let fz = if defl > 0.0 { (nt * (kt * defl - ct * zw_rate)).max(0.0) } else { 0.0 };
+        // the contact lies under the cambered wheel's lowest point: the wheel centre plus its
+        // height times sin(roll) (rigid-disc kinematics, Kang 2001 eq. 3.6's R_i theta_ui term)
+        let roll_moment = (yw * axle.roll.cos() + zw * axle.roll.sin()) * fz;
+        // wheel-centre velocity over ground in the heading frame
+        let vh = body.body_to_heading(body.point_velocity([gm.x_rel, yw, gm.z_centre_rel]));
+        let vx = cd * vh[0] + sd * vh[1];
+        let vy = -sd * vh[0] + cd * vh[1];
+        let rolling_radius = r0 - defl.max(0.0) / 3.0;
+        let vref = vx.abs().max(p.tire.low_speed);
+        let slip = (omega * rolling_radius - vx) / vref;
+        let slip_angle = (-vy / vref).atan();
+        // Right-side tires are mounted mirrored (MF-Tyre TYRESIDE = RIGHT): the tire sees the
+        // mirrored slip angle and its Fy, Mz are mirrored back, so ply-steer and conicity
+        // shifts of the .tir cancel between the sides.
+        let (fx_t, fy_t, mz_t) = if s == 0 {
+            self.tire.forces(fz / nt, slip, slip_angle, self.mu)
+        } else {
+            let (fx_m, fy_m, mz_m) = self.tire.forces(fz / nt, slip, -slip_angle, self.mu);
+            (fx_m, -fy_m, -mz_m)
+        };
+        let (fx, fy, mz) = (nt * fx_t, nt * fy_t, nt * mz_t);
+        let force_heading = [cd * fx - sd * fy, sd * fx + cd * fy];
+        WheelContact { fz, roll_moment, slip, slip_angle, rolling_radius, fx, mz, force_heading, ground_point: [gm.x_rel, yw, gm.z_ground_rel] }
+    }
+
+    /// Step 6a, wheel spin: `I_w omega' = T_drive - (T_brake + Crr Fz r_e) tanh(omega / 0.5) - Fx r_e`.
+    pub(crate) fn wheel_spin_acceleration(&self, a: &AxleParams, k: usize, c: &WheelContact, omega: f64, chamber_pressure: f64, drive: Drive) -> f64 {
+        let t_brake = self.brakes.torque(k, chamber_pressure);
+        let spin_sign = (omega / 0.5).tanh();
+        let t_rr = self.params.tire.rolling_resistance * c.fz * c.rolling_radius;
+        let t_drive = if a.driven && drive.wheel_ends > 0 { drive.torque / drive.wheel_ends as f64 } else { 0.0 };
+        (t_drive - (t_brake + t_rr) * spin_sign - c.fx * c.rolling_radius) / a.spin_inertia
+    }
+
+    /// Step 6b, brake chamber of wheel end `k` on axle `i`: the delayed treadle (or the ABS
+    /// override) through the chamber lag.
+    pub(crate) fn brake_chamber_rate(&self, i: usize, k: usize, inputs: &VehicleInputs, chamber_pressure: f64) -> Result<f64, ModelError> {
+        let axle_command = inputs.delayed_treadle.get(i).copied().unwrap_or(inputs.treadle_pressure);
+        // negative (gauge) commands act as 0
+        let over = inputs.pressure_override.get(k).copied().flatten().map(|p| p.max(0.0));
+        let cmd = self.brakes.wheel_end_command(axle_command.max(0.0), over)?;
+        Ok(self.brakes.chamber_rate(i, cmd, chamber_pressure))
+    }
+
+    /// Step 7, axle forces of axle `i` (Kang 2001 eqs. 3.1, 3.6-3.7): the springs push along
+    /// the axle normal n = (0, -sin, cos) (heading frame) on the line through their body-fixed
+    /// points, the roll-centre link carries the rest of the lateral force along the axle
+    /// t = (0, cos, sin); the same lines act on body and axle (action = reaction). Adds them to
+    /// the body's generalised `force`, sets the axle's bounce rates and returns the roll
+    /// moment without the axle's lateral inertia (known after the kingpin solve).
+    pub(crate) fn axle_forces(&self, i: usize, axle: &AxleState, body: &BodyKinematics, contacts: &[WheelContact; 2], springs: &SpringForces, force: &mut [f64; 6], rates: &mut StateRates) -> AxleLink {
+        let gm = &self.geom[i];
+        let (mut fz_sum, mut roll_m, mut fy_sum) = (0.0, 0.0, 0.0);
+        for c in contacts {
+            fz_sum += c.fz;
+            roll_m += c.roll_moment;
+            fy_sum += c.force_heading[1];
         }
+        let (sa, ca) = axle.roll.sin_cos();
+        let rc_pt = gm.roll_centre();
+        let rc_h = body.body_to_heading(rc_pt);
+        let rc_above_axle = body.position[2] + mat_vec(&body.rotation, rc_pt)[2] - axle.height;
+        let mut spring_lateral = 0.0;
+        let mut spring_vertical = 0.0;
+        for s in 0..2 {
+            let f = springs.force[s];
+            spring_lateral -= f * sa;
+            spring_vertical += f * ca;
+            add6(force, wrench(body.heading_to_body([0.0, -f * sa, f * ca]), springs.top[s]));
+            // moments on the axle about its centre, lever arms from the spring points'
+            // heading-frame positions relative to the roll centre
+            let pt = body.body_to_heading(springs.top[s]);
+            let (y_rel, z_rel) = (pt[1] - rc_h[1], rc_above_axle + pt[2] - rc_h[2]);
+            roll_m -= f * (y_rel * ca + z_rel * sa);
+        }
+        // roll-centre link force along the axle: the axle's lateral balance (its lateral
+        // inertia is in the body's mass matrix)
+        let link = (fy_sum - spring_lateral) / ca;
+        add6(force, wrench(body.heading_to_body([0.0, link * ca, link * sa]), rc_pt));
+        roll_m += axle.height * fy_sum + rc_above_axle * link * ca;
+        let m_a = self.params.axles[i].unsprung_mass;
+        rates.set_axle_bounce(i, axle.height_rate, axle.roll_rate, (fz_sum - spring_vertical - link * sa) / m_a - G);
+        AxleLink { rc_above_axle, roll_moment: roll_m }
+    }
 
-        // --- aerodynamic drag on the tractor at its c.g.
-        // (along the heading-frame forward velocity of the c.g.: still air, flat road)
-        let vh0 = body_to_heading(0, vel[0]);
-        let drag = 0.5 * p.aero.air_density * p.aero.drag_area * vh0[0] * vh0[0].abs();
-        add6(&mut gen[0], wrench(heading_to_body(0, [-drag, 0.0, 0.0]), [0.0; 3]));
+    /// Step 8, aerodynamic drag on the tractor at its c.g., along the heading-frame forward
+    /// velocity of the c.g. (still air, flat road).
+    fn aerodynamic_drag(&self, tractor: &BodyKinematics, force: &mut [f64; 6]) {
+        let vh0 = tractor.body_to_heading(tractor.velocity);
+        let drag = 0.5 * self.params.aero.air_density * self.params.aero.drag_area * vh0[0] * vh0[0].abs();
+        add6(force, wrench(tractor.heading_to_body([-drag, 0.0, 0.0]), [0.0; 3]));
+    }
 
-        // --- fifth-wheel roll coupling (torque about the trailer's x axis)
-        let roll_rel = x[lay.body(1) + 3] - x[lay.body(0) + 3];
-        let roll_rate_rel = omg[1][0] - omg[0][0];
-        let m_fw = -p.fifth_wheel.roll_stiffness * roll_rel - p.fifth_wheel.roll_damping * roll_rate_rel;
-        let tau_earth = scale(m_fw, [rot[1][0][0], rot[1][1][0], rot[1][2][0]]);
-        gen[1][3] += m_fw;
-        let tau1 = mat_t_vec(&rot[0], scale(-1.0, tau_earth));
-        gen[0][3] += tau1[0];
-        gen[0][4] += tau1[1];
-        gen[0][5] += tau1[2];
+    /// Step 9, fifth-wheel roll coupling: the torsional spring-damper about the trailer's x
+    /// axis on the relative (Euler) roll, and its reaction on the tractor.
+    pub(crate) fn fifth_wheel_roll(&self, kin: &[BodyKinematics; 2]) -> FifthWheelRoll {
+        let fw = &self.params.fifth_wheel;
+        let roll_rel = kin[1].euler[0] - kin[0].euler[0];
+        let roll_rate_rel = kin[1].angular_velocity[0] - kin[0].angular_velocity[0];
+        let m_fw = -fw.roll_stiffness * roll_rel - fw.roll_damping * roll_rate_rel;
+        let r1 = &kin[1].rotation;
+        let tau_earth = scale(m_fw, [r1[0][0], r1[1][0], r1[2][0]]);
+        FifthWheelRoll { trailer_x: m_fw, tractor: mat_t_vec(&kin[0].rotation, scale(-1.0, tau_earth)) }
+    }
 
-        // --- kingpin constraint: solve for the force lambda (earth frame) on the trailer
+    /// Step 10, the kingpin constraint: the force lambda (earth frame, on the trailer) from
+    /// `(G1 + G2) lambda = a_k1,free - a_k2,free + 2 wc e' + wc^2 e` (Baumgarte), and each
+    /// body's rates with it.
+    pub(crate) fn kingpin_constraint(&self, kin: &[BodyKinematics; 2], eq: &SprungEquations) -> Result<KingpinSolution, ModelError> {
         let lu = [
-            Lu6::new(&mm[0]).ok_or(ModelError::Singular { what: "tractor mass" })?,
-            Lu6::new(&mm[1]).ok_or(ModelError::Singular { what: "trailer mass" })?,
+            Lu6::new(&eq.mass_matrix[0]).ok_or(ModelError::Singular { what: "tractor mass" })?,
+            Lu6::new(&eq.mass_matrix[1]).ok_or(ModelError::Singular { what: "trailer mass" })?,
         ];
         let mut a_free = [[0.0; 3]; 2];
         let mut gmat = [[0.0; 9]; 2];
@@ -543,87 +825,73 @@ impl<T: TireForceModel> VehicleModel<T> {
         let mut kp_vel = [[0.0; 3]; 2];
         let mut nudot_free = [[0.0; 6]; 2];
         for b in 0..2 {
-            let r = self.kingpin[b];
-            nudot_free[b] = lu[b].solve(&gen[b]);
-            a_free[b] = mat_vec(&rot[b], point_accel(&nudot_free[b], omg[b], vel[b], r));
-            let ob = lay.body(b);
-            kp_pos[b] = add([x[ob], x[ob + 1], x[ob + 2]], mat_vec(&rot[b], r));
-            kp_vel[b] = mat_vec(&rot[b], add(vel[b], cross(omg[b], r)));
+            let (r, rot) = (self.kingpin[b], &kin[b].rotation);
+            nudot_free[b] = lu[b].solve(&eq.force[b]);
+            a_free[b] = mat_vec(rot, kin[b].point_accel(&nudot_free[b], r));
+            kp_pos[b] = add(kin[b].position, mat_vec(rot, r));
+            kp_vel[b] = mat_vec(rot, kin[b].point_velocity(r));
             // G = R J M^-1 J^T R^T, column j from a unit earth force e_j
             for j in 0..3 {
                 let mut e = [0.0; 3];
                 e[j] = 1.0;
-                let fb = mat_t_vec(&rot[b], e);
-                let sol = lu[b].solve(&wrench(fb, r));
-                let acc = add([sol[0], sol[1], sol[2]], cross([sol[3], sol[4], sol[5]], r));
-                let ae = mat_vec(&rot[b], acc);
+                let sol = lu[b].solve(&wrench(mat_t_vec(rot, e), r));
+                let ae = mat_vec(rot, add([sol[0], sol[1], sol[2]], cross([sol[3], sol[4], sol[5]], r)));
                 for i in 0..3 {
                     gmat[b][i * 3 + j] = ae[i];
                 }
             }
         }
-        let wc = p.fifth_wheel.constraint_frequency;
+        let wc = self.params.fifth_wheel.constraint_frequency;
         let err = sub(kp_pos[0], kp_pos[1]);
         let err_rate = sub(kp_vel[0], kp_vel[1]);
         let mut a3 = [0.0; 9];
-        let mut rhs = [0.0; 3];
+        let mut lambda = [0.0; 3];
         for i in 0..3 {
             for j in 0..3 {
                 a3[i * 3 + j] = gmat[0][i * 3 + j] + gmat[1][i * 3 + j];
             }
-            rhs[i] = a_free[0][i] - a_free[1][i] + 2.0 * wc * err_rate[i] + wc * wc * err[i];
+            lambda[i] = a_free[0][i] - a_free[1][i] + 2.0 * wc * err_rate[i] + wc * wc * err[i];
         }
-        if !solve_in_place(3, &mut a3, &mut rhs) {
+        if !solve_in_place(3, &mut a3, &mut lambda) {
             return Err(ModelError::Singular { what: "kingpin constraint" });
         }
-        let lambda = rhs;
-        let mut body_accel = [[0.0; 3]; 2];
         let mut nudot = [[0.0; 6]; 2];
         for b in 0..2 {
             let sign = if b == 0 { -1.0 } else { 1.0 };
-            let fb = mat_t_vec(&rot[b], scale(sign, lambda));
-            let corr = lu[b].solve(&wrench(fb, self.kingpin[b]));
-            let o = lay.body(b);
+            let corr = lu[b].solve(&wrench(mat_t_vec(&kin[b].rotation, scale(sign, lambda)), self.kingpin[b]));
             for k in 0..6 {
                 nudot[b][k] = nudot_free[b][k] + corr[k];
-                dx[o + 6 + k] = nudot[b][k];
             }
-            body_accel[b] = add([nudot[b][0], nudot[b][1], nudot[b][2]], cross(omg[b], vel[b]));
         }
-
-        // --- axle roll: the axle's lateral inertia acts at its centre, `rc_above_axle` below
-        // the roll-centre link that accelerates it (heading-frame lateral acceleration of the
-        // roll-centre point)
-        for (i, a) in p.axles.iter().enumerate() {
-            let gm = &self.geom[i];
-            let b = gm.body;
-            let r = [gm.x_rel, 0.0, gm.z_rc_rel];
-            let ay = body_to_heading(b, point_accel(&nudot[b], omg[b], vel[b], r))[1];
-            let (rc_above_axle, roll_m) = axle_link[i];
-            dx[lay.axle(i) + 3] = (roll_m - rc_above_axle * a.unsprung_mass * ay) / a.roll_inertia;
-        }
-
-        // --- cargo loop filter: actual tank-origin kinematic acceleration (tank frame)
-        let tank_accel = point_accel(&nudot[1], omg[1], vel[1], self.tank_origin);
-        let tau_f = p.tank.loop_filter_time_constant;
-        for k in 0..3 {
-            dx[cf + k] = (tank_accel[k] - x[cf + k]) / tau_f;
-        }
-        for &v in &dx {
-            check_finite("state derivative", v)?;
-        }
-        Ok(Evaluation {
-            state_dot: dx,
-            wheel_fz,
-            wheel_slip,
-            wheel_slip_angle: wheel_alpha,
-            wheel_rolling_radius: wheel_r_eff,
-            wheel_force,
-            body_accel,
-            kingpin_force: lambda,
-            cargo,
-            tank_accel,
-            drive_torque,
-        })
+        Ok(KingpinSolution { force: lambda, nudot })
     }
+
+    /// Step 11, axle roll: the axle's lateral inertia acts at its centre, `rc_above_axle`
+    /// below the roll-centre link that accelerates it (heading-frame lateral acceleration of
+    /// the roll-centre point).
+    pub(crate) fn axle_roll(&self, kin: &[BodyKinematics; 2], nudot: &[[f64; 6]; 2], links: &[AxleLink], rates: &mut StateRates) {
+        for (i, ((a, gm), link)) in self.params.axles.iter().zip(&self.geom).zip(links).enumerate() {
+            let body = &kin[gm.body];
+            let ay = body.body_to_heading(body.point_accel(&nudot[gm.body], gm.roll_centre()))[1];
+            rates.set_axle_roll_acceleration(i, (link.roll_moment - link.rc_above_axle * a.unsprung_mass * ay) / a.roll_inertia);
+        }
+    }
+
+    /// Step 12, cargo loop filter: `a_f' = (a_tank - a_f) / tau_f` with the actual
+    /// tank-origin kinematic acceleration (tank frame), which it returns.
+    pub(crate) fn cargo_filter(&self, state: &StateView, trailer: &BodyKinematics, nudot: &[f64; 6], rates: &mut StateRates) -> V3 {
+        let tank_accel = trailer.point_accel(nudot, self.tank_origin);
+        let tau_f = self.params.tank.loop_filter_time_constant;
+        let filtered = state.cargo_filter();
+        rates.set_cargo_filter_rate([(tank_accel[0] - filtered[0]) / tau_f, (tank_accel[1] - filtered[1]) / tau_f, (tank_accel[2] - filtered[2]) / tau_f]);
+        tank_accel
+    }
+}
+
+/// Tire forces on the body: Fx at the ground point and the aligning moment (Fy reaches the
+/// body through the roll-centre link, [`VehicleModel::axle_forces`]).
+fn apply_tire_forces(force: &mut [f64; 6], body: &BodyKinematics, c: &WheelContact) {
+    add6(force, wrench(body.heading_to_body([c.force_heading[0], 0.0, 0.0]), c.ground_point));
+    let mzb = body.heading_to_body([0.0, 0.0, c.mz]);
+    add6(force, [0.0, 0.0, 0.0, mzb[0], mzb[1], mzb[2]]);
 }

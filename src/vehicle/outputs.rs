@@ -1,9 +1,12 @@
-//! Named outputs of the dynamic model (issue 5 item 9 names), computed from a state and its
-//! evaluation. Shared by the native runner and the FMI layer.
+//! Named outputs of the dynamic model (the FMU's output variables), computed from a state and
+//! its evaluation through the state's named blocks. Shared by the native runner and the FMI
+//! layer.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::vehicle::model::{Evaluation, VehicleModel};
 use crate::vehicle::params::Unit;
+use crate::vehicle::state::StateView;
 use crate::vehicle::tire_force::TireForceModel;
 
 /// A wheel is lifted off below this normal load, N.
@@ -144,14 +147,15 @@ pub fn output_names(n_wheels: usize) -> Vec<String> {
 
 /// Output values (see [`output_names`]); `static_fz` are the wheel loads at t = 0 for the DLF.
 pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: &Evaluation, static_fz: &[f64]) -> Vec<f64> {
-    let lay = model.layout;
-    let o1 = lay.body(0);
-    let o2 = lay.body(1);
-    let d = &ev.state_dot;
+    let state = StateView::new(model.layout(), x);
+    // the derivative in the same layout: each block holds the rates of the state's
+    let rates = StateView::new(model.layout(), &ev.state_dot);
+    let (tractor, trailer) = (state.body(0), state.body(1));
+    let tractor_rate = rates.body(0);
     let nw = ev.wheel_fz.len();
     let (mut left, mut right) = (0.0, 0.0);
     let (mut left_up, mut right_up) = (true, true);
-    for (i, a) in model.params.axles.iter().enumerate() {
+    for (i, a) in model.params().axles.iter().enumerate() {
         if a.unit == Unit::Trailer {
             left += ev.wheel_fz[2 * i];
             right += ev.wheel_fz[2 * i + 1];
@@ -163,14 +167,14 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
     let mut v = vec![
         ev.body_accel[0][1],
         ev.body_accel[1][1],
-        d[o1 + 5],
-        d[o2 + 5],
-        x[o1 + 3],
-        x[o2 + 3],
-        x[o1 + 5] - x[o2 + 5],
-        (d[o1].powi(2) + d[o1 + 1].powi(2)).sqrt(),
-        x[o1],
-        x[o1 + 1],
+        tractor_rate.euler[2],
+        rates.body(1).euler[2],
+        tractor.euler[0],
+        trailer.euler[0],
+        tractor.euler[2] - trailer.euler[2],
+        (tractor_rate.position[0].powi(2) + tractor_rate.position[1].powi(2)).sqrt(),
+        tractor.position[0],
+        tractor.position[1],
         ltr,
         ev.cargo.cg[0],
         ev.cargo.cg[1],
@@ -178,7 +182,7 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
         if left_up || right_up { 1.0 } else { 0.0 },
     ];
     for k in 0..nw {
-        v.push(x[lay.wheel(k)]);
+        v.push(state.wheel_spin(k));
     }
     v.extend_from_slice(&ev.wheel_slip);
     v.extend_from_slice(&ev.wheel_fz);
@@ -187,11 +191,11 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
     }
     // m/s, circumferential speed omega * effective rolling radius (= forward speed when free rolling)
     for k in 0..nw {
-        v.push(x[lay.wheel(k)] * ev.wheel_rolling_radius[k]);
+        v.push(state.wheel_spin(k) * ev.wheel_rolling_radius[k]);
     }
     // Pa, brake chamber pressure (gauge)
     for k in 0..nw {
-        v.push(x[lay.brake(k)]);
+        v.push(state.chamber_pressure(k));
     }
     v
 }
