@@ -9,6 +9,7 @@ use tankdyn::simulation::setup::{build_model, ModelSources};
 use tankdyn::slosh::loads::CargoMode;
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::VehicleInputs;
+use tankdyn::vehicle::state::{BodyState, StateMut, StateView};
 use tankdyn::vehicle::tire_force::TireForceModel;
 
 fn benches(c: &mut Criterion) {
@@ -16,18 +17,20 @@ fn benches(c: &mut Criterion) {
     for (label, mode) in [("quasi_static", CargoMode::QuasiStatic), ("rigid", CargoMode::Rigid)] {
         let m = build_model(ModelSources::read(None, "circular").unwrap(), 0.5, 1000.0, mode, man.mu, man.speed_mode).unwrap();
         let mut x = initial_state(&m, man.speed).unwrap();
-        x[m.layout.body(0) + 11] = 0.05; // some yaw rate so nothing is trivially zero
+        // some yaw rate so nothing is trivially zero
+        let tractor = StateView::new(m.layout(), &x).body(0);
+        StateMut::new(m.layout(), &mut x).set_body(0, &BodyState { angular_velocity: [tractor.angular_velocity[0], tractor.angular_velocity[1], 0.05], ..tractor });
         let u = VehicleInputs::new(0.01, 68.95e3);
         c.bench_function(&format!("rhs_{label}"), |b| b.iter(|| black_box(m.derivatives(0.0, black_box(&x), &u).unwrap())));
         if mode == CargoMode::QuasiStatic {
             c.bench_function("cargo_evaluate_quasi_static", |b| {
-                b.iter(|| black_box(m.cargo.state(black_box([0.3, 1.5, -0.1]), 0.02, 0.001).unwrap()))
+                b.iter(|| black_box(m.cargo().state(black_box([0.3, 1.5, -0.1]), 0.02, 0.001).unwrap()))
             });
             c.bench_function("tires_12_wheel_ends", |b| {
                 b.iter(|| {
                     let mut s = 0.0;
                     for k in 0..12 {
-                        let (fx, fy, _) = TireForceModel::forces(&m.tire, black_box(14e3 + 100.0 * k as f64), -0.01, 0.01, 1.0);
+                        let (fx, fy, _) = TireForceModel::forces(m.tire(), black_box(14e3 + 100.0 * k as f64), -0.01, 0.01, 1.0);
                         s += fx + fy;
                     }
                     black_box(s)

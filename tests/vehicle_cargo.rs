@@ -7,6 +7,7 @@ use tankdyn::slosh::tank3d::Tank;
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
 use tankdyn::vehicle::params::VehicleParams;
+use tankdyn::vehicle::state::StateView;
 use tankdyn::vehicle::tire::magic_formula::MagicFormula;
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
@@ -36,7 +37,7 @@ fn turn(m: &VehicleModel<MagicFormula>, t_end: f64) -> (Vec<f64>, f64) {
     while t < t_end - 1e-9 {
         rk4_integrate(&mut f, t, t + 0.02, &mut x, 0.001).unwrap();
         t += 0.02;
-        peak = peak.max(x[m.layout.body(1) + 3].abs());
+        peak = peak.max(StateView::new(m.layout(), &x).body(1).euler[0].abs());
     }
     (x, peak)
 }
@@ -48,18 +49,17 @@ fn quasi_static_liquid_equilibrium_loop_and_rigid_comparison() {
     let ev = liquid.evaluate(0.0, &x0, &steer(0.0)).unwrap();
     let weight = liquid.total_mass() * G;
     let sum: f64 = ev.wheel_fz.iter().sum();
-    println!("liquid 0.5: cargo {:.1} kg, sum Fz / weight - 1 = {:e}", liquid.cargo.mass(), sum / weight - 1.0);
+    println!("liquid 0.5: cargo {:.1} kg, sum Fz / weight - 1 = {:e}", liquid.cargo().mass(), sum / weight - 1.0);
     assert!((sum / weight - 1.0).abs() < 1e-6);
 
     let (x_liq, peak_liq) = turn(&liquid, 8.0);
     // loop closure: in the steady turn the filtered acceleration equals the actual one, and the
     // c.g. used equals a fresh cargo evaluation at the actual acceleration (a converged fixed point)
     let ev = liquid.evaluate(8.0, &x_liq, &steer(8.0)).unwrap();
-    let lay = liquid.layout;
-    let cf = lay.cargo_filter();
-    let filt = [x_liq[cf], x_liq[cf + 1], x_liq[cf + 2]];
-    let o2 = lay.body(1);
-    let fresh = liquid.cargo.state(ev.tank_accel, x_liq[o2 + 3], x_liq[o2 + 4]).unwrap();
+    let state = StateView::new(liquid.layout(), &x_liq);
+    let filt = state.cargo_filter();
+    let [roll, pitch, _] = state.body(1).euler;
+    let fresh = liquid.cargo().state(ev.tank_accel, roll, pitch).unwrap();
     let da = (0..3).fold(0.0f64, |m, k| m.max((filt[k] - ev.tank_accel[k]).abs()));
     let dcg = (0..3).fold(0.0f64, |m, k| m.max((fresh.cg[k] - ev.cargo.cg[k]).abs()));
     println!("steady turn: tank accel {:?} m/s2, filter error {da:e} m/s2, c.g. fixed-point error {dcg:e} m, c.g. {:?}", ev.tank_accel, ev.cargo.cg);
@@ -69,7 +69,7 @@ fn quasi_static_liquid_equilibrium_loop_and_rigid_comparison() {
 
     let rigid = model(cargo(0.5, CargoMode::Rigid), 0.02);
     let (x_rig, peak_rig) = turn(&rigid, 8.0);
-    let (roll_liq, roll_rig) = (x_liq[o2 + 3], x_rig[o2 + 3]);
+    let (roll_liq, roll_rig) = (state.body(1).euler[0], StateView::new(rigid.layout(), &x_rig).body(1).euler[0]);
     println!("trailer roll steady: liquid {roll_liq:.5} rad, rigid {roll_rig:.5} rad; peaks {peak_liq:.5} / {peak_rig:.5}");
     assert!(roll_liq > roll_rig * 1.02, "the shifting liquid must roll the trailer more");
 

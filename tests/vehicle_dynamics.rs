@@ -4,6 +4,7 @@ use tankdyn::vehicle::cargo_link::{CargoState, FixedCargo};
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
 use tankdyn::vehicle::params::{Unit, VehicleParams};
+use tankdyn::vehicle::state::StateView;
 use tankdyn::vehicle::bodies::solve_in_place;
 use tankdyn::vehicle::tire::magic_formula::MagicFormula;
 use tankdyn::vehicle::tire_force::TireForceModel;
@@ -52,24 +53,24 @@ fn run(m: &VehicleModel<Tire>, x: &mut Vec<f64>, t_end: f64, h: f64, inputs: &dy
 fn straight_running_at_constant_speed_stays_straight() {
     let m = model(SpeedMode::Constant { target: 25.0 }, 20_000.0, 1.0);
     let mut x = initial_state(&m, 25.0).unwrap();
-    let lay = m.layout;
     run(&m, &mut x, 5.0, 0.002, &|_| VehicleInputs::new(0.0, 0.0));
     let ev = m.evaluate(5.0, &x, &VehicleInputs::new(0.0, 0.0)).unwrap();
-    let d = &ev.state_dot;
-    let lateral_rate = d[lay.body(0) + 1];
-    let lateral_rate2 = d[lay.body(1) + 1];
-    let u = x[lay.body(0) + 6];
-    println!("after 5 s: Y {} m, dY/dt {lateral_rate} m/s, trailer dY/dt {lateral_rate2}, u {u}, X {}", x[1], x[0]);
+    let d = StateView::new(m.layout(), &ev.state_dot);
+    let lateral_rate = d.body(0).position[1];
+    let lateral_rate2 = d.body(1).position[1];
+    let tractor = StateView::new(m.layout(), &x).body(0);
+    let u = tractor.velocity[0];
+    println!("after 5 s: Y {} m, dY/dt {lateral_rate} m/s, trailer dY/dt {lateral_rate2}, u {u}, X {}", tractor.position[1], tractor.position[0]);
     assert!(lateral_rate.abs() < 1e-3 && lateral_rate2.abs() < 1e-3);
-    assert!(x[lay.body(0) + 1].abs() < 5e-3);
+    assert!(tractor.position[1].abs() < 5e-3);
     assert!((u - 25.0).abs() < 0.01, "speed {u}");
 }
 
 /// Body-frame yaw rate of the tractor and trailer (rad/s) and articulation (tractor yaw - trailer yaw).
 fn yaw_state(m: &VehicleModel<Tire>, x: &[f64]) -> (f64, f64, f64) {
-    let lay = m.layout;
     let d = m.derivatives(0.0, x, &VehicleInputs::new(0.0, 0.0)).unwrap();
-    (d[lay.body(0) + 5], d[lay.body(1) + 5], x[lay.body(0) + 5] - x[lay.body(1) + 5])
+    let (d, x) = (StateView::new(m.layout(), &d), StateView::new(m.layout(), x));
+    (d.body(0).euler[2], d.body(1).euler[2], x.body(0).euler[2] - x.body(1).euler[2])
 }
 
 fn ramp(t: f64, t0: f64, dur: f64, value: f64) -> f64 {
@@ -83,9 +84,9 @@ fn ramp(t: f64, t0: f64, dur: f64, value: f64) -> f64 {
 /// loads of the nonlinear model, acting a pneumatic trail behind the axle.
 /// Returns (yaw rate rad/s, articulation rad, tractor lateral velocity m/s).
 fn linear_steady_state(m: &VehicleModel<Tire>, static_fz: &[f64], u: f64, delta: f64) -> (f64, f64, f64) {
-    let p = &m.params;
-    let tire = &m.tire;
-    let cargo = m.cargo.state([0.0; 3], 0.0, 0.0).unwrap();
+    let p = m.params();
+    let tire = m.tire();
+    let cargo = m.cargo().state([0.0; 3], 0.0, 0.0).unwrap();
     let mut m1 = p.tractor.mass;
     let mut s1 = p.tractor.mass * p.tractor.cg_x;
     let mut m2 = p.trailer.mass + cargo.mass;
@@ -172,10 +173,9 @@ fn low_speed_path_radius_matches_kinematics() {
     let (r_kin, gamma_kin, v_kin) = linear_steady_state(&m, &fz0, u_kin, delta);
     // radius of the tractor c.g. path in the kinematic limit
     let expected = (u_kin * u_kin + v_kin * v_kin).sqrt() / r_kin;
-    let lay = m.layout;
-    let o = lay.body(0);
     let (r1, _, gamma) = yaw_state(&m, &x);
-    let radius = (x[o + 6].powi(2) + x[o + 7].powi(2)).sqrt() / r1;
+    let velocity = StateView::new(m.layout(), &x).body(0).velocity;
+    let radius = (velocity[0].powi(2) + velocity[1].powi(2)).sqrt() / r1;
     let rel = (radius - expected) / expected;
     println!("low speed: c.g. radius {radius:.3} m, kinematic {expected:.3} m (tractor-only L_eff/tan {simple:.3}), rel {rel:.5}; articulation {gamma:.5} vs {gamma_kin:.5} rad");
     assert!(rel.abs() < 0.01, "rel {rel}");
@@ -224,8 +224,8 @@ fn run_sampled(
 }
 
 fn forward_speed(m: &VehicleModel<Tire>, x: &[f64]) -> f64 {
-    let o = m.layout.body(0);
-    (x[o + 6].powi(2) + x[o + 7].powi(2)).sqrt()
+    let velocity = StateView::new(m.layout(), x).body(0).velocity;
+    (velocity[0].powi(2) + velocity[1].powi(2)).sqrt()
 }
 
 /// Peak and sliding (kappa = -1) longitudinal friction coefficients of the tire at `fz`.
@@ -250,29 +250,30 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
     run_sampled(&m, &mut x, 3.0, 0.002, 0.01, &|_| VehicleInputs::new(0.0, treadle), &mut |t, s| {
         let ev = m.evaluate(t, s, &VehicleInputs::new(0.0, treadle)).unwrap();
         if t > 2.0 {
-            let torque: f64 = (0..m.params.axles.len())
+            let (chambers, pushout) = (StateView::new(m.layout(), s), m.params().brake_pushout_pressure);
+            let torque: f64 = (0..m.params().axles.len())
                 .flat_map(|i| {
-                    let a = &m.params.axles[i];
-                    (0..2).map(move |k| a.brake_gain * (s[m.layout.brake(2 * i + k)] - m.params.brake_pushout_pressure).max(0.0))
+                    let a = &m.params().axles[i];
+                    (0..2).map(move |k| a.brake_gain * (chambers.chamber_pressure(2 * i + k) - pushout).max(0.0))
                 })
                 .sum();
             let fz: f64 = ev.wheel_fz.iter().sum();
             let v = forward_speed(&m, s);
-            let drag = 0.5 * m.params.aero.air_density * m.params.aero.drag_area * v * v;
+            let drag = 0.5 * m.params().aero.air_density * m.params().aero.drag_area * v * v;
             // the wheels' spin inertia decelerates with the vehicle (omega' = v'/r): it adds
             // sum J / r^2 (about 2 t, 5 % of the mass) to the mass the brake torques decelerate
-            let r = m.params.tire.free_radius - 0.015;
-            let spin_mass: f64 = m.params.axles.iter().map(|a| 2.0 * a.spin_inertia / (r * r)).sum();
-            let expected = (torque / r + m.params.tire.rolling_resistance * fz + drag) / (mass + spin_mass);
+            let r = m.params().tire.free_radius - 0.015;
+            let spin_mass: f64 = m.params().axles.iter().map(|a| 2.0 * a.spin_inertia / (r * r)).sum();
+            let expected = (torque / r + m.params().tire.rolling_resistance * fz + drag) / (mass + spin_mass);
             decel.push((-ev.body_accel[0][0], expected));
         }
         for k in 0..12 {
-            min_wheel_ratio = min_wheel_ratio.min(s[m.layout.wheel(k)] * m.params.tire.free_radius / forward_speed(&m, s));
+            min_wheel_ratio = min_wheel_ratio.min(StateView::new(m.layout(), s).wheel_spin(k) * m.params().tire.free_radius / forward_speed(&m, s));
         }
         true
     });
     let (a_sim, a_exp) = decel[decel.len() / 2];
-    let (mu_peak, _) = friction_coefficients(&m.tire, 28e3, 1.0);
+    let (mu_peak, _) = friction_coefficients(m.tire(), 28e3, 1.0);
     println!("dry 400 kPa: decel {a_sim:.4} m/s2, torque-based {a_exp:.4}, min wheel speed ratio {min_wheel_ratio:.3}, peak mu {mu_peak:.3}");
     assert!(((a_sim - a_exp) / a_exp).abs() < 0.03);
     assert!(a_sim < mu_peak * G && min_wheel_ratio > 0.8);
@@ -288,7 +289,7 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
     let mut stop_time = f64::NAN;
     run_sampled(&m, &mut x, 20.0, 0.002, 0.01, &|_| VehicleInputs::new(0.0, treadle), &mut |t, s| {
         let v = forward_speed(&m, s);
-        let all_locked = (0..12).all(|k| s[m.layout.wheel(k)].abs() * m.params.tire.free_radius < 0.05 * v);
+        let all_locked = (0..12).all(|k| StateView::new(m.layout(), s).wheel_spin(k).abs() * m.params().tire.free_radius < 0.05 * v);
         if all_locked && v > 5.0 {
             locked_at_speed = true;
             let ev = m.evaluate(t, s, &VehicleInputs::new(0.0, treadle)).unwrap();
@@ -300,10 +301,9 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
         }
         true
     });
-    let o = m.layout.body(0);
-    let x0 = m.params.tractor.cg_x;
-    let distance = x[o] - x0;
-    let (mu_peak_wet, mu_slide_wet) = friction_coefficients(&m.tire, 28e3, mu);
+    let x0 = m.params().tractor.cg_x;
+    let distance = StateView::new(m.layout(), &x).body(0).position[0] - x0;
+    let (mu_peak_wet, mu_slide_wet) = friction_coefficients(m.tire(), 28e3, mu);
     let mean_locked = locked_decel.iter().sum::<f64>() / locked_decel.len().max(1) as f64;
     println!(
         "wet {mu}, 700 kPa: all wheels locked at speed {locked_at_speed}, locked decel {mean_locked:.4} m/s2 (sliding {:.4}, peak {:.4}), stop in {stop_time:.2} s over {distance:.2} m",
@@ -328,8 +328,8 @@ fn halving_the_step_changes_key_outputs_less_than_half_a_percent() {
         let mut peak = [0.0f64; 4];
         run_sampled(&m, &mut x, 6.0, h, 0.02, &|t| VehicleInputs::new(ramp(t, 0.5, 0.5, delta), 0.0), &mut |t, s| {
             let ev = m.evaluate(t, s, &VehicleInputs::new(ramp(t, 0.5, 0.5, delta), 0.0)).unwrap();
-            let lay = m.layout;
-            let vals = [ev.state_dot[lay.body(0) + 5], ev.body_accel[1][1], s[lay.body(1) + 3], s[lay.body(0) + 5] - s[lay.body(1) + 5]];
+            let (d, s) = (StateView::new(m.layout(), &ev.state_dot), StateView::new(m.layout(), s));
+            let vals = [d.body(0).euler[2], ev.body_accel[1][1], s.body(1).euler[0], s.body(0).euler[2] - s.body(1).euler[2]];
             for k in 0..4 {
                 peak[k] = peak[k].max(vals[k].abs());
             }
