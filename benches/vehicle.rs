@@ -1,5 +1,5 @@
 //! Dynamic vehicle model: cost of one right-hand side (and its parts) and the real-time factor
-//! of the 10 s braking-in-a-turn (issue 5 "Performance"). Run short:
+//! of the 10 s braking-in-a-turn. Run short:
 //! `cargo bench --bench vehicle -- --warm-up-time 1 --measurement-time 3`
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;

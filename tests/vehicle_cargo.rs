@@ -1,4 +1,4 @@
-//! Dynamic vehicle with the 3-D quasi-static liquid cargo (issue 5 item 5): the algebraic loop,
+//! Dynamic vehicle with the 3-D quasi-static liquid cargo: the algebraic loop,
 //! liquid vs the equivalent rigid cargo, fill 1 identity.
 use tankdyn::geometry::shapes::circle;
 use tankdyn::simulation::integrator::rk4_integrate;

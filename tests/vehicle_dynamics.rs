@@ -1,4 +1,4 @@
-//! Dynamic vehicle model (issue 5 "Must show"): tests that can fail.
+//! Dynamic vehicle model: tests that can fail.
 use tankdyn::simulation::integrator::rk4_integrate;
 use tankdyn::vehicle::cargo_link::{CargoState, FixedCargo};
 use tankdyn::vehicle::equilibrium::initial_state;
@@ -319,7 +319,7 @@ fn straight_braking_is_consistent_with_friction_and_locks_on_wet_road() {
 
 #[test]
 fn halving_the_step_changes_key_outputs_less_than_half_a_percent() {
-    // ramp-step steer 1 deg at 90 km/h (issue 5 item 8)
+    // ramp-step steer 1 deg at 90 km/h
     let speed = 25.0;
     let delta = 1.0f64.to_radians();
     let outputs = |h: f64| {

@@ -4,10 +4,11 @@
 //! [`crate::simulation::stepper`], justified by the convergence tests (halving it changes key
 //! outputs < 0.5 %; measured < 1e-5).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 /// One RK4 step of size `h` from `(t, x)`; `f` may fail (the model's valid range), and the
 /// error is passed through unchanged with `x` untouched.
-pub fn rk4_step<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64) -> Result<(), E>
+pub(crate) fn rk4_step<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64) -> Result<(), E>
 where
     F: FnMut(f64, &[f64]) -> Result<Vec<f64>, E>,
 {
@@ -16,7 +17,7 @@ where
 }
 
 /// [`rk4_step`] with its first stage `k1 = f(t, x)` already known.
-pub fn rk4_step_from<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64, k1: Vec<f64>) -> Result<(), E>
+pub(crate) fn rk4_step_from<E, F>(f: &mut F, t: f64, x: &mut [f64], h: f64, k1: Vec<f64>) -> Result<(), E>
 where
     F: FnMut(f64, &[f64]) -> Result<Vec<f64>, E>,
 {

@@ -1,8 +1,9 @@
-//! Maneuvers of issue 5 item 8 (the thesis' figure families, vehicle.md), as input time
+//! Test maneuvers (the thesis' figure families, vehicle.md), as input time
 //! histories. The thesis' exact timings and amplitudes of the path change and evasive
 //! maneuver, and the braking-in-a-turn speed, are not in our copy: those values are
 //! placeholders marked [unverified] at each one.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::vehicle::model::SpeedMode;
 
@@ -10,29 +11,52 @@ use crate::vehicle::model::SpeedMode;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Steer {
     /// Ramp from 0 at `start` to `angle` (rad) over `ramp` s, then hold.
-    RampStep { angle: f64, start: f64, ramp: f64 },
+    RampStep {
+        /// Final road-wheel angle, rad.
+        angle: f64,
+        /// Ramp start, s.
+        start: f64,
+        /// Ramp duration, s.
+        ramp: f64,
+    },
     /// `periods` full sine periods of amplitude `angle` (rad) and period `period` s from `start`.
-    Sine { angle: f64, start: f64, period: f64, periods: f64 },
+    Sine {
+        /// Amplitude, rad.
+        angle: f64,
+        /// Start, s.
+        start: f64,
+        /// Period, s.
+        period: f64,
+        /// Number of periods.
+        periods: f64,
+    },
 }
 
+/// A test maneuver: initial speed, road, steer and treadle inputs over a duration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Maneuver {
+    /// Name (CLI `--maneuver`).
     pub name: String,
+    /// One-line description.
     pub description: String,
-    /// m/s
+    /// Initial (and, at constant speed, target) speed, m/s.
     pub speed: f64,
+    /// Free rolling or constant speed.
     pub speed_mode: SpeedMode,
     /// road friction scale
     pub mu: f64,
     /// s
     pub duration: f64,
+    /// Steer input.
     pub steer: Steer,
     /// treadle pressure step (Pa) and its time (s)
     pub treadle: Option<(f64, f64)>,
 }
 
+/// Maneuver lookup error.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ManeuverError {
+    /// No maneuver of this name (the name, the known names).
     #[error("unknown maneuver {0:?}; known: {1}")]
     Unknown(String, String),
 }

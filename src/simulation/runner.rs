@@ -2,6 +2,7 @@
 //! [`Stepper`] rule), outputs sampled at `output_step`. Stops (with the message kept) when the
 //! model leaves its valid range.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::simulation::maneuver::Maneuver;
 use crate::vehicle::model::{ModelError, VehicleInputs, VehicleModel};
@@ -15,20 +16,24 @@ use crate::simulation::stepper::Stepper;
 /// by < 0.5 %).
 pub const INTERNAL_STEP: f64 = 0.010;
 
+/// A run's sampled outputs.
 #[derive(Debug, Clone)]
 pub struct Trace {
     /// "time", "steer", "brake.treadle_pressure", then the model outputs.
     pub columns: Vec<String>,
+    /// One row per sample, in column order.
     pub rows: Vec<Vec<f64>>,
     /// Why the run ended early (valid range left), if it did.
     pub stopped: Option<String>,
 }
 
 impl Trace {
+    /// The samples of column `name`, if there is one.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let k = self.columns.iter().position(|c| c == name)?;
         Some(self.rows.iter().map(|r| r[k]).collect())
     }
+    /// CSV text: a header of the column names, values as `{:.9e}`.
     pub fn to_csv(&self) -> String {
         let mut s = self.columns.join(",");
         s.push('\n');

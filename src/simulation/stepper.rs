@@ -20,6 +20,7 @@
 //! sub-step straddles a discontinuity) and hands the model each axle's delayed command
 //! (`VehicleInputs::delayed_treadle`).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::simulation::integrator::{rk4_step, rk4_step_from};
 use crate::vehicle::brake::TreadleHistory;
@@ -29,13 +30,13 @@ use crate::vehicle::state::StateView;
 use crate::vehicle::tire_force::TireForceModel;
 
 /// Forward speed at or above which the full internal step is used, m/s.
-pub const FULL_STEP_SPEED: f64 = 15.0;
+pub(crate) const FULL_STEP_SPEED: f64 = 15.0;
 /// Smallest fraction of the internal step (at or below 0.1 x 15 = 1.5 m/s).
-pub const MIN_STEP_FRACTION: f64 = 0.1;
+pub(crate) const MIN_STEP_FRACTION: f64 = 0.1;
 
 /// The RK4 sub-step at state `x`: `internal_step * clamp(V / 15 m/s, 0.1, 1)`, V the tractor's
 /// forward (body x) speed.
-pub fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_step: f64) -> f64 {
+pub(crate) fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_step: f64) -> f64 {
     let v = StateView::new(model.layout(), x).body(0).velocity[0].abs();
     let fraction = if v.is_finite() { (v / FULL_STEP_SPEED).clamp(MIN_STEP_FRACTION, 1.0) } else { MIN_STEP_FRACTION };
     internal_step * fraction
@@ -44,14 +45,18 @@ pub fn sub_step<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], internal_
 /// The model could not go on: the state is valid at `time`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Stopped {
+    /// Time of the last valid state, s.
     pub time: f64,
+    /// Why the model stopped.
     pub reason: ModelError,
 }
 
 /// State, time and the static wheel loads (for the dynamic load factors).
 #[derive(Debug, Clone)]
 pub struct Stepper {
+    /// The state (layout [`crate::vehicle::state::Layout`]).
     pub x: Vec<f64>,
+    /// Time, s.
     pub t: f64,
     /// Largest internal RK4 step, s.
     pub internal_step: f64,
@@ -81,12 +86,12 @@ impl Stepper {
     /// A stepper at a saved state (FMU state restore). The first-stage cache starts empty:
     /// the right-hand side is a deterministic function of (x, inputs), so recomputing it gives
     /// the same bits as the cached value would.
-    pub fn from_parts(x: Vec<f64>, t: f64, internal_step: f64, static_fz: Vec<f64>, treadle: TreadleHistory) -> Self {
+    pub(crate) fn from_parts(x: Vec<f64>, t: f64, internal_step: f64, static_fz: Vec<f64>, treadle: TreadleHistory) -> Self {
         Self { x, t, internal_step, static_fz, treadle, evaluations: 0, cache: None }
     }
 
     /// `inputs` with each axle's delayed treadle command at time `t` from the history.
-    pub fn delayed_inputs<T: TireForceModel>(&self, model: &VehicleModel<T>, inputs: &VehicleInputs, t: f64) -> VehicleInputs {
+    pub(crate) fn delayed_inputs<T: TireForceModel>(&self, model: &VehicleModel<T>, inputs: &VehicleInputs, t: f64) -> VehicleInputs {
         let mut u = inputs.clone();
         u.delayed_treadle = (0..model.params().axles.len()).map(|i| model.brakes().axle_command(&self.treadle, i, t)).collect();
         u
@@ -136,7 +141,7 @@ impl Stepper {
     /// Advances by `h` with the right-hand side `f` (inputs may vary inside the step; `f`
     /// supplies the delayed brake commands itself, the recorded history is not used);
     /// `end_inputs` are the inputs at the end, for the returned evaluation.
-    pub fn advance_with<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped>
+    pub(crate) fn advance_with<T: TireForceModel, F>(&mut self, model: &VehicleModel<T>, f: &mut F, end_inputs: &VehicleInputs, h: f64) -> Result<Evaluation, Stopped>
     where
         F: FnMut(f64, &[f64]) -> Result<Vec<f64>, ModelError>,
     {

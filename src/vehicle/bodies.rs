@@ -14,48 +14,57 @@
 //! written as `M nu' = f - bias(nu)` with the 6x6 mass matrix
 //! `M = [[m E, -m [c]x], [m [c]x, I_O]]`.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
+/// A 3-vector.
 pub type V3 = [f64; 3];
+/// A 3x3 matrix, row-major.
 pub type M3 = [[f64; 3]; 3];
 
+/// `a + b`.
 #[inline]
-pub fn add(a: V3, b: V3) -> V3 {
+pub(crate) fn add(a: V3, b: V3) -> V3 {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
+/// `a - b`.
 #[inline]
-pub fn sub(a: V3, b: V3) -> V3 {
+pub(crate) fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
+/// `s a`.
 #[inline]
-pub fn scale(s: f64, a: V3) -> V3 {
+pub(crate) fn scale(s: f64, a: V3) -> V3 {
     [s * a[0], s * a[1], s * a[2]]
 }
+/// `a . b`.
 #[inline]
-pub fn dot(a: V3, b: V3) -> f64 {
+pub(crate) fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
+/// `a x b`.
 #[inline]
-pub fn cross(a: V3, b: V3) -> V3 {
+pub(crate) fn cross(a: V3, b: V3) -> V3 {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 /// Velocity-product part of the acceleration of body point `r` (body frame): w x v + w x (w x r).
 #[inline]
-pub fn point_bias_accel(omega: V3, vel: V3, r: V3) -> V3 {
+pub(crate) fn point_bias_accel(omega: V3, vel: V3, r: V3) -> V3 {
     add(cross(omega, vel), cross(omega, cross(omega, r)))
 }
 /// Acceleration (body frame) of body point `r` from the body-frame rates `nudot = (v', w')`:
 /// v' + w' x r + w x v + w x (w x r).
 #[inline]
-pub fn point_accel(nudot: &[f64; 6], omega: V3, vel: V3, r: V3) -> V3 {
+pub(crate) fn point_accel(nudot: &[f64; 6], omega: V3, vel: V3, r: V3) -> V3 {
     add(add([nudot[0], nudot[1], nudot[2]], cross([nudot[3], nudot[4], nudot[5]], r)), point_bias_accel(omega, vel, r))
 }
+/// `m v`.
 #[inline]
-pub fn mat_vec(m: &M3, v: V3) -> V3 {
+pub(crate) fn mat_vec(m: &M3, v: V3) -> V3 {
     [dot(m[0], v), dot(m[1], v), dot(m[2], v)]
 }
 /// `m^T v`.
 #[inline]
-pub fn mat_t_vec(m: &M3, v: V3) -> V3 {
+pub(crate) fn mat_t_vec(m: &M3, v: V3) -> V3 {
     [
         m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
         m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
@@ -64,7 +73,7 @@ pub fn mat_t_vec(m: &M3, v: V3) -> V3 {
 }
 
 /// Body-to-earth rotation `R = Rz(yaw) Ry(pitch) Rx(roll)`.
-pub fn rotation(roll: f64, pitch: f64, yaw: f64) -> M3 {
+pub(crate) fn rotation(roll: f64, pitch: f64, yaw: f64) -> M3 {
     let (sf, cf) = roll.sin_cos();
     let (st, ct) = pitch.sin_cos();
     let (sp, cp) = yaw.sin_cos();
@@ -77,7 +86,7 @@ pub fn rotation(roll: f64, pitch: f64, yaw: f64) -> M3 {
 
 /// Euler-angle rates from body angular velocity `(p, q, r)` (Z-Y-X sequence).
 /// Singular at pitch = +-90 deg, far outside the model's valid range (checked by the model).
-pub fn euler_rates(roll: f64, pitch: f64, w: V3) -> V3 {
+pub(crate) fn euler_rates(roll: f64, pitch: f64, w: V3) -> V3 {
     let (sf, cf) = roll.sin_cos();
     let (tt, ct) = (pitch.tan(), pitch.cos());
     let (p, q, r) = (w[0], w[1], w[2]);
@@ -87,7 +96,7 @@ pub fn euler_rates(roll: f64, pitch: f64, w: V3) -> V3 {
 /// 6x6 mass matrix and inertia of a rigid body about a reference point O, accumulated from
 /// parts (Huygens-Steiner parallel-axis theorem).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct MassProperties {
+pub(crate) struct MassProperties {
     /// kg
     pub mass: f64,
     /// first moment `sum m_i c_i` about O, kg m (body frame)
@@ -97,6 +106,7 @@ pub struct MassProperties {
 }
 
 impl MassProperties {
+    /// No mass.
     pub fn zero() -> Self {
         Self { mass: 0.0, first_moment: [0.0; 3], inertia_o: [[0.0; 3]; 3] }
     }
@@ -147,7 +157,7 @@ impl MassProperties {
 /// rigidly attached to the body at `r` in those two directions only: `mass G^T P G` with
 /// `G = [E, -[r]x]` and `P = diag(1, 1, 0)`. Models an axle that follows its sprung body in
 /// the ground plane while its bounce and roll are separate degrees of freedom.
-pub fn add_horizontal_point_mass(m: &mut [f64; 36], mass: f64, r: V3) {
+pub(crate) fn add_horizontal_point_mass(m: &mut [f64; 36], mass: f64, r: V3) {
     // rows of G for x and y: velocity_x = v_x + w_y r_z - w_z r_y ; velocity_y = v_y + w_z r_x - w_x r_z
     let gx = [1.0, 0.0, 0.0, 0.0, r[2], -r[1]];
     let gy = [0.0, 1.0, 0.0, -r[2], 0.0, r[0]];
@@ -160,13 +170,14 @@ pub fn add_horizontal_point_mass(m: &mut [f64; 36], mass: f64, r: V3) {
 
 /// Generalised force (body frame, about O) of a force `f` applied at the body point `r`.
 #[inline]
-pub fn wrench(f: V3, r: V3) -> [f64; 6] {
+pub(crate) fn wrench(f: V3, r: V3) -> [f64; 6] {
     let m = cross(r, f);
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
 
+/// `a += b` for 6-vectors.
 #[inline]
-pub fn add6(a: &mut [f64; 6], b: [f64; 6]) {
+pub(crate) fn add6(a: &mut [f64; 6], b: [f64; 6]) {
     for i in 0..6 {
         a[i] += b[i];
     }
@@ -217,12 +228,13 @@ pub fn solve_in_place(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
 
 /// LU factors of a 6x6 matrix for repeated solves (Doolittle with partial pivoting).
 #[derive(Debug, Clone)]
-pub struct Lu6 {
+pub(crate) struct Lu6 {
     lu: [f64; 36],
     perm: [usize; 6],
 }
 
 impl Lu6 {
+    /// Factors `m`; `None` if it is singular to working precision.
     pub fn new(m: &[f64; 36]) -> Option<Self> {
         let mut lu = *m;
         let mut perm = [0, 1, 2, 3, 4, 5];
@@ -252,6 +264,7 @@ impl Lu6 {
         }
         Some(Self { lu, perm })
     }
+    /// Solves `m x = b`.
     pub fn solve(&self, b: &[f64; 6]) -> [f64; 6] {
         let mut x = [0.0; 6];
         for i in 0..6 {

@@ -36,6 +36,7 @@
 //! The torque is the magnitude of the brake's torque capacity; the wheel-spin model applies
 //! it against the spin direction (and handles the stick at standstill).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
@@ -46,14 +47,44 @@ const KPA: f64 = 1.0e3;
 /// Brake-model errors; each names the parameter or input and its value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum BrakeError {
+    /// A parameter is out of range.
     #[error("invalid brake parameter {name} = {value}: {reason}")]
-    InvalidParameter { name: String, value: f64, reason: &'static str },
+    InvalidParameter {
+        /// Parameter name.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// An input is not finite or out of range.
     #[error("invalid brake input {name} = {value}: {reason}")]
-    InvalidInput { name: &'static str, value: f64, reason: &'static str },
+    InvalidInput {
+        /// Input name.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// The treadle history was given a time before its last record.
     #[error("treadle record at t = {time} s is before the last record at {last} s")]
-    TimeNotMonotonic { time: f64, last: f64 },
+    TimeNotMonotonic {
+        /// The new record's time, s.
+        time: f64,
+        /// The last record's time, s.
+        last: f64,
+    },
+    /// A per-wheel-end vector has the wrong length.
     #[error("{what}: expected {expected} wheel ends, got {got}")]
-    WheelEndCount { what: &'static str, expected: usize, got: usize },
+    WheelEndCount {
+        /// Which vector.
+        what: &'static str,
+        /// Wheel ends of the system.
+        expected: usize,
+        /// Entries given.
+        got: usize,
+    },
 }
 
 /// Brake parameters of one axle (every wheel end of the axle alike).
@@ -203,6 +234,7 @@ impl BrakeSystem {
         Ok(Self { params, axle_of_wheel_end })
     }
 
+    /// The parameters.
     pub fn params(&self) -> &BrakeParams {
         &self.params
     }

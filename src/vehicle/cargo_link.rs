@@ -7,6 +7,7 @@
 //! `moment = cg x force` exactly, while the acceleration-dependent c.g. (the algebraic loop)
 //! is closed by a first-order filter state (docs/vehicle-model.md, "cargo loop").
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::slosh::SloshError;
 
@@ -24,7 +25,9 @@ pub struct CargoState {
 /// Anything that gives the cargo state for the tank's kinematic acceleration (m/s2, tank
 /// frame), roll and pitch (rad, ISO 8855).
 pub trait CargoSource: Send + Sync {
+    /// Mass properties at the tank acceleration `accel` (m/s2, tank frame), `roll`, `pitch` (rad).
     fn state(&self, accel: [f64; 3], roll: f64, pitch: f64) -> Result<CargoState, SloshError>;
+    /// Cargo mass, kg (constant).
     fn mass(&self) -> f64;
 }
 

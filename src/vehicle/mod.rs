@@ -3,7 +3,7 @@
 //! of [`state`]; equations and sources in docs/vehicle-model.md. Sign conventions are ISO 8855
 //! (x forward, y left, z up) unless a variable's doc says otherwise.
 #![forbid(unsafe_code)]
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 pub mod bodies;
 pub mod brake;

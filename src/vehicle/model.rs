@@ -464,7 +464,7 @@ impl<T: TireForceModel> VehicleModel<T> {
     }
 
     /// Kingpin positions in each body frame (tractor, trailer), m.
-    pub fn kingpin_points(&self) -> [V3; 2] {
+    pub(crate) fn kingpin_points(&self) -> [V3; 2] {
         self.kingpin
     }
 
@@ -490,8 +490,8 @@ impl<T: TireForceModel> VehicleModel<T> {
         let drive = self.drive_torque(&state, &mut rates);
         let mut wheels = WheelResults::zero(self.layout.wheel_ends());
         let mut links = Vec::with_capacity(self.layout.axles);
-        for i in 0..self.layout.axles {
-            links.push(self.axle_with_wheels(i, &state, &kin, inputs, drive, &springs[i], &mut eq, &mut wheels, &mut rates)?);
+        for (i, axle_springs) in springs.iter().enumerate() {
+            links.push(self.axle_with_wheels(i, &state, &kin, inputs, drive, axle_springs, &mut eq, &mut wheels, &mut rates)?);
         }
         self.aerodynamic_drag(&kin[0], &mut eq.force[0]);
         let fifth_wheel = self.fifth_wheel_roll(&kin);
@@ -756,6 +756,7 @@ impl<T: TireForceModel> VehicleModel<T> {
     /// t = (0, cos, sin); the same lines act on body and axle (action = reaction). Adds them to
     /// the body's generalised `force`, sets the axle's bounce rates and returns the roll
     /// moment without the axle's lateral inertia (known after the kingpin solve).
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn axle_forces(&self, i: usize, axle: &AxleState, body: &BodyKinematics, contacts: &[WheelContact; 2], springs: &SpringForces, force: &mut [f64; 6], rates: &mut StateRates) -> AxleLink {
         let gm = &self.geom[i];
         let (mut fz_sum, mut roll_m, mut fy_sum) = (0.0, 0.0, 0.0);

@@ -10,7 +10,7 @@ use crate::vehicle::state::StateView;
 use crate::vehicle::tire_force::TireForceModel;
 
 /// A wheel is lifted off below this normal load, N.
-pub const LIFT_OFF_LOAD: f64 = 1.0;
+pub(crate) const LIFT_OFF_LOAD: f64 = 1.0;
 
 /// One named output of the dynamic model: a slot of [`output_values`]. Per-wheel-end
 /// quantities carry the wheel-end index k (axle i left = 2 i, right = 2 i + 1, axles front to

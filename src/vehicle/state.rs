@@ -207,7 +207,7 @@ impl<'a> StateMut<'a> {
 
 /// The time derivative of a state, written by named blocks (entries not set stay 0).
 #[derive(Debug, Clone, PartialEq)]
-pub struct StateRates {
+pub(crate) struct StateRates {
     layout: Layout,
     dx: Vec<f64>,
 }
@@ -218,6 +218,7 @@ impl StateRates {
         Self { layout, dx: vec![0.0; layout.len()] }
     }
     /// Reads back what was written (the blocks then hold rates).
+    #[cfg(test)]
     pub fn view(&self) -> StateView<'_> {
         StateView { layout: self.layout, x: &self.dx }
     }

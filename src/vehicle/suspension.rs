@@ -1,5 +1,5 @@
 //! Suspension spring per side: nonlinear force-deflection table with lash, rebound (tension), Coulomb
-//! (interleaf) friction and viscous damping; tandem load sharing (issue 5 item 3).
+//! (interleaf) friction and viscous damping; tandem load sharing.
 //!
 //! Structure after the UMTRI yaw/roll model (Gillespie & MacAdam 1982) and the static roll
 //! model of Kang (2001) sec. 3.2: the spring carries no load through its lash, then follows the
@@ -14,6 +14,7 @@
 //! from the free (unloaded, top-of-lash) position. Forces are positive in compression
 //! (pushing the sprung mass up and the axle down).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use serde::{Deserialize, Serialize};
 
@@ -49,12 +50,29 @@ fn default_friction_decay() -> f64 {
 /// Typed suspension parameter error naming the value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SuspensionError {
+    /// The force-deflection table has fewer than 2 points (the count).
     #[error("suspension table needs at least 2 points, got {0}")]
     TableTooShort(usize),
+    /// A table point does not increase.
     #[error("suspension table point {index}: compression {compression} m is not increasing or force {force} N is not non-decreasing")]
-    TableNotMonotonic { index: usize, compression: f64, force: f64 },
+    TableNotMonotonic {
+        /// Point index.
+        index: usize,
+        /// Its compression, m.
+        compression: f64,
+        /// Its force, N.
+        force: f64,
+    },
+    /// A scalar parameter is out of range.
     #[error("suspension parameter {what} = {value} is invalid ({reason})")]
-    Invalid { what: &'static str, value: f64, reason: &'static str },
+    Invalid {
+        /// Parameter name.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
 }
 
 impl SpringParams {
@@ -71,6 +89,7 @@ impl SpringParams {
         }
     }
 
+    /// Checks the table and the scalar parameters.
     pub fn validate(&self) -> Result<(), SuspensionError> {
         if self.table.len() < 2 {
             return Err(SuspensionError::TableTooShort(self.table.len()));
@@ -166,13 +185,16 @@ pub enum TandemSharing {
     /// equaliser, so the side force is computed at the mean compression of the two axles and
     /// split `front_share : 1 - front_share` between the front and rear axle. The equaliser
     /// gives the tandem's inter-axle pitch mode no suspension stiffness (only the tires').
-    Equalized { front_share: f64 },
+    Equalized {
+        /// Front axle's share of the side force (0..1).
+        front_share: f64,
+    },
 }
 
 /// Forces (front, rear) of one side of a tandem group and the rates of the friction states
 /// (front, rear), with the spring `params` describing ONE axle's spring on that side. The
 /// equaliser's friction is one state (the front axle's; the rear one stays at rest).
-pub fn tandem_side_forces(
+pub(crate) fn tandem_side_forces(
     params: &SpringParams,
     sharing: TandemSharing,
     compression: [f64; 2],
