@@ -76,7 +76,7 @@ fn golden_model_description_and_contract_names() {
     assert_eq!(names.len(), vars.len(), "no variable beyond the contract");
     // every output's value reference maps to the model output of the same name
     let model = build_vehicle(&TankVehicleParameters::default()).unwrap();
-    let out_names = tankdyn::vehicle::outputs::output_names(2 * model.params.axles.len());
+    let out_names = tankdyn::vehicle::outputs::output_names(2 * model.params().axles.len());
     for v in vars.iter().filter(|v| v.causality == tankdyn::fmi::variables::Causality::Output) {
         assert_eq!(out_names[output_index(v.value_reference).unwrap()], v.name);
     }

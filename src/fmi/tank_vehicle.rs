@@ -355,7 +355,7 @@ pub(crate) fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSource
     let mode = cargo_mode(&p.cargo_model).map_err(|e| ModelError::InvalidValue { name: "cargo.model", value: p.cargo_model.clone(), reason: e.to_string() })?;
     let speed = speed_mode(&p.speed_mode, p.speed_initial)?;
     let model = build_model(sources, p.cargo_fill, p.cargo_density, mode, p.road_mu, speed).map_err(setup_error("building the vehicle"))?;
-    let n = 2 * model.params.axles.len();
+    let n = 2 * model.params().axles.len();
     if n != WHEEL_ENDS {
         return Err(ModelError::InvalidValue {
             name: "vehicle.file",
@@ -426,8 +426,8 @@ impl Simulation {
         };
         let sources = ModelSources::from_read(vehicle, shape, tire).map_err(setup_error("FMU state"))?;
         let model = build_vehicle_from(parameters, sources.clone())?;
-        if x.len() != model.layout.len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
-            return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout.len()) }.into());
+        if x.len() != model.layout().len() || static_fz.len() != WHEEL_ENDS || x.iter().chain(&static_fz).any(|v| !v.is_finite()) {
+            return Err(StateBytesError::Invalid { what: "vehicle state", value: format!("{} entries for a layout of {}", x.len(), model.layout().len()) }.into());
         }
         Ok(Simulation { model, stepper: Stepper::from_parts(x, t, internal_step, static_fz, treadle), sources })
     }
