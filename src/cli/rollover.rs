@@ -4,14 +4,17 @@
 //! relative gains of the optimal tanks over the conventional ones (in place of the lost
 //! Tables 3.4-3.5).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 use tankdyn::geometry::{catalog, Section};
 use tankdyn::plot::{chart, panels, ChartSpec, Curve, Panel, Series};
-use tankdyn::rollover::{self, build_compartments, cleanbore, options, solve, tilt, CargoModel, Loading, LoadMode, RollPlaneModel, RolloverResult, VehicleParams};
+use tankdyn::rollover::{self, build_compartments, cleanbore, options, solve, tilt, CargoModel, Loading, LoadMode, RollPlaneModel, RollPlaneVehicle, RolloverResult};
+use tankdyn::vehicle::params::VehicleParams;
 
+/// Arguments of `tankdyn rollover`.
 #[derive(clap::Args)]
 pub struct RolloverArgs {
     /// Comma-separated catalogue names (first column of data/tank_catalog.csv)
@@ -23,7 +26,7 @@ pub struct RolloverArgs {
     /// Fills at which the whole response history is written (CSV + PNG)
     #[arg(long, default_value = "0.5,0.8", value_delimiter = ',')]
     pub history_fills: Vec<f64>,
-    /// Vehicle parameter file (TOML, layout of data/vehicle_static.toml); default: built in
+    /// Vehicle file (TOML, the layout of data/vehicle_dynamic.toml, the FMU's vehicle.file); default: built in
     #[arg(long)]
     pub vehicle: Option<PathBuf>,
     /// Output directory
@@ -62,7 +65,7 @@ fn mode_name(m: LoadMode) -> &'static str {
     }
 }
 
-fn model(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cargo: CargoModel) -> Result<RollPlaneModel, rollover::RolloverError> {
+fn model(p: &RollPlaneVehicle, s: &Section, fill: f64, mode: LoadMode, cargo: CargoModel) -> Result<RollPlaneModel, rollover::RolloverError> {
     RollPlaneModel::new(p, build_compartments(p, s, &cleanbore(p, fill), mode, cargo)?)
 }
 
@@ -198,7 +201,7 @@ fn stats(g: &[(f64, f64)]) -> Option<(f64, f64, f64)> {
 
 /// Fill at which the liquid thresholds of `a` and `b` cross inside [f0, f1] (bisection on
 /// the directly solved thresholds, to 1e-4 in fill).
-fn crossover(params: &VehicleParams, a: &Section, b: &Section, mode: LoadMode, mut f0: f64, mut f1: f64) -> Result<f64, rollover::RolloverError> {
+fn crossover(params: &RollPlaneVehicle, a: &Section, b: &Section, mode: LoadMode, mut f0: f64, mut f1: f64) -> Result<f64, rollover::RolloverError> {
     let d = |f: f64| -> Result<f64, rollover::RolloverError> {
         let o = options(params, Loading::SteadyTurn);
         Ok(solve(&model(params, a, f, mode, CargoModel::Liquid)?, &o)?.threshold_g - solve(&model(params, b, f, mode, CargoModel::Liquid)?, &o)?.threshold_g)
@@ -239,66 +242,62 @@ fn threshold_figure(out: &std::path::Path, file: &str, title: &str, rows: &[Row]
     Ok(())
 }
 
-pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
-    let fills = parse_fills(&a.fills)?;
-    for &f in &a.history_fills {
-        if !(f > 0.0 && f <= 1.0) {
-            return Err(format!("--history-fills: {f} is outside (0, 1]").into());
-        }
-    }
-    let params = match &a.vehicle {
-        Some(p) => VehicleParams::load(p)?,
-        None => VehicleParams::default(),
-    };
-    std::fs::create_dir_all(&a.out)?;
-    let sections: Vec<(String, Section)> = a.shapes.iter().map(|n| Ok((n.clone(), catalog::section(n)?))).collect::<Result<_, tankdyn::geometry::GeometryError>>()?;
-    let t0 = std::time::Instant::now();
+/// Thresholds of every shape, load mode and fill (liquid, equivalent rigid, tilt table), and
+/// the response histories at the history fills.
+fn solve_all(a: &RolloverArgs, params: &RollPlaneVehicle, sections: &[(String, Section)], fills: &[f64]) -> Result<Vec<Row>, Box<dyn std::error::Error>> {
     let mut rows = Vec::new();
-    for (name, s) in &sections {
+    for (name, s) in sections {
         for mode in [LoadMode::VariableLoad, LoadMode::ConstantLoad] {
-            for &fill in &fills {
-                let m = model(&params, s, fill, mode, CargoModel::Liquid)?;
-                let o = options(&params, Loading::SteadyTurn);
+            for &fill in fills {
+                let m = model(params, s, fill, mode, CargoModel::Liquid)?;
+                let o = options(params, Loading::SteadyTurn);
                 let liquid = solve(&m, &o)?;
                 let tilt = tilt::tilt_table(&m, &o)?.threshold_g;
-                let rigid = solve(&model(&params, s, fill, mode, CargoModel::EquivalentRigid)?, &o)?.threshold_g;
+                let rigid = solve(&model(params, s, fill, mode, CargoModel::EquivalentRigid)?, &o)?.threshold_g;
                 rows.push(Row { shape: name.clone(), fill, mode, liquid, rigid, tilt });
             }
             for &fill in &a.history_fills {
-                let r = solve(&model(&params, s, fill, mode, CargoModel::Liquid)?, &options(&params, Loading::SteadyTurn))?;
+                let r = solve(&model(params, s, fill, mode, CargoModel::Liquid)?, &options(params, Loading::SteadyTurn))?;
                 let stem = format!("history_{name}_{}_{fill}", mode_name(mode));
                 write_history(&a.out.join(format!("{stem}.csv")), &r)?;
                 history_plot(&a.out.join(format!("{stem}.png")), &format!("{name}, fill {fill}, {} cargo load: threshold {:.3} g", mode_name(mode), r.threshold_g), &r)?;
             }
         }
     }
-    let solve_time = t0.elapsed().as_secs_f64();
-    let mut written = Vec::new();
-    // thresholds table
-    let csv_path = a.out.join("thresholds.csv");
+    Ok(rows)
+}
+
+/// thresholds.csv: one line per shape, fill and load mode.
+fn write_thresholds(out: &std::path::Path, rows: &[Row], written: &mut Vec<String>) -> Result<(), Box<dyn std::error::Error>> {
+    let csv_path = out.join("thresholds.csv");
     let mut csv = std::io::BufWriter::new(std::fs::File::create(&csv_path)?);
     writeln!(csv, "shape,fill,load_mode,threshold_liquid_g,threshold_rigid_g,threshold_tilt_table_g,trailer_roll_at_threshold_deg,termination,first_lift_off")?;
-    for r in &rows {
+    for r in rows {
         let first = r.liquid.lift_offs.first().map_or(String::new(), |l| format!("axle{} tire{} at {:.4} g", l.0 + 1, l.1 + 1, l.2));
         writeln!(csv, "{},{},{},{:.6},{:.6},{:.6},{:.4},{:?},{}", r.shape, r.fill, mode_name(r.mode), r.liquid.threshold_g, r.rigid, r.tilt, r.liquid.threshold_trailer_roll.to_degrees(), r.liquid.termination, first)?;
     }
     csv.flush()?;
     written.push(csv_path.display().to_string());
-    // Figures 3.9-3.14 (titles of the thesis' list of figures)
+    Ok(())
+}
+
+/// Figures 3.9-3.14 (titles of the thesis' list of figures) and the liquid / rigid / tilt-table
+/// comparison.
+fn write_figures(out: &std::path::Path, rows: &[Row], sections: &[(String, Section)], written: &mut Vec<String>) -> Result<(), Box<dyn std::error::Error>> {
     let all: Vec<&str> = sections.iter().map(|(n, _)| n.as_str()).collect();
     let v = LoadMode::VariableLoad;
     let c = LoadMode::ConstantLoad;
-    threshold_figure(&a.out, "fig3_9_thresholds_variable_load.png", "Rollover threshold vs fill, various tanks, variable cargo load (cf. thesis Fig. 3.9)", &rows, &all, v, &mut written)?;
-    threshold_figure(&a.out, "fig3_10_thresholds_constant_load_opt1_opt2.png", "Optimal (OPT1, OPT2) vs conventional tanks, constant cargo load (cf. Fig. 3.10)", &rows, &["circular", "modified_oval", "OPT1", "OPT2"], c, &mut written)?;
-    threshold_figure(&a.out, "fig3_12_thresholds_constant_load_with_without_perimeter_limit.png", "Optima with (OPT1, OPT2) and without (OPT1u, OPT2u) perimeter limit, constant cargo load (cf. Fig. 3.12)", &rows, &["circular", "modified_oval", "OPT1", "OPT2", "OPT1u", "OPT2u"], c, &mut written)?;
-    threshold_figure(&a.out, "fig3_13_thresholds_optimal_oval_variable_load.png", "Conventional and optimal-oval tanks, variable cargo load (cf. Fig. 3.13)", &rows, &["circular", "modified_oval", "optimal_oval"], v, &mut written)?;
-    threshold_figure(&a.out, "fig3_14_thresholds_optimal_oval_constant_load.png", "Conventional and optimal-oval tanks, constant cargo load (cf. Fig. 3.14)", &rows, &["circular", "modified_oval", "optimal_oval"], c, &mut written)?;
+    threshold_figure(out, "fig3_9_thresholds_variable_load.png", "Rollover threshold vs fill, various tanks, variable cargo load (cf. thesis Fig. 3.9)", rows, &all, v, written)?;
+    threshold_figure(out, "fig3_10_thresholds_constant_load_opt1_opt2.png", "Optimal (OPT1, OPT2) vs conventional tanks, constant cargo load (cf. Fig. 3.10)", rows, &["circular", "modified_oval", "OPT1", "OPT2"], c, written)?;
+    threshold_figure(out, "fig3_12_thresholds_constant_load_with_without_perimeter_limit.png", "Optima with (OPT1, OPT2) and without (OPT1u, OPT2u) perimeter limit, constant cargo load (cf. Fig. 3.12)", rows, &["circular", "modified_oval", "OPT1", "OPT2", "OPT1u", "OPT2u"], c, written)?;
+    threshold_figure(out, "fig3_13_thresholds_optimal_oval_variable_load.png", "Conventional and optimal-oval tanks, variable cargo load (cf. Fig. 3.13)", rows, &["circular", "modified_oval", "optimal_oval"], v, written)?;
+    threshold_figure(out, "fig3_14_thresholds_optimal_oval_constant_load.png", "Conventional and optimal-oval tanks, constant cargo load (cf. Fig. 3.14)", rows, &["circular", "modified_oval", "optimal_oval"], c, written)?;
     // Fig. 3.11 (partly-filled vehicle, constant cargo load): the gains of OPT1 and OPT2 over
     // the conventional tanks against fill
     let mut gain_curves = Vec::new();
     for (i, opt) in ["OPT1", "OPT2"].iter().enumerate() {
         for (conv, dashed) in [("circular", false), ("modified_oval", true)] {
-            let g = gains(&rows, opt, conv, c, 0.0, 1.0);
+            let g = gains(rows, opt, conv, c, 0.0, 1.0);
             if !g.is_empty() {
                 let s = Series::new(format!("{opt} over {conv}"), g);
                 gain_curves.push(if dashed { Curve::dashed(s) } else { Curve::solid(s) }.with_color(i + 2));
@@ -308,14 +307,14 @@ pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
     if !gain_curves.is_empty() {
         let mut spec = ChartSpec::new("Gain in rollover threshold of OPT1 / OPT2 over conventional tanks, constant cargo load (cf. Fig. 3.11)", "fill volume ratio β (-)", "threshold gain (%)");
         spec.y_include = vec![0.0];
-        let path = a.out.join("fig3_11_gains_constant_load_opt1_opt2.png");
+        let path = out.join("fig3_11_gains_constant_load_opt1_opt2.png");
         chart(&path, &spec, &gain_curves)?;
         written.push(path.display().to_string());
     }
     // liquid vs equivalent rigid cargo vs tilt table, per shape and load mode
     let curve = |shape: &str, mode: LoadMode, f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> { rows.iter().filter(|r| r.shape == shape && r.mode == mode).map(|r| (r.fill, f(r))).collect() };
     let mut cmp = Vec::new();
-    for (n, _) in &sections {
+    for (n, _) in sections {
         for mode in [v, c] {
             cmp.push(Panel {
                 title: format!("{n}, {} cargo load", mode_name(mode)),
@@ -329,25 +328,27 @@ pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
             });
         }
     }
-    let path = a.out.join("liquid_vs_rigid_and_tilt_table.png");
+    let path = out.join("liquid_vs_rigid_and_tilt_table.png");
     panels(&path, "Static rollover threshold: liquid vs equivalent rigid cargo, steady turn vs SAE J2180 tilt table", &cmp, 2)?;
     written.push(path.display().to_string());
+    Ok(())
+}
 
-    // relative gains table (in place of the lost Tables 3.4-3.5), long CSV and pivoted markdown
-    let optimal: Vec<&str> = all.iter().copied().filter(|n| !is_conventional(n)).collect();
-    let convs: Vec<&str> = CONVENTIONAL.iter().copied().filter(|n| all.contains(n)).collect();
-    let gains_path = a.out.join("gains.csv");
+/// The relative gains table (in place of the lost Tables 3.4-3.5): gains.csv (long) and the
+/// pivoted markdown table, which is returned.
+fn write_gains(out: &std::path::Path, rows: &[Row], optimal: &[&str], convs: &[&str], written: &mut Vec<String>) -> Result<String, Box<dyn std::error::Error>> {
+    let gains_path = out.join("gains.csv");
     let mut gcsv = std::io::BufWriter::new(std::fs::File::create(&gains_path)?);
     writeln!(gcsv, "optimal,conventional,load_mode,fill_from,fill_to,mean_gain_percent,min_gain_percent,max_gain_percent,points")?;
     let mut md = String::new();
-    let cols: Vec<(LoadMode, &str)> = [c, v].iter().flat_map(|&m| convs.iter().map(move |&cv| (m, cv))).collect();
+    let cols: Vec<(LoadMode, &str)> = [LoadMode::ConstantLoad, LoadMode::VariableLoad].iter().flat_map(|&m| convs.iter().map(move |&cv| (m, cv))).collect();
     writeln!(md, "| optimal tank | fill range | {} |", cols.iter().map(|(m, cv)| format!("vs {cv}, {} load", mode_name(*m))).collect::<Vec<_>>().join(" | ")).ok();
     writeln!(md, "|---|---|{}", "---|".repeat(cols.len())).ok();
-    for opt in &optimal {
+    for opt in optimal {
         for &(lo, hi) in &GAIN_RANGES {
             let mut cells = Vec::new();
             for (m, cv) in &cols {
-                let g = gains(&rows, opt, cv, *m, lo, hi);
+                let g = gains(rows, opt, cv, *m, lo, hi);
                 match stats(&g) {
                     Some((mean, mn, mx)) => {
                         writeln!(gcsv, "{opt},{cv},{},{lo},{hi},{mean:.3},{mn:.3},{mx:.3},{}", mode_name(*m), g.len())?;
@@ -362,40 +363,74 @@ pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
     }
     gcsv.flush()?;
     written.push(gains_path.display().to_string());
+    Ok(md)
+}
 
-    // findings: crossover fill, OPT1/OPT2 in their fill ranges, plausibility
+/// Findings: the circular / modified-oval crossover fills, OPT1/OPT2 in their design fill
+/// ranges, the full-tank plausibility.
+fn findings(params: &RollPlaneVehicle, rows: &[Row], sections: &[(String, Section)], fills: &[f64], optimal: &[&str], convs: &[&str]) -> Result<String, Box<dyn std::error::Error>> {
+    let (c, v) = (LoadMode::ConstantLoad, LoadMode::VariableLoad);
     let mut f = String::new();
     if let (Some((_, circ)), Some((_, oval))) = (sections.iter().find(|(n, _)| n == "circular"), sections.iter().find(|(n, _)| n == "modified_oval")) {
         for mode in [c, v] {
-            let d: Vec<(f64, f64)> = fills.iter().filter_map(|&x| Some((x, thr(&rows, "circular", mode, x)? - thr(&rows, "modified_oval", mode, x)?))).collect();
+            let d: Vec<(f64, f64)> = fills.iter().filter_map(|&x| Some((x, thr(rows, "circular", mode, x)? - thr(rows, "modified_oval", mode, x)?))).collect();
             let mut found = Vec::new();
             for w in d.windows(2) {
                 if (w[0].1 > 0.0) != (w[1].1 > 0.0) {
-                    let x = crossover(&params, circ, oval, mode, w[0].0, w[1].0)?;
+                    let x = crossover(params, circ, oval, mode, w[0].0, w[1].0)?;
                     found.push(format!("{x:.4} ({} above at lower fills)", if w[0].1 > 0.0 { "circular" } else { "modified_oval" }));
                 }
             }
             writeln!(f, "- {} cargo load: circular and modified-oval thresholds cross at fill {}.", mode_name(mode), if found.is_empty() { "none in the range".to_string() } else { found.join(", ") }).ok();
         }
     }
-    for opt in &optimal {
+    for opt in optimal {
         let Some((lo, hi)) = design_range(opt) else { continue };
         for mode in [c, v] {
-            let worst = convs.iter().filter_map(|cv| stats(&gains(&rows, opt, cv, mode, lo, hi)).map(|s| (s.1, *cv))).fold(None, |acc: Option<(f64, &str)>, x| match acc { Some(a) if a.0 <= x.0 => Some(a), _ => Some(x) });
+            let worst = convs.iter().filter_map(|cv| stats(&gains(rows, opt, cv, mode, lo, hi)).map(|s| (s.1, *cv))).fold(None, |acc: Option<(f64, &str)>, x| match acc { Some(a) if a.0 <= x.0 => Some(a), _ => Some(x) });
             if let Some((mn, cv)) = worst {
                 writeln!(f, "- {opt}, {} cargo load, fills {lo:.1}-{hi:.1}: smallest gain over the conventional tanks {mn:+.2} % (vs {cv}): {}.", mode_name(mode), if mn > 0.0 { "beats both" } else { "does NOT beat both" }).ok();
             }
         }
     }
-    for (name, _) in &sections {
-        if let Some(t) = thr(&rows, name, v, 1.0) {
-            writeln!(f, "- {name}, full tank (fill 1.0, variable load, {:.0} kg/m3): {t:.4} g; published range 0.30-0.50 g: {}; Canada's 0.40 g minimum: {}.", params.cargo.variable_load_density_kg_m3, if (0.30..=0.50).contains(&t) { "inside" } else { "OUTSIDE" }, if t >= CANADA_MIN_G { "met" } else { "not met" }).ok();
+    for (name, _) in sections {
+        if let Some(t) = thr(rows, name, v, 1.0) {
+            writeln!(f, "- {name}, full tank (fill 1.0, variable load, {:.0} kg/m3): {t:.4} g; published range 0.30-0.50 g: {}; Canada's 0.40 g minimum: {}.", params.cargo.variable_load_density, if (0.30..=0.50).contains(&t) { "inside" } else { "OUTSIDE" }, if t >= CANADA_MIN_G { "met" } else { "not met" }).ok();
         }
     }
+    Ok(f)
+}
+
+/// Run `tankdyn rollover`: solve, then write the tables, figures, gains and findings.
+pub fn run(a: RolloverArgs) -> Result<(), Box<dyn std::error::Error>> {
+    let fills = parse_fills(&a.fills)?;
+    for &f in &a.history_fills {
+        if !(f > 0.0 && f <= 1.0) {
+            return Err(format!("--history-fills: {f} is outside (0, 1]").into());
+        }
+    }
+    let description = match &a.vehicle {
+        Some(p) => VehicleParams::from_toml_file(p)?,
+        None => VehicleParams::default(),
+    };
+    let params = RollPlaneVehicle::from_vehicle(&description)?;
+    std::fs::create_dir_all(&a.out)?;
+    let sections: Vec<(String, Section)> = a.shapes.iter().map(|n| Ok((n.clone(), catalog::section(n)?))).collect::<Result<_, tankdyn::geometry::GeometryError>>()?;
+    let t0 = std::time::Instant::now();
+    let rows = solve_all(&a, &params, &sections, &fills)?;
+    let solve_time = t0.elapsed().as_secs_f64();
+    let mut written = Vec::new();
+    write_thresholds(&a.out, &rows, &mut written)?;
+    write_figures(&a.out, &rows, &sections, &mut written)?;
+    let all: Vec<&str> = sections.iter().map(|(n, _)| n.as_str()).collect();
+    let optimal: Vec<&str> = all.iter().copied().filter(|n| !is_conventional(n)).collect();
+    let convs: Vec<&str> = CONVENTIONAL.iter().copied().filter(|n| all.contains(n)).collect();
+    let md = write_gains(&a.out, &rows, &optimal, &convs, &mut written)?;
+    let f = findings(&params, &rows, &sections, &fills, &optimal, &convs)?;
     let md_path = a.out.join("gains.md");
     std::fs::write(
         &md_path,
-        format!("# Relative gains in static rollover threshold of the optimal tanks over the conventional ones\n\nIn place of the thesis' Tables 3.4 (OPT1, OPT2) and 3.5 (OPT1u, OPT2u), lost from our copy. Gain = (optimal - conventional) / conventional in %, liquid cargo, steady turn; mean (min .. max) over the fills of the range (grid {}). Constant cargo load: {} kg at every fill; variable cargo load: {} kg/m3.\n\n{md}\n## Findings\n\n{f}", a.fills, params.cargo.constant_load_mass_kg, params.cargo.variable_load_density_kg_m3),
+        format!("# Relative gains in static rollover threshold of the optimal tanks over the conventional ones\n\nIn place of the thesis' Tables 3.4 (OPT1, OPT2) and 3.5 (OPT1u, OPT2u), lost from our copy. Gain = (optimal - conventional) / conventional in %, liquid cargo, steady turn; mean (min .. max) over the fills of the range (grid {}). Constant cargo load: {} kg at every fill; variable cargo load: {} kg/m3.\n\n{md}\n## Findings\n\n{f}", a.fills, params.cargo.constant_load_mass, params.cargo.variable_load_density),
     )?;
     written.push(md_path.display().to_string());
     for w in &written {

@@ -2,7 +2,7 @@
 //! each with its own roll-plane c.g. model, and the two load modes of the thesis' figures.
 #![forbid(unsafe_code)]
 
-use super::params::VehicleParams;
+use super::composite::RollPlaneVehicle;
 use super::RolloverError;
 use crate::geometry::{Section, Vec2};
 use crate::slosh::roll_plane::{roll_plane_shift, StaticLiquid};
@@ -36,10 +36,12 @@ pub struct QuasiStaticLiquid {
 }
 
 impl QuasiStaticLiquid {
+    /// The liquid filling `section` to the fill volume ratio `fill` (solves its static surface).
     pub fn new(section: Section, fill: f64) -> Result<Self, RolloverError> {
         let liquid = StaticLiquid::solve(&section, fill)?;
         Ok(Self { section, liquid })
     }
+    /// The tank cross-section.
     pub fn section(&self) -> &Section {
         &self.section
     }
@@ -80,15 +82,16 @@ pub struct Compartment {
     /// Longitudinal position of the compartment's c.g. behind the kingpin, m (sets the
     /// fifth-wheel / trailer-axle split of its weight).
     pub x_behind_kingpin_m: f64,
+    /// The c.g. model of the compartment's cargo.
     pub cargo: Box<dyn RollPlaneCargo>,
 }
 
 /// Mass of the cargo as a function of fill.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LoadMode {
-    /// Fixed density (`cargo.variable_load_density_kg_m3`): mass proportional to fill.
+    /// Fixed density (`roll_plane.cargo.variable_load_density`): mass proportional to fill.
     VariableLoad,
-    /// Fixed mass (`cargo.constant_load_mass_kg`): density = mass / (fill x volume).
+    /// Fixed mass (`roll_plane.cargo.constant_load_mass`): density = mass / (fill x volume).
     ConstantLoad,
 }
 
@@ -103,13 +106,13 @@ pub enum CargoModel {
 
 /// Compartment layout front to rear: (length m, fill ratio). The lengths must add up to the
 /// tank length.
-pub fn cleanbore(params: &VehicleParams, fill: f64) -> Vec<(f64, f64)> {
-    vec![(params.trailer.tank_length_m, fill)]
+pub fn cleanbore(vehicle: &RollPlaneVehicle, fill: f64) -> Vec<(f64, f64)> {
+    vec![(vehicle.trailer.tank_length_m, fill)]
 }
 
 /// Build the compartments' sprung weights for a tank of cross-section `section`.
 pub fn build_compartments(
-    params: &VehicleParams,
+    vehicle: &RollPlaneVehicle,
     section: &Section,
     layout: &[(f64, f64)],
     mode: LoadMode,
@@ -119,16 +122,16 @@ pub fn build_compartments(
         return Err(RolloverError::InvalidParameter { what: "compartment count", value: 0.0, reason: "need at least one compartment" });
     }
     let total_len: f64 = layout.iter().map(|c| c.0).sum();
-    if !(total_len - params.trailer.tank_length_m).abs().le(&1e-6) {
+    if !(total_len - vehicle.trailer.tank_length_m).abs().le(&1e-6) {
         return Err(RolloverError::InvalidParameter { what: "compartment lengths (sum, m)", value: total_len, reason: "must equal trailer.tank_length_m" });
     }
     let area = section.area();
     let filled_volume: f64 = layout.iter().map(|&(l, f)| l * f * area).sum();
     let density = match mode {
-        LoadMode::VariableLoad => params.cargo.variable_load_density_kg_m3,
-        LoadMode::ConstantLoad => params.cargo.constant_load_mass_kg / filled_volume,
+        LoadMode::VariableLoad => vehicle.cargo.variable_load_density,
+        LoadMode::ConstantLoad => vehicle.cargo.constant_load_mass / filled_volume,
     };
-    let mut front = -params.trailer.tank_front_ahead_of_kingpin_m;
+    let mut front = -vehicle.trailer.tank_front_ahead_of_kingpin_m;
     let mut out = Vec::with_capacity(layout.len());
     for &(length, fill) in layout {
         if !length.is_finite() || length <= 0.0 {

@@ -22,6 +22,7 @@ pub struct Table {
 }
 
 impl Table {
+    /// The table through `points` (x, y); `what` names it in errors.
     pub fn new(points: &[[f64; 2]], what: &'static str) -> Result<Self, RolloverError> {
         if points.len() < 2 {
             return Err(RolloverError::InvalidParameter { what, value: points.len() as f64, reason: "a table needs at least 2 points" });
@@ -84,13 +85,16 @@ impl Table {
 /// State of a hysteretic element at the last converged increment.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HysteresisState {
+    /// Deflection (m or rad).
     pub x: f64,
+    /// Force (N or N m).
     pub force: f64,
 }
 
 /// Backbone + friction band + exponential approach (see the module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hysteretic {
+    /// Elastic backbone force(deflection).
     pub backbone: Table,
     /// Half-width of the friction band (same unit as the force).
     pub friction: f64,

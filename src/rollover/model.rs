@@ -24,208 +24,296 @@
 
 use super::cargo::Compartment;
 use super::hysteresis::{HysteresisState, Hysteretic};
-use super::params::VehicleParams;
+use super::composite::{CompositeAxle, RollPlaneVehicle};
 use super::RolloverError;
 use crate::geometry::Vec2;
 
-pub const N_UNKNOWNS: usize = 12;
-pub const IDX_THETA_S1: usize = 0;
-pub const IDX_THETA_S2: usize = 1;
-pub const IDX_ACCEL: usize = 2;
-pub const IDX_THETA_U: usize = 3;
-pub const IDX_SPRING: usize = 6;
-pub const IDX_TIRE: usize = 9;
+/// Number of unknowns per increment, and their indices (module docs).
+pub(crate) const N_UNKNOWNS: usize = 12;
+pub(crate) const IDX_THETA_S1: usize = 0;
+pub(crate) const IDX_THETA_S2: usize = 1;
+pub(crate) const IDX_ACCEL: usize = 2;
+pub(crate) const IDX_THETA_U: usize = 3;
+pub(crate) const IDX_SPRING: usize = 6;
+pub(crate) const IDX_TIRE: usize = 9;
 
 /// A weight fixed on a sprung body at body-frame position (y, e) relative to the roll centre.
 #[derive(Debug, Clone, Copy)]
-pub struct Piece {
+pub(crate) struct Piece {
     /// N; negative for a load carried away through a joint.
-    pub weight: f64,
-    pub y: f64,
+    pub(crate) weight: f64,
+    /// Lateral body-frame position, m.
+    pub(crate) y: f64,
     /// Height above the roll centre in the body frame, m.
-    pub e: f64,
+    pub(crate) e: f64,
 }
 
 /// Roll moment about the roll centre of a weight at body position (y, e) on a body rolled by
 /// `roll`, under lateral acceleration `a` (g) and gravity scale `gravity` (1 in a turn,
 /// cos α on the tilt table).
 #[inline]
-pub fn weight_moment(weight: f64, y: f64, e: f64, roll: f64, a: f64, gravity: f64) -> f64 {
+pub(crate) fn weight_moment(weight: f64, y: f64, e: f64, roll: f64, a: f64, gravity: f64) -> f64 {
     let (s, c) = roll.sin_cos();
     gravity * weight * (-y * (c - a * s) + e * (s + a * c))
 }
 
 /// One tire of a composite axle.
 #[derive(Debug, Clone, Copy)]
-pub struct Tire {
+pub(crate) struct Tire {
     /// Lateral position on the unsprung weight, m (+ left = inside of the turn).
-    pub position: f64,
+    pub(crate) position: f64,
 }
 
 /// One composite axle with its sprung weight.
 #[derive(Debug, Clone)]
-pub struct AxleModel {
-    pub name: String,
-    pub spring_half_spread: f64,
+pub(crate) struct AxleModel {
+    pub(crate) spring_half_spread: f64,
     /// Roll centre above the unsprung c.g. (thesis Z_ui), m.
-    pub roll_centre_above_unsprung: f64,
-    pub unsprung_height: f64,
-    pub tire_radius: f64,
-    pub tire_vertical: f64,
-    pub tire_lateral: f64,
-    pub tire_camber: f64,
+    pub(crate) roll_centre_above_unsprung: f64,
+    pub(crate) unsprung_height: f64,
+    pub(crate) tire_radius: f64,
+    pub(crate) tire_vertical: f64,
+    pub(crate) tire_lateral: f64,
+    pub(crate) tire_camber: f64,
     /// Tires left to right (decreasing position).
-    pub tires: Vec<Tire>,
-    pub spring: Hysteretic,
+    pub(crate) tires: Vec<Tire>,
+    pub(crate) spring: Hysteretic,
     /// Vertical load the composite axle's suspension carries (thesis W_si, eq. 3.4), N.
-    pub sprung_load: f64,
-    pub unsprung_weight: f64,
+    pub(crate) sprung_load: f64,
+    pub(crate) unsprung_weight: f64,
     /// Fixed weights on the sprung body (including the joint shear loads).
-    pub pieces: Vec<Piece>,
+    pub(crate) pieces: Vec<Piece>,
 }
 
 impl AxleModel {
-    pub fn outside_tires(&self) -> impl Iterator<Item = &Tire> {
+    pub(crate) fn outside_tires(&self) -> impl Iterator<Item = &Tire> {
         self.tires.iter().filter(|t| t.position < 0.0)
     }
-    pub fn inside_tires(&self) -> impl Iterator<Item = (usize, &Tire)> {
-        self.tires.iter().enumerate().filter(|(_, t)| t.position > 0.0)
+}
+
+/// Pitch-plane statics of the upright vehicle (eq. 3.4): the vertical loads of the roll planes.
+#[derive(Debug, Clone, Copy)]
+struct PitchPlaneLoads {
+    /// Tractor sprung weight on the front and rear roll planes (lever rule), N.
+    tractor_front: f64,
+    tractor_rear: f64,
+    /// Fifth-wheel load W_f (trailer lever rule about kingpin and axle group), N.
+    fifth_wheel: f64,
+    /// Shear force W_v carried forward through the frame (fifth wheel ahead of the rear group), N.
+    frame_shear: f64,
+    /// Trailer sprung weight and cargo on the trailer axle group, N.
+    trailer_axles: f64,
+}
+
+impl PitchPlaneLoads {
+    fn new(vehicle: &RollPlaneVehicle, compartments: &[Compartment], cargo_weight: f64) -> Result<Self, RolloverError> {
+        let t = &vehicle.tractor;
+        let r = &vehicle.trailer;
+        let l = r.kingpin_to_axle_group_m;
+        let fifth_wheel = (r.empty_sprung_weight_n * (l - r.structure_cg_behind_kingpin_m)
+            + compartments.iter().map(|c| c.weight_n * (l - c.x_behind_kingpin_m)).sum::<f64>())
+            / l;
+        let trailer_axles = r.empty_sprung_weight_n + cargo_weight - fifth_wheel;
+        if !(fifth_wheel > 0.0) || !(trailer_axles > 0.0) {
+            return Err(RolloverError::InvalidParameter { what: "fifth-wheel load (N)", value: fifth_wheel, reason: "the trailer c.g. must lie between kingpin and axle group" });
+        }
+        let wb = t.wheel_base_m;
+        let tractor_front = t.sprung_weight_n * (wb - t.sprung_cg_behind_front_axle_m) / wb;
+        let tractor_rear = t.sprung_weight_n - tractor_front;
+        let frame_shear = fifth_wheel * t.fifth_wheel_ahead_of_tandem_m / wb;
+        Ok(Self { tractor_front, tractor_rear, fifth_wheel, frame_shear, trailer_axles })
+    }
+
+    /// Vertical load each composite axle's suspension carries (thesis W_si), N.
+    fn sprung_loads(&self) -> [f64; 3] {
+        [self.tractor_front + self.frame_shear, self.tractor_rear + self.fifth_wheel - self.frame_shear, self.trailer_axles]
+    }
+}
+
+/// The composite axle's tires left to right: duals at b + d and b, or single tires at b.
+fn composite_tires(a: &CompositeAxle) -> Vec<Tire> {
+    let b = a.inner_half_track_m;
+    let positions: Vec<f64> = if a.dual_spacing_m > 0.0 { vec![b + a.dual_spacing_m, b, -b, -b - a.dual_spacing_m] } else { vec![b, -b] };
+    positions.into_iter().map(|position| Tire { position }).collect()
+}
+
+/// Heights above ground of the upright static equilibrium, m: the description's heights (at
+/// free spring length) lowered by the spring and tire compressions under the load. Each
+/// sprung body is rigid in pitch: a point sinks by the linear interpolation, along x, of the
+/// sinkage at its supports (the tractor's front and rear composite axles; the trailer's
+/// kingpin, which sinks with the tractor, and its axle group).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SettledHeights {
+    /// Tractor sprung c.g.
+    pub tractor_cg: f64,
+    /// Frame at which the shear force acts (taken at the tractor c.g.).
+    pub frame: f64,
+    /// Fifth wheel / kingpin.
+    pub fifth_wheel: f64,
+    /// Empty trailer structure's c.g.
+    pub trailer_cg: f64,
+    /// Tank-frame origin (lowest point of the section) at the tank's mid-length.
+    pub tank_bottom: f64,
+    /// Roll centre H_ri per composite axle.
+    pub roll_centre: [f64; 3],
+    /// Unsprung c.g. H_ui per composite axle.
+    pub unsprung_cg: [f64; 3],
+    /// Loaded tire radius R_i (axle-centre height) per composite axle.
+    pub tire_radius: [f64; 3],
+}
+
+impl SettledHeights {
+    fn new(vehicle: &RollPlaneVehicle, springs: &[Hysteretic], tires: &[Vec<Tire>], sprung_loads: &[f64; 3]) -> Result<Self, RolloverError> {
+        let mut tire_compression = [0.0; 3];
+        let mut sinkage = [0.0; 3];
+        for (i, a) in vehicle.axles.iter().enumerate() {
+            let spring = springs[i].backbone.inverse(0.5 * sprung_loads[i]).ok_or(RolloverError::InvalidParameter {
+                what: "spring_table (cannot carry half the sprung load per side, N)",
+                value: 0.5 * sprung_loads[i],
+                reason: "the backbone never reaches this force",
+            })?;
+            tire_compression[i] = (sprung_loads[i] + a.unsprung_weight_n) / (a.tire_vertical_n_per_m * tires[i].len() as f64);
+            sinkage[i] = spring + tire_compression[i];
+        }
+        let t = &vehicle.tractor;
+        let r = &vehicle.trailer;
+        let tractor_at = |behind_front: f64| sinkage[0] + (sinkage[1] - sinkage[0]) * behind_front / t.wheel_base_m;
+        let kingpin = tractor_at(t.wheel_base_m - t.fifth_wheel_ahead_of_tandem_m);
+        let trailer_at = |behind_kingpin: f64| kingpin + (sinkage[2] - kingpin) * behind_kingpin / r.kingpin_to_axle_group_m;
+        let tractor_cg = tractor_at(t.sprung_cg_behind_front_axle_m);
+        let roll_centre: [f64; 3] = std::array::from_fn(|i| vehicle.axles[i].roll_centre_height_m - sinkage[i]);
+        Ok(Self {
+            tractor_cg: t.sprung_cg_height_m - tractor_cg,
+            frame: t.frame_height_m - tractor_cg,
+            fifth_wheel: t.fifth_wheel_height_m - kingpin,
+            trailer_cg: r.sprung_cg_height_m - trailer_at(r.structure_cg_behind_kingpin_m),
+            tank_bottom: r.tank_bottom_height_m - trailer_at(0.5 * r.tank_length_m - r.tank_front_ahead_of_kingpin_m),
+            roll_centre,
+            unsprung_cg: std::array::from_fn(|i| roll_centre[i] - vehicle.axles[i].roll_centre_above_unsprung_m),
+            tire_radius: std::array::from_fn(|i| vehicle.axles[i].free_tire_radius_m - tire_compression[i]),
+        })
     }
 }
 
 /// The assembled roll-plane model.
 #[derive(Debug)]
 pub struct RollPlaneModel {
-    pub axles: [AxleModel; 3],
-    pub frame: Hysteretic,
-    pub fifth_wheel: Hysteretic,
-    pub compartments: Vec<Compartment>,
+    pub(crate) axles: [AxleModel; 3],
+    pub(crate) frame: Hysteretic,
+    pub(crate) fifth_wheel: Hysteretic,
+    pub(crate) compartments: Vec<Compartment>,
     /// Height of the tank-frame origin above roll centre 3 in the trailer body frame, m.
-    pub tank_origin_above_roll_centre: f64,
-    /// Fifth-wheel load W_f and frame shear force W_v (eq. 3.4), N.
+    pub(crate) tank_origin_above_roll_centre: f64,
+    /// Fifth-wheel load W_f (eq. 3.4), N.
     pub fifth_wheel_load: f64,
+    /// Frame shear force W_v (eq. 3.4), N.
     pub frame_shear: f64,
     /// Total weight, N (residual scale).
     pub total_weight: f64,
+    /// Heights of the upright static equilibrium.
+    pub heights: SettledHeights,
 }
 
 /// Path-dependent element states at the last converged increment.
 #[derive(Debug, Clone, Copy)]
-pub struct ElementStates {
+pub(crate) struct ElementStates {
     /// [axle][left, right]
-    pub springs: [[HysteresisState; 2]; 3],
-    pub frame: HysteresisState,
-    pub fifth_wheel: HysteresisState,
+    pub(crate) springs: [[HysteresisState; 2]; 3],
+    pub(crate) frame: HysteresisState,
+    pub(crate) fifth_wheel: HysteresisState,
 }
 
 /// Everything computed at one (θ₃, x).
 #[derive(Debug, Clone)]
-pub struct Evaluation {
-    pub residual: [f64; N_UNKNOWNS],
+pub(crate) struct Evaluation {
+    pub(crate) residual: [f64; N_UNKNOWNS],
     /// [axle] tire loads, N, same order as `AxleModel::tires`.
-    pub tire_loads: [Vec<f64>; 3],
+    pub(crate) tire_loads: [Vec<f64>; 3],
     /// [axle] tire compressions, m (negative = lifted off).
-    pub tire_compressions: [Vec<f64>; 3],
+    pub(crate) tire_compressions: [Vec<f64>; 3],
     /// [axle][left, right] spring compressions (m) and forces (N).
-    pub spring_compressions: [[f64; 2]; 3],
-    pub spring_forces: [[f64; 2]; 3],
-    /// Twist (rad) and torque (N m) of frame and fifth wheel.
-    pub frame_twist: f64,
-    pub frame_torque: f64,
-    pub fifth_wheel_twist: f64,
-    pub fifth_wheel_torque: f64,
+    pub(crate) spring_compressions: [[f64; 2]; 3],
+    pub(crate) spring_forces: [[f64; 2]; 3],
+    /// Torque of the frame and of the fifth wheel, N m.
+    pub(crate) frame_torque: f64,
+    pub(crate) fifth_wheel_torque: f64,
     /// Lateral deflection of the outside tires y_i, m (eq. 3.10).
-    pub lateral_deflection: [f64; 3],
+    pub(crate) lateral_deflection: [f64; 3],
 }
 
 impl RollPlaneModel {
-    pub fn new(params: &VehicleParams, compartments: Vec<Compartment>) -> Result<Self, RolloverError> {
-        params.validate()?;
-        let t = &params.tractor;
-        let r = &params.trailer;
-        let cargo_weight: f64 = compartments.iter().map(|c| c.weight_n).sum();
+    /// Assemble the model of `vehicle` carrying `compartments`: the pitch-plane load split
+    /// (eq. 3.4), the composite axles' springs and tires, and the heights settled under the
+    /// load ([`SettledHeights`]).
+    pub fn new(vehicle: &RollPlaneVehicle, compartments: Vec<Compartment>) -> Result<Self, RolloverError> {
+        vehicle.validate()?;
+        let t = &vehicle.tractor;
+        let r = &vehicle.trailer;
         for c in &compartments {
             if !c.weight_n.is_finite() || c.weight_n < 0.0 {
                 return Err(RolloverError::InvalidParameter { what: "compartment weight (N)", value: c.weight_n, reason: "must be finite and >= 0" });
             }
         }
-        // Pitch-plane statics (eq. 3.4): fifth-wheel load from the trailer lever rule.
-        let l = r.kingpin_to_axle_group_m;
-        let fifth_wheel_load = (r.empty_sprung_weight_n * (l - r.structure_cg_behind_kingpin_m)
-            + compartments.iter().map(|c| c.weight_n * (l - c.x_behind_kingpin_m)).sum::<f64>())
-            / l;
-        let trailer_axle_load = r.empty_sprung_weight_n + cargo_weight - fifth_wheel_load;
-        if !(fifth_wheel_load > 0.0) || !(trailer_axle_load > 0.0) {
-            return Err(RolloverError::InvalidParameter { what: "fifth-wheel load (N)", value: fifth_wheel_load, reason: "the trailer c.g. must lie between kingpin and axle group" });
-        }
-        let wb = t.wheel_base_m;
-        let w1 = t.sprung_weight_n * (wb - t.sprung_cg_behind_front_axle_m) / wb;
-        let w2 = t.sprung_weight_n - w1;
-        // shear force carried forward through the frame (fifth wheel ahead of the tandem)
-        let frame_shear = fifth_wheel_load * t.fifth_wheel_ahead_of_tandem_m / wb;
-
+        let cargo_weight: f64 = compartments.iter().map(|c| c.weight_n).sum();
+        let loads = PitchPlaneLoads::new(vehicle, &compartments, cargo_weight)?;
+        let springs = vehicle.axles.iter().map(|a| Hysteretic::spring(&a.spring_table, a.spring_friction_n, a.spring_decay_m)).collect::<Result<Vec<_>, _>>()?;
+        let tires: Vec<Vec<Tire>> = vehicle.axles.iter().map(composite_tires).collect();
+        let sprung_loads = loads.sprung_loads();
+        let heights = SettledHeights::new(vehicle, &springs, &tires, &sprung_loads)?;
+        let (w1, w2) = (loads.tractor_front, loads.tractor_rear);
+        let (fifth_wheel_load, frame_shear) = (loads.fifth_wheel, loads.frame_shear);
         let mut axles: Vec<AxleModel> = Vec::with_capacity(3);
-        for (i, a) in params.axles.iter().enumerate() {
-            let rc = a.roll_centre_height_m;
-            let mut tires = Vec::new();
-            let b = a.inner_half_track_m;
-            if a.dual_spacing_m > 0.0 {
-                for p in [b + a.dual_spacing_m, b, -b, -b - a.dual_spacing_m] {
-                    tires.push(Tire { position: p });
-                }
-            } else {
-                tires.push(Tire { position: b });
-                tires.push(Tire { position: -b });
-            }
-            let (pieces, load) = match i {
-                0 => (vec![
-                    Piece { weight: w1, y: 0.0, e: t.sprung_cg_height_m - rc },
-                    Piece { weight: frame_shear, y: 0.0, e: t.frame_height_m - rc },
-                ], w1 + frame_shear),
-                1 => (vec![
-                    Piece { weight: w2, y: 0.0, e: t.sprung_cg_height_m - rc },
-                    Piece { weight: fifth_wheel_load, y: 0.0, e: t.fifth_wheel_height_m - rc },
-                    Piece { weight: -frame_shear, y: 0.0, e: t.frame_height_m - rc },
-                ], w2 + fifth_wheel_load - frame_shear),
-                _ => (vec![
-                    Piece { weight: r.empty_sprung_weight_n, y: 0.0, e: r.sprung_cg_height_m - rc },
-                    Piece { weight: -fifth_wheel_load, y: 0.0, e: t.fifth_wheel_height_m - rc },
-                ], trailer_axle_load),
+        for (i, ((a, spring), tires)) in vehicle.axles.iter().zip(springs).zip(tires).enumerate() {
+            let rc = heights.roll_centre[i];
+            let pieces = match i {
+                0 => vec![
+                    Piece { weight: w1, y: 0.0, e: heights.tractor_cg - rc },
+                    Piece { weight: frame_shear, y: 0.0, e: heights.frame - rc },
+                ],
+                1 => vec![
+                    Piece { weight: w2, y: 0.0, e: heights.tractor_cg - rc },
+                    Piece { weight: fifth_wheel_load, y: 0.0, e: heights.fifth_wheel - rc },
+                    Piece { weight: -frame_shear, y: 0.0, e: heights.frame - rc },
+                ],
+                _ => vec![
+                    Piece { weight: r.empty_sprung_weight_n, y: 0.0, e: heights.trailer_cg - rc },
+                    Piece { weight: -fifth_wheel_load, y: 0.0, e: heights.fifth_wheel - rc },
+                ],
             };
             axles.push(AxleModel {
-                name: a.name.clone(),
                 spring_half_spread: a.spring_half_spread_m,
-                roll_centre_above_unsprung: rc - a.unsprung_cg_height_m,
-                unsprung_height: a.unsprung_cg_height_m,
-                tire_radius: a.tire_radius_m,
+                roll_centre_above_unsprung: a.roll_centre_above_unsprung_m,
+                unsprung_height: heights.unsprung_cg[i],
+                tire_radius: heights.tire_radius[i],
                 tire_vertical: a.tire_vertical_n_per_m,
                 tire_lateral: a.tire_lateral_n_per_m,
                 tire_camber: a.tire_camber_moment_nm_per_rad,
                 tires,
-                spring: Hysteretic::spring(&a.spring_table, a.spring_friction_n, a.spring_decay_m)?,
-                sprung_load: load,
+                spring,
+                sprung_load: sprung_loads[i],
                 unsprung_weight: a.unsprung_weight_n,
                 pieces,
             });
         }
-        let axles: [AxleModel; 3] = axles.try_into().map_err(|_| RolloverError::InvalidParameter { what: "axles (count)", value: params.axles.len() as f64, reason: "need exactly 3" })?;
+        let axles: [AxleModel; 3] = axles.try_into().map_err(|_| RolloverError::InvalidParameter { what: "axles (count)", value: vehicle.axles.len() as f64, reason: "need exactly 3" })?;
         let ft = &t.frame_torsion;
         let fw = &r.fifth_wheel_torsion;
         let total_weight = t.sprung_weight_n + r.empty_sprung_weight_n + cargo_weight + axles.iter().map(|a| a.unsprung_weight).sum::<f64>();
         Ok(Self {
-            frame: Hysteretic::torsion(ft.stiffness_nm_per_rad, ft.lash_rad, ft.friction_nm, ft.decay_rad),
-            fifth_wheel: Hysteretic::torsion(fw.stiffness_nm_per_rad, fw.lash_rad, fw.friction_nm, fw.decay_rad),
-            tank_origin_above_roll_centre: r.tank_bottom_height_m - axles[2].roll_centre_above_unsprung - axles[2].unsprung_height,
+            frame: Hysteretic::torsion(ft.stiffness, ft.lash, ft.friction, ft.friction_decay),
+            fifth_wheel: Hysteretic::torsion(fw.stiffness, fw.lash, fw.friction, fw.friction_decay),
+            tank_origin_above_roll_centre: heights.tank_bottom - heights.roll_centre[2],
             axles,
             compartments,
             fifth_wheel_load,
             frame_shear,
             total_weight,
+            heights,
         })
     }
 
     /// Upright static equilibrium (a = 0, all rolls 0) and the settled element states.
-    pub fn upright(&self) -> Result<([f64; N_UNKNOWNS], ElementStates), RolloverError> {
+    pub(crate) fn upright(&self) -> Result<([f64; N_UNKNOWNS], ElementStates), RolloverError> {
         let mut x = [0.0; N_UNKNOWNS];
         let mut springs = [[self.frame.settled(0.0); 2]; 3];
         for (i, ax) in self.axles.iter().enumerate() {
@@ -242,7 +330,7 @@ impl RollPlaneModel {
     }
 
     /// Cargo c.g.s (tank frame) at lateral acceleration `a` and trailer roll `theta3`.
-    pub fn cargo_cgs(&self, a: f64, theta3: f64, out: &mut Vec<Vec2>) -> Result<(), RolloverError> {
+    pub(crate) fn cargo_cgs(&self, a: f64, theta3: f64, out: &mut Vec<Vec2>) -> Result<(), RolloverError> {
         out.clear();
         for c in &self.compartments {
             out.push(c.cargo.cg(a, theta3)?);
@@ -252,7 +340,7 @@ impl RollPlaneModel {
 
     /// Residuals of eqs. 3.1, 3.6, 3.7, 3.8 (scaled by the total weight) and the details.
     /// `tilt`: SAE J2180 tilt table (gravity scale cos α = 1/√(1+a²), a = tan α).
-    pub fn evaluate(&self, theta3: f64, x: &[f64; N_UNKNOWNS], states: &ElementStates, cargo_cg: &[Vec2], tilt: bool) -> Evaluation {
+    pub(crate) fn evaluate(&self, theta3: f64, x: &[f64; N_UNKNOWNS], states: &ElementStates, cargo_cg: &[Vec2], tilt: bool) -> Evaluation {
         let a = x[IDX_ACCEL];
         let gravity = if tilt { 1.0 / (1.0 + a * a).sqrt() } else { 1.0 };
         let theta_s = [x[IDX_THETA_S1], x[IDX_THETA_S2], theta3];
@@ -269,9 +357,7 @@ impl RollPlaneModel {
             tire_compressions: Default::default(),
             spring_compressions: [[0.0; 2]; 3],
             spring_forces: [[0.0; 2]; 3],
-            frame_twist,
             frame_torque,
-            fifth_wheel_twist: fifth_twist,
             fifth_wheel_torque: fifth_torque,
             lateral_deflection: [0.0; 3],
         };
@@ -335,7 +421,7 @@ impl RollPlaneModel {
     }
 
     /// Element states after converging at (θ₃, x).
-    pub fn advance_states(&self, theta3: f64, x: &[f64; N_UNKNOWNS], states: &ElementStates) -> ElementStates {
+    pub(crate) fn advance_states(&self, theta3: f64, x: &[f64; N_UNKNOWNS], states: &ElementStates) -> ElementStates {
         let theta_s = [x[IDX_THETA_S1], x[IDX_THETA_S2], theta3];
         let mut next = *states;
         for (i, ax) in self.axles.iter().enumerate() {

@@ -21,16 +21,22 @@ const LIFT_OFF_COMPRESSION_TOL: f64 = 1e-10;
 /// by the table angle α; the threshold is tan α at lift-off).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Loading {
+    /// Steady turn: lateral acceleration with full gravity.
     SteadyTurn,
+    /// SAE J2180 tilt table.
     TiltTable,
 }
 
+/// Options of the incremental solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolveOptions {
+    /// Steady turn or tilt table.
     pub loading: Loading,
     /// Trailer roll increment, rad.
     pub roll_increment: f64,
+    /// Stop (no lift-off found) beyond this trailer roll, rad.
     pub max_trailer_roll: f64,
+    /// Newton tolerance on the scaled residual.
     pub newton_tolerance: f64,
 }
 
@@ -55,7 +61,9 @@ pub struct ResponsePoint {
     pub spring_forces: [[f64; 2]; 3],
     /// Cargo c.g. of each compartment, tank frame, m.
     pub cargo_cg: Vec<Vec2>,
+    /// Tractor frame torque, N m.
     pub frame_torque: f64,
+    /// Fifth-wheel torque, N m.
     pub fifth_wheel_torque: f64,
     /// Lateral deflection of the outside tires y_i, m.
     pub lateral_deflection: [f64; 3],
@@ -63,6 +71,7 @@ pub struct ResponsePoint {
     pub lift_off: Option<(usize, usize)>,
 }
 
+/// Why the incremental solution stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Termination {
     /// All inside tires of the tractor-rear and trailer composite axles lifted off.
@@ -77,13 +86,16 @@ pub enum Termination {
     MaxRoll,
 }
 
+/// The threshold and the whole response history of one solve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RolloverResult {
     /// Rollover threshold, g (highest lateral acceleration of the history).
     pub threshold_g: f64,
     /// Trailer roll at the threshold, rad.
     pub threshold_trailer_roll: f64,
+    /// Why the solution stopped.
     pub termination: Termination,
+    /// Equilibrium points from upright to the end, with the located lift-offs.
     pub history: Vec<ResponsePoint>,
     /// Located lift-offs: (axle, tire, lateral acceleration g, trailer roll rad).
     pub lift_offs: Vec<(usize, usize, f64, f64)>,

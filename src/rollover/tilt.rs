@@ -16,6 +16,7 @@ pub struct TiltTableResult {
     pub table_angle: f64,
     /// tan(table angle), in g.
     pub threshold_g: f64,
+    /// The whole response on the table.
     pub response: RolloverResult,
 }
 

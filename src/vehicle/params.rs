@@ -12,7 +12,6 @@
 #![forbid(unsafe_code)]
 
 use crate::vehicle::suspension::{SpringParams, SuspensionError, TandemSharing};
-use crate::vehicle::tire_force::StandInTire;
 use crate::vehicle::brake::{AxleBrakeParams, BrakeParams};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -89,8 +88,6 @@ pub struct TireParams {
     pub rolling_resistance: f64,
     /// Below this speed (m/s) slips use it as the reference speed (low-speed formulation).
     pub low_speed: f64,
-    /// Force model (stand-in until the tire branch is merged).
-    pub force_model: StandInTire,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -159,6 +156,150 @@ pub struct VehicleParams {
     pub brake_supply_pressure: f64,
     /// |roll| or |pitch| of a sprung body beyond this (rad) leaves the valid range.
     pub max_body_angle: f64,
+    /// Data only the static roll-plane model (`rollover`, thesis ch. 3) uses; the dynamic
+    /// model ignores it. Vehicle files without a `[roll_plane]` table get the defaults.
+    #[serde(default)]
+    pub roll_plane: RollPlaneParams,
+}
+
+/// Torsional compliance with lash and an ideal hysteresis band (thesis Fig. 3.4) of the static
+/// roll-plane model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TorsionParams {
+    /// Linear torsional stiffness beyond the lash, N m/rad.
+    pub stiffness: f64,
+    /// Half-width of the free play (no torque for |twist| < lash), rad.
+    pub lash: f64,
+    /// Half-width of the hysteresis (friction) band about the elastic backbone, N m.
+    pub friction: f64,
+    /// Twist over which the torque approaches the band envelope after a reversal, rad.
+    pub friction_decay: f64,
+}
+
+/// The tractor frame's torsional compliance K_t, the fifth wheel's lash and hysteresis (its
+/// stiffness is [`FifthWheelParams::roll_stiffness`]) and the tire data of the static model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RollPlaneParams {
+    /// Tractor frame torsion between its front and rear roll planes (thesis Fig. 3.4): 0.35
+    /// MN m/rad (VD 1b [unverified] UMTRI-style 0.2-0.5, mid value), no lash [unverified],
+    /// band 2 kN m [unverified], decay 5 mrad [unverified] (Fancher-type approach).
+    pub frame_torsion: TorsionParams,
+    /// Height at which the frame shear force W_v acts (frame rails), m, free-spring geometry:
+    /// 1.0 [unverified].
+    pub frame_height: f64,
+    /// Fifth-wheel lash half-width, rad: 1 deg (VD 1b [unverified] 0-2 deg).
+    pub fifth_wheel_lash: f64,
+    /// Fifth-wheel + trailer-structure hysteresis band half-width, N m: 5 kN m [unverified].
+    pub fifth_wheel_friction: f64,
+    /// Twist over which the fifth-wheel torque approaches its band, rad: 5 mrad [unverified].
+    pub fifth_wheel_friction_decay: f64,
+    /// Lateral spring rate KY per tire, N/m: 876 kN/m (Kang T3.1).
+    pub tire_lateral_stiffness: f64,
+    /// Camber roll-moment stiffness KOVT per outboard tire, N m/rad: 7369 [D] (uniform contact
+    /// pressure over the 0.335 m section width w: KT w^2 / 12).
+    pub tire_camber_stiffness: f64,
+    /// Spacing of the two tires of a dual wheel end, m: 0.33528 (Kraz twin_tire_dist, VD 2 [R]);
+    /// 0 lumps the duals at the wheel-end centre.
+    pub dual_spacing: f64,
+    /// Cargo of the static figures.
+    pub cargo: RollPlaneCargoParams,
+    /// Incremental solver.
+    pub solver: RollPlaneSolverParams,
+}
+
+/// Cargo of the static rollover figures (thesis Figs. 3.9-3.14).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RollPlaneCargoParams {
+    /// Tank length, m: 12.19 (Kang T3.1); the tank's mid-length sits at [`TankMount::x`].
+    pub tank_length: f64,
+    /// Density of the variable-load mode (mass proportional to fill), kg/m3: 740
+    /// [unverified] (gasoline 720-775 kg/m3, MC306 service).
+    pub variable_load_density: f64,
+    /// Cargo mass of the constant-load mode, kg: 25 000 [unverified] (payload of a ~40 t
+    /// 5-axle tanker with the T3.1 tare).
+    pub constant_load_mass: f64,
+}
+
+/// Incremental solution in the trailer roll angle (thesis 3.3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RollPlaneSolverParams {
+    /// Increment of the trailer sprung roll angle, rad: 0.1 deg.
+    pub roll_increment: f64,
+    /// Give up (no lift-off found) beyond this trailer roll angle, rad: 20 deg.
+    pub max_trailer_roll: f64,
+    /// Newton tolerance on the scaled residual (forces / total weight, moments / total weight
+    /// x 1 m): 1e-9, 0.4 mN on the ~400 kN vehicle; thresholds equal those at 1e-11 to 9
+    /// digits (measured).
+    pub newton_tolerance: f64,
+}
+
+/// Stiffness standing for "rigid" in [`RollPlaneParams::as_in_the_dynamic_model`] (N/m, N m/rad).
+pub const RIGID_STIFFNESS: f64 = 1e12;
+
+impl Default for RollPlaneParams {
+    fn default() -> Self {
+        Self {
+            frame_torsion: TorsionParams { stiffness: 0.35e6, lash: 0.0, friction: 2000.0, friction_decay: 0.005 },
+            frame_height: 1.0,
+            fifth_wheel_lash: 0.01745,
+            fifth_wheel_friction: 5000.0,
+            fifth_wheel_friction_decay: 0.005,
+            tire_lateral_stiffness: 876e3,
+            tire_camber_stiffness: 7369.0,
+            dual_spacing: 0.33528,
+            cargo: RollPlaneCargoParams { tank_length: 12.19, variable_load_density: 740.0, constant_load_mass: 25_000.0 },
+            solver: RollPlaneSolverParams { roll_increment: 0.001745, max_trailer_roll: 0.35, newton_tolerance: 1e-9 },
+        }
+    }
+}
+
+impl RollPlaneParams {
+    /// The roll-plane data reduced to what the dynamic model represents: a rigid tractor
+    /// frame (one body), a fifth wheel without lash or friction (its stiffness is shared),
+    /// tires without lateral compliance or camber moment, duals lumped at the wheel-end
+    /// centre.
+    pub fn as_in_the_dynamic_model(&self) -> Self {
+        Self {
+            frame_torsion: TorsionParams { stiffness: RIGID_STIFFNESS, lash: 0.0, friction: 0.0, ..self.frame_torsion.clone() },
+            fifth_wheel_lash: 0.0,
+            fifth_wheel_friction: 0.0,
+            tire_lateral_stiffness: RIGID_STIFFNESS,
+            tire_camber_stiffness: 0.0,
+            dual_spacing: 0.0,
+            ..self.clone()
+        }
+    }
+
+    fn validate(&self) -> Result<(), ParamsError> {
+        let check = |what: &str, v: f64, ok: bool, reason: &'static str| -> Result<(), ParamsError> {
+            if v.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(ParamsError::Invalid { what: format!("roll_plane.{what}"), value: v, reason })
+            }
+        };
+        let t = &self.frame_torsion;
+        check("frame_torsion.stiffness", t.stiffness, t.stiffness > 0.0, "must be finite and > 0")?;
+        check("frame_torsion.lash", t.lash, (0.0..0.2).contains(&t.lash), "must be in [0, 0.2) rad")?;
+        check("frame_torsion.friction", t.friction, t.friction >= 0.0, "must be finite and >= 0")?;
+        check("frame_torsion.friction_decay", t.friction_decay, t.friction_decay > 0.0, "must be finite and > 0")?;
+        check("frame_height", self.frame_height, self.frame_height > 0.0, "must be finite and > 0")?;
+        check("fifth_wheel_lash", self.fifth_wheel_lash, (0.0..0.2).contains(&self.fifth_wheel_lash), "must be in [0, 0.2) rad")?;
+        check("fifth_wheel_friction", self.fifth_wheel_friction, self.fifth_wheel_friction >= 0.0, "must be finite and >= 0")?;
+        check("fifth_wheel_friction_decay", self.fifth_wheel_friction_decay, self.fifth_wheel_friction_decay > 0.0, "must be finite and > 0")?;
+        check("tire_lateral_stiffness", self.tire_lateral_stiffness, self.tire_lateral_stiffness > 0.0, "must be finite and > 0")?;
+        check("tire_camber_stiffness", self.tire_camber_stiffness, self.tire_camber_stiffness >= 0.0, "must be finite and >= 0")?;
+        check("dual_spacing", self.dual_spacing, self.dual_spacing >= 0.0, "must be finite and >= 0")?;
+        let c = &self.cargo;
+        check("cargo.tank_length", c.tank_length, c.tank_length > 0.0, "must be finite and > 0")?;
+        check("cargo.variable_load_density", c.variable_load_density, c.variable_load_density > 0.0, "must be finite and > 0")?;
+        check("cargo.constant_load_mass", c.constant_load_mass, c.constant_load_mass > 0.0, "must be finite and > 0")?;
+        let s = &self.solver;
+        check("solver.roll_increment", s.roll_increment, s.roll_increment > 0.0 && s.roll_increment < 0.05, "must be in (0, 0.05) rad")?;
+        check("solver.max_trailer_roll", s.max_trailer_roll, s.max_trailer_roll > s.roll_increment && s.max_trailer_roll < 1.0, "must be in (roll_increment, 1) rad")?;
+        check("solver.newton_tolerance", s.newton_tolerance, s.newton_tolerance > 0.0 && s.newton_tolerance < 1e-3, "must be in (0, 1e-3)")?;
+        Ok(())
+    }
 }
 
 fn default_brake_supply_pressure() -> f64 {
@@ -283,7 +424,6 @@ impl Default for VehicleParams {
                 vertical_damping: 500.0,
                 rolling_resistance: 0.0075,
                 low_speed: 1.0,
-                force_model: StandInTire::default(),
             },
             fifth_wheel: FifthWheelParams {
                 x: tandem_centre + 0.285,
@@ -298,6 +438,7 @@ impl Default for VehicleParams {
             brake_pushout_pressure: 35e3,
             brake_supply_pressure: default_brake_supply_pressure(),
             max_body_angle: 0.6,
+            roll_plane: RollPlaneParams::default(),
         }
     }
 }
@@ -387,7 +528,7 @@ impl VehicleParams {
         pos("fifth_wheel.constraint_frequency", self.fifth_wheel.constraint_frequency)?;
         pos("tank.loop_filter_time_constant", self.tank.loop_filter_time_constant)?;
         pos("max_body_angle", self.max_body_angle)?;
-        Ok(())
+        self.roll_plane.validate()
     }
 
     /// Total mass without cargo, kg.
