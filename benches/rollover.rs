@@ -3,10 +3,11 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use tankdyn::geometry::catalog;
-use tankdyn::rollover::{threshold, CargoModel, Loading, LoadMode, VehicleParams};
+use tankdyn::rollover::{threshold, CargoModel, Loading, LoadMode, RollPlaneVehicle};
+use tankdyn::vehicle::params::VehicleParams;
 
 fn bench(c: &mut Criterion) {
-    let p = VehicleParams::default();
+    let p = RollPlaneVehicle::from_vehicle(&VehicleParams::default()).unwrap();
     for name in ["circular", "modified_oval", "OPT1"] {
         let s = catalog::section(name).unwrap();
         c.bench_function(&format!("rollover_threshold_{name}_fill0.6_constant_load"), |b| {

@@ -1,22 +1,28 @@
-//! Thesis findings of chapter 3 reproduced with the static roll-plane model (issue 4, "Must
-//! show"): the crossover of circular and modified-oval tanks under constant cargo load, the
-//! gains of OPT1 / OPT2 in their design fill ranges, the convergence sweep over every tank,
-//! fill and load mode, and the rigid-limit error against the stiffness factor. Each test prints
+//! Thesis findings of chapter 3 reproduced with the static roll-plane model: the crossover of
+//! circular and modified-oval tanks under constant cargo load, the gains of OPT1 / OPT2 in
+//! their design fill ranges, the convergence sweep over every tank, fill and load mode, and
+//! the rigid-limit error against the stiffness factor. Each test prints
 //! its numbers; the assertions are the qualitative findings, the numbers go to the notes.
 use tankdyn::geometry::{catalog, Section};
 use tankdyn::rollover::*;
+use tankdyn::vehicle::params::VehicleParams;
 
 fn sec(name: &str) -> Section {
     catalog::section(name).unwrap()
 }
 
-fn thr(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode) -> f64 {
+/// The static model's vehicle of the default vehicle description.
+fn vehicle() -> RollPlaneVehicle {
+    RollPlaneVehicle::from_vehicle(&VehicleParams::default()).unwrap()
+}
+
+fn thr(p: &RollPlaneVehicle, s: &Section, fill: f64, mode: LoadMode) -> f64 {
     threshold(p, s, fill, mode, CargoModel::Liquid, Loading::SteadyTurn).unwrap().threshold_g
 }
 
 #[test]
 fn circular_beats_modified_oval_at_low_fill_and_loses_at_high_fill_constant_load() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let (c, o) = (sec("circular"), sec("modified_oval"));
     let d = |f: f64| thr(&p, &c, f, LoadMode::ConstantLoad) - thr(&p, &o, f, LoadMode::ConstantLoad);
     for f in [0.3, 0.4, 0.5, 0.6] {
@@ -38,7 +44,7 @@ fn circular_beats_modified_oval_at_low_fill_and_loses_at_high_fill_constant_load
 
 #[test]
 fn opt1_and_opt2_beat_both_conventional_tanks_in_their_fill_ranges() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let conv = [("circular", sec("circular")), ("modified_oval", sec("modified_oval"))];
     for (opt, fills) in [("OPT1", [0.5, 0.6, 0.7]), ("OPT2", [0.7, 0.8, 0.9])] {
         let s = sec(opt);
@@ -59,7 +65,7 @@ fn opt1_and_opt2_beat_both_conventional_tanks_in_their_fill_ranges() {
 /// 210 points x 3 solves: 2.5 s in the debug profile (measured), so not ignored.
 #[test]
 fn convergence_sweep_halving_the_roll_increment() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let mut worst: (f64, String) = (0.0, String::new());
     let mut n = 0;
     for name in ["circular", "modified_oval", "OPT1", "OPT2", "OPT1u", "OPT2u", "optimal_oval"] {
@@ -88,7 +94,7 @@ fn convergence_sweep_halving_the_roll_increment() {
 fn rigid_limit_error_against_stiffness_factor() {
     // the error falls about tenfold per decade of stiffness and is inside 0.5 % from x100 on
     // as rollover_model::rigid_limit_half_track_over_cg_height, for a range of factors
-    let mut p = VehicleParams::default();
+    let mut p = vehicle();
     let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m;
     for a in &mut p.axles {
         a.inner_half_track_m = t;
@@ -101,14 +107,15 @@ fn rigid_limit_error_against_stiffness_factor() {
         let comps = build_compartments(&stiff, &s, &cleanbore(&stiff, 0.6), LoadMode::VariableLoad, CargoModel::EquivalentRigid).unwrap();
         let w_cargo: f64 = comps.iter().map(|c| c.weight_n).sum();
         let z = comps[0].cargo.static_cg().unwrap().z;
-        let mut wh = stiff.tractor.sprung_weight_n * stiff.tractor.sprung_cg_height_m + stiff.trailer.empty_sprung_weight_n * stiff.trailer.sprung_cg_height_m + w_cargo * (stiff.trailer.tank_bottom_height_m + z);
+        let model = RollPlaneModel::new(&stiff, comps).unwrap();
+        let ht = &model.heights;
+        let mut wh = stiff.tractor.sprung_weight_n * ht.tractor_cg + stiff.trailer.empty_sprung_weight_n * ht.trailer_cg + w_cargo * (ht.tank_bottom + z);
         let mut w = stiff.tractor.sprung_weight_n + stiff.trailer.empty_sprung_weight_n + w_cargo;
-        for a in &stiff.axles {
-            wh += a.unsprung_weight_n * a.unsprung_cg_height_m;
+        for (a, za) in stiff.axles.iter().zip(ht.unsprung_cg) {
+            wh += a.unsprung_weight_n * za;
             w += a.unsprung_weight_n;
         }
         let h = wh / w;
-        let model = RollPlaneModel::new(&stiff, comps).unwrap();
         let r = solve(&model, &options(&stiff, Loading::SteadyTurn)).unwrap();
         let err = (r.threshold_g - t / h) / (t / h);
         println!("stiffness x {factor:>7}: threshold {:.5} g, t/h = {t:.4}/{h:.4} = {:.5} g, error {:+.4} %", r.threshold_g, t / h, 100.0 * err);

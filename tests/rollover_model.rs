@@ -2,18 +2,24 @@
 //! conservation laws (vehicle.md "Exact checks that follow from the physics").
 use tankdyn::geometry::{catalog, Section, Vec2};
 use tankdyn::rollover::*;
+use tankdyn::vehicle::params::{ParamsError, VehicleParams};
 use tankdyn::STANDARD_GRAVITY;
 
 fn sec(name: &str) -> Section {
     catalog::section(name).unwrap()
 }
 
-fn run(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cargo: CargoModel, loading: Loading) -> RolloverResult {
+/// The static model's vehicle of the default vehicle description.
+fn vehicle() -> RollPlaneVehicle {
+    RollPlaneVehicle::from_vehicle(&VehicleParams::default()).unwrap()
+}
+
+fn run(p: &RollPlaneVehicle, s: &Section, fill: f64, mode: LoadMode, cargo: CargoModel, loading: Loading) -> RolloverResult {
     threshold(p, s, fill, mode, cargo, loading).unwrap()
 }
 
 /// Same vehicle with the cargo replaced by a point mass at `cg` (tank frame).
-fn point_mass(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cg: Vec2, loading: Loading) -> RolloverResult {
+fn point_mass(p: &RollPlaneVehicle, s: &Section, fill: f64, mode: LoadMode, cg: Vec2, loading: Loading) -> RolloverResult {
     let mut comps = build_compartments(p, s, &cleanbore(p, fill), mode, CargoModel::EquivalentRigid).unwrap();
     for c in &mut comps {
         c.cargo = Box::new(FixedCg(cg));
@@ -22,14 +28,15 @@ fn point_mass(p: &VehicleParams, s: &Section, fill: f64, mode: LoadMode, cg: Vec
     solve(&model, &options(p, loading)).unwrap()
 }
 
-/// Composite c.g. height of the whole vehicle, computed from the parameters alone.
-fn cg_height(p: &VehicleParams, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64) {
-    let mut wh = p.tractor.sprung_weight_n * p.tractor.sprung_cg_height_m
-        + p.trailer.empty_sprung_weight_n * p.trailer.sprung_cg_height_m
-        + cargo_weight * (p.trailer.tank_bottom_height_m + cargo_cg_z);
+/// Composite c.g. height of the whole vehicle, computed from the weights and the settled
+/// heights of the upright vehicle alone.
+fn cg_height(p: &RollPlaneVehicle, h: &SettledHeights, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64) {
+    let mut wh = p.tractor.sprung_weight_n * h.tractor_cg
+        + p.trailer.empty_sprung_weight_n * h.trailer_cg
+        + cargo_weight * (h.tank_bottom + cargo_cg_z);
     let mut w = p.tractor.sprung_weight_n + p.trailer.empty_sprung_weight_n + cargo_weight;
-    for a in &p.axles {
-        wh += a.unsprung_weight_n * a.unsprung_cg_height_m;
+    for (a, z) in p.axles.iter().zip(h.unsprung_cg) {
+        wh += a.unsprung_weight_n * z;
         w += a.unsprung_weight_n;
     }
     (wh / w, w)
@@ -37,19 +44,31 @@ fn cg_height(p: &VehicleParams, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64
 
 #[test]
 fn default_vehicle_file_is_valid_and_bad_input_is_typed() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     assert_eq!(p.axles.len(), 3);
-    assert_eq!(p.tractor.sprung_weight_n, 46882.0); // Table 3.1
+    assert!((p.tractor.sprung_weight_n - 46882.0).abs() < 1e-9); // Table 3.1
     assert_eq!(p.trailer.tank_length_m, 12.19);
-    let e = VehicleParams::load(std::path::Path::new("/nonexistent/vehicle.toml")).unwrap_err();
-    assert!(matches!(e, RolloverError::ParameterFile { .. }), "{e}");
-    let e = VehicleParams::from_toml_str("[tractor]\nsprung_weight_n = 'x'", "broken").unwrap_err();
-    assert!(matches!(e, RolloverError::ParameterFile { .. }), "{e}");
-    let bad = params::DEFAULT_VEHICLE_TOML.replace("stiffness_nm_per_rad = 3.5503e6", "stiffness_nm_per_rad = -1.0");
+    assert_eq!(p.axles.iter().map(|a| a.axle_count).collect::<Vec<_>>(), [1, 2, 3]); // Table 3.1: three-axle tractor, triaxle trailer
+    let e = VehicleParams::from_toml_file(std::path::Path::new("/nonexistent/vehicle.toml")).unwrap_err();
+    assert!(matches!(e, ParamsError::Io { .. }), "{e}");
+    let e = VehicleParams::from_toml_str("[tractor]\nmass = 'x'", "broken").unwrap_err();
+    assert!(matches!(e, ParamsError::Parse { .. }), "{e}");
+    let text = VehicleParams::default().to_toml_string().unwrap();
+    let bad = text.replace("roll_stiffness = 3550300.0", "roll_stiffness = -1.0");
+    assert_ne!(bad, text);
     let e = VehicleParams::from_toml_str(&bad, "neg").unwrap_err();
-    assert!(matches!(e, RolloverError::InvalidParameter { value, .. } if value == -1.0), "{e}");
-    let bad = params::DEFAULT_VEHICLE_TOML.replace("tire_vertical_n_per_m = 788e3             # [T3.1] per tire\n", "tire_vertical_n_per_m = nan\n");
-    assert!(matches!(VehicleParams::from_toml_str(&bad, "nan").unwrap_err(), RolloverError::NonFinite { .. }));
+    assert!(matches!(e, ParamsError::Invalid { value, .. } if value == -1.0), "{e}");
+    let bad = text.replace("tire_lateral_stiffness = 876000.0", "tire_lateral_stiffness = nan");
+    assert_ne!(bad, text);
+    assert!(matches!(VehicleParams::from_toml_str(&bad, "nan").unwrap_err(), ParamsError::Invalid { value, .. } if value.is_nan()));
+    // the same errors through the static model, typed as rollover errors
+    let mut broken = VehicleParams::default();
+    broken.roll_plane.tire_lateral_stiffness = f64::NAN;
+    assert!(matches!(RollPlaneVehicle::from_vehicle(&broken).unwrap_err(), RolloverError::Vehicle(ParamsError::Invalid { .. })));
+    let mut one_tractor_axle = VehicleParams::default();
+    one_tractor_axle.axles.drain(1..3);
+    one_tractor_axle.tandems.clear();
+    assert!(matches!(RollPlaneVehicle::from_vehicle(&one_tractor_axle).unwrap_err(), RolloverError::AxleGroup { .. }));
     let s = sec("circular");
     for f in [f64::NAN, 0.0, 1.5, -0.2] {
         let e = threshold(&p, &s, f, LoadMode::VariableLoad, CargoModel::Liquid, Loading::SteadyTurn).unwrap_err();
@@ -59,22 +78,22 @@ fn default_vehicle_file_is_valid_and_bad_input_is_typed() {
 
 #[test]
 fn load_modes_mass() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let s = sec("modified_oval");
     let vol = s.area() * p.trailer.tank_length_m;
     for fill in [0.3, 0.55, 1.0] {
         let c = build_compartments(&p, &s, &cleanbore(&p, fill), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
         let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
-        assert!((m - p.cargo.constant_load_mass_kg).abs() < 1e-6, "{m}");
+        assert!((m - p.cargo.constant_load_mass).abs() < 1e-6, "{m}");
         let c = build_compartments(&p, &s, &cleanbore(&p, fill), LoadMode::VariableLoad, CargoModel::Liquid).unwrap();
         let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
-        assert!((m - p.cargo.variable_load_density_kg_m3 * fill * vol).abs() < 1e-6 * m, "{m}");
+        assert!((m - p.cargo.variable_load_density * fill * vol).abs() < 1e-6 * m, "{m}");
     }
     // three compartments with identical fill carry the same total as the cleanbore tank
     let three = [(4.0, 0.6), (4.19, 0.6), (4.0, 0.6)];
     let c = build_compartments(&p, &s, &three, LoadMode::VariableLoad, CargoModel::Liquid).unwrap();
     let m: f64 = c.iter().map(|c| c.weight_n).sum::<f64>() / STANDARD_GRAVITY;
-    assert!((m - p.cargo.variable_load_density_kg_m3 * 0.6 * vol).abs() < 1e-6 * m);
+    assert!((m - p.cargo.variable_load_density * 0.6 * vol).abs() < 1e-6 * m);
     assert!(build_compartments(&p, &s, &[(5.0, 0.5)], LoadMode::VariableLoad, CargoModel::Liquid).is_err());
 }
 
@@ -83,7 +102,7 @@ fn rigid_limit_half_track_over_cg_height() {
     // single tires at the same half track t on every axle (with duals the stiff-limit pivot
     // is not unique: the load split between the two outside tires is scale invariant): the
     // rigid vehicle tips at a = t / h_cg
-    let mut p = VehicleParams::default();
+    let mut p = vehicle();
     let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m; // dual-centre half track
     for a in &mut p.axles {
         a.inner_half_track_m = t;
@@ -95,8 +114,8 @@ fn rigid_limit_half_track_over_cg_height() {
         let comps = build_compartments(&stiff, &s, &cleanbore(&stiff, fill), mode, CargoModel::EquivalentRigid).unwrap();
         let w_cargo: f64 = comps.iter().map(|c| c.weight_n).sum();
         let z_cargo = comps[0].cargo.static_cg().unwrap().z;
-        let (h, _) = cg_height(&stiff, w_cargo, z_cargo);
         let model = RollPlaneModel::new(&stiff, comps).unwrap();
+        let (h, _) = cg_height(&stiff, &model.heights, w_cargo, z_cargo);
         for loading in [Loading::SteadyTurn, Loading::TiltTable] {
             let r = solve(&model, &options(&stiff, loading)).unwrap();
             let exact = t / h;
@@ -112,7 +131,7 @@ fn rigid_limit_half_track_over_cg_height() {
 
 #[test]
 fn circular_tank_liquid_equals_point_mass_at_centre() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let s = sec("circular");
     let centre = Vec2::new(0.0, 0.5 * s.height());
     let mut constant = Vec::new();
@@ -146,11 +165,11 @@ fn circular_tank_liquid_equals_point_mass_at_centre() {
 
 #[test]
 fn halving_the_roll_increment_changes_threshold_below_0_2_percent() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     for name in ["modified_oval", "circular"] {
         let s = sec(name);
         for fill in [0.4, 0.8] {
-            let comps = |p: &VehicleParams| build_compartments(p, &s, &cleanbore(p, fill), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
+            let comps = |p: &RollPlaneVehicle| build_compartments(p, &s, &cleanbore(p, fill), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
             let model = RollPlaneModel::new(&p, comps(&p)).unwrap();
             let o = options(&p, Loading::SteadyTurn);
             let a = solve(&model, &o).unwrap().threshold_g;
@@ -164,7 +183,7 @@ fn halving_the_roll_increment_changes_threshold_below_0_2_percent() {
 
 #[test]
 fn loaded_tanker_plausible_and_history_conserves_load() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     for name in ["circular", "modified_oval"] {
         let s = sec(name);
         for (fill, mode) in [(1.0, LoadMode::VariableLoad), (0.9, LoadMode::VariableLoad), (1.0, LoadMode::ConstantLoad)] {
@@ -192,7 +211,7 @@ fn loaded_tanker_plausible_and_history_conserves_load() {
 
 #[test]
 fn tilt_table_mode() {
-    let p = VehicleParams::default();
+    let p = vehicle();
     let s = sec("modified_oval");
     let comps = build_compartments(&p, &s, &cleanbore(&p, 0.7), LoadMode::ConstantLoad, CargoModel::Liquid).unwrap();
     let model = RollPlaneModel::new(&p, comps).unwrap();
@@ -209,7 +228,7 @@ fn tilt_table_mode() {
 #[test]
 fn full_tank_modified_oval_beats_circular_under_constant_load() {
     // same mass, same vehicle, rigid at fill 1.0: the lower section c.g. (0.825 vs 1.015 m) wins
-    let p = VehicleParams::default();
+    let p = vehicle();
     let c = run(&p, &sec("circular"), 1.0, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn);
     let o = run(&p, &sec("modified_oval"), 1.0, LoadMode::ConstantLoad, CargoModel::Liquid, Loading::SteadyTurn);
     assert!(o.threshold_g > c.threshold_g, "{} {}", o.threshold_g, c.threshold_g);

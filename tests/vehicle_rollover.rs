@@ -1,13 +1,13 @@
-//! Dynamic model, rollover must-shows of issue 5: the quasi-steady rollover threshold against
-//! the static roll-plane model (src/rollover) built from the SAME (dynamic) parameters; liquid
+//! Dynamic model, rollover must-shows: the quasi-steady rollover threshold against the static
+//! roll-plane model (src/rollover) built from the SAME vehicle description; liquid
 //! below rigid at partial fills and identical at fill 1; the circular tank's liquid equals a
 //! point mass at the tank centre in the roll plane.
 //!
 //! Quasi-steady run: constant 25 m/s, road-wheel steer ramped at 0.25 deg/s from 0.5 s; the
 //! trailer's rollover threshold is the highest centripetal acceleration of the trailer, V r (in
-//! g), up to the rollover flag (every inside trailer wheel lifted: the thesis' criterion, issue
-//! 5). The static model's counterpart: the highest lateral acceleration of its history up to
-//! the lift-off of the trailer axle's inside tire. Both runs also go on to their peak
+//! g), up to the rollover flag (every inside trailer wheel lifted: the thesis' criterion). The
+//! static model's counterpart: the highest lateral acceleration of its history up
+//! to the lift-off of the trailer axle's inside tire. Both runs also go on to their peak
 //! (the static model's `threshold_g`), reported for information.
 use tankdyn::geometry::{catalog, Section};
 use tankdyn::rollover::{self, CargoModel, Loading, LoadMode};
@@ -17,7 +17,7 @@ use tankdyn::slosh::tank3d::Tank;
 use tankdyn::vehicle::cargo_link::{CargoSource, CargoState};
 use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
 use tankdyn::vehicle::outputs::{output_names, output_values};
-use tankdyn::vehicle::params::{Unit, VehicleParams};
+use tankdyn::vehicle::params::VehicleParams;
 use tankdyn::vehicle::tire::magic_formula::MagicFormula;
 
 const G: f64 = tankdyn::STANDARD_GRAVITY;
@@ -106,89 +106,32 @@ fn quasi_steady_threshold_at(m: &VehicleModel<MagicFormula>, rate_deg_s: f64) ->
     best
 }
 
-/// Static roll-plane parameters built from the dynamic ones: the same masses, geometry,
-/// springs (composite per roll plane, same tension rate, no friction), tires (lumped duals at the
-/// wheel-end centre; no lateral compliance and no camber moment, as the dynamic model has
-/// none) and a rigid tractor frame (the dynamic tractor is one rigid body); heights are those
-/// of the dynamic static equilibrium (the dynamic parameters give them at free spring length).
-fn static_params(m: &VehicleModel<MagicFormula>) -> rollover::VehicleParams {
-    let p = &m.params;
-    let x0 = Stepper::new(m, 0.0, 0.0, 0.001).unwrap().x;
-    let lay = m.layout;
-    let sag = [x0[lay.body(0) + 2] - p.tractor.cg_height, x0[lay.body(1) + 2] - p.trailer.cg_height];
-    let mut s = rollover::VehicleParams::default();
-    let t = &mut s.tractor;
-    t.sprung_weight_n = p.tractor.mass * G;
-    let tandem = 0.5 * (p.axles[1].x + p.axles[2].x);
-    t.wheel_base_m = -tandem;
-    t.sprung_cg_behind_front_axle_m = -p.tractor.cg_x;
-    t.sprung_cg_height_m = p.tractor.cg_height + sag[0];
-    t.frame_height_m += sag[0];
-    t.fifth_wheel_ahead_of_tandem_m = p.fifth_wheel.x - tandem;
-    t.fifth_wheel_height_m = p.fifth_wheel.height + sag[0];
-    t.frame_torsion.stiffness_nm_per_rad = 1e12;
-    t.frame_torsion.lash_rad = 0.0;
-    t.frame_torsion.friction_nm = 0.0;
-    let r = &mut s.trailer;
-    r.empty_sprung_weight_n = p.trailer.mass * G;
-    r.sprung_cg_height_m = p.trailer.cg_height + sag[1];
-    r.structure_cg_behind_kingpin_m = -p.trailer.cg_x;
-    r.kingpin_to_axle_group_m = -p.axles[4].x;
-    r.tank_front_ahead_of_kingpin_m = p.tank.x + 0.5 * TANK_LENGTH;
-    r.tank_length_m = TANK_LENGTH;
-    r.tank_bottom_height_m = p.tank.bottom_height + sag[1];
-    r.fifth_wheel_torsion.stiffness_nm_per_rad = p.fifth_wheel.roll_stiffness;
-    r.fifth_wheel_torsion.lash_rad = 0.0;
-    r.fifth_wheel_torsion.friction_nm = 0.0;
-    s.cargo.variable_load_density_kg_m3 = DENSITY;
-    s.solver.max_trailer_roll_rad = 0.5;
-    for (c, group) in [(0usize, vec![0usize]), (1, vec![1, 2]), (2, vec![3, 4, 5])] {
-        let a0 = &p.axles[group[0]];
-        let n = group.len() as f64;
-        let unit_sag = if a0.unit == Unit::Tractor { sag[0] } else { sag[1] };
-        let axle_height = group.iter().map(|&i| x0[lay.axle(i)]).sum::<f64>() / n;
-        let sa = &mut s.axles[c];
-        sa.axle_count = group.len() as u32;
-        sa.unsprung_weight_n = group.iter().map(|&i| p.axles[i].unsprung_mass * G).sum();
-        sa.tire_radius_m = axle_height;
-        sa.roll_centre_height_m = a0.roll_centre_height + unit_sag;
-        // the static model's springs act at the unsprung c.g. height (zu below the roll
-        // centre); the dynamic model's spring lines pass through body points at the
-        // free-geometry axle-centre height, roll_centre_height - free_radius below the roll
-        // centre: the static unsprung c.g. goes there (lash + static compression, about 5 cm,
-        // below the dynamic axle centre)
-        sa.unsprung_cg_height_m = sa.roll_centre_height_m - (a0.roll_centre_height - p.tire.free_radius);
-        sa.spring_half_spread_m = 0.5 * a0.spring_spread;
-        sa.inner_half_track_m = 0.5 * a0.track;
-        sa.dual_spacing_m = 0.0;
-        sa.tire_vertical_n_per_m = p.tire.vertical_stiffness * a0.tires_per_wheel_end as f64 * n;
-        sa.tire_lateral_n_per_m = 1e12;
-        sa.tire_camber_moment_nm_per_rad = 0.0;
-        let sp = &a0.spring;
-        // tension at the rebound rate below the free length, zero through the lash
-        let mut table = vec![[-0.1, -0.1 * n * sp.rebound_rate], [0.0, 0.0], [sp.lash, 0.0]];
-        for &(d, f) in &sp.table[1..] {
-            table.push([sp.lash + d, n * f]);
-        }
-        sa.spring_table = table;
-        sa.spring_friction_n = 0.0;
-    }
-    s.validate().unwrap();
-    s
+/// The static model of the same vehicle description as the dynamic run (`p`), with the
+/// roll-plane data reduced to what the dynamic model represents
+/// (`RollPlaneParams::as_in_the_dynamic_model`: rigid tractor frame, fifth wheel without
+/// lash or friction, rigid tires laterally, no camber moment, lumped duals), this test's cargo
+/// density and tank length, and room to roll (0.5 rad) past the lift-offs.
+fn static_vehicle(p: &VehicleParams) -> rollover::RollPlaneVehicle {
+    let mut p = p.clone();
+    p.roll_plane = p.roll_plane.as_in_the_dynamic_model();
+    p.roll_plane.cargo.variable_load_density = DENSITY;
+    p.roll_plane.cargo.tank_length = TANK_LENGTH;
+    p.roll_plane.solver.max_trailer_roll = 0.5;
+    rollover::RollPlaneVehicle::from_vehicle(&p).unwrap()
 }
 
-fn static_threshold(m: &VehicleModel<MagicFormula>, fill: f64, model: CargoModel) -> rollover::RolloverResult {
-    static_threshold_of(m, &circular(), fill, model)
+fn static_threshold(p: &VehicleParams, fill: f64, model: CargoModel) -> rollover::RolloverResult {
+    static_threshold_of(p, &circular(), fill, model)
 }
 
-fn static_threshold_of(m: &VehicleModel<MagicFormula>, section: &Section, fill: f64, model: CargoModel) -> rollover::RolloverResult {
-    rollover::threshold(&static_params(m), section, fill, LoadMode::VariableLoad, model, Loading::SteadyTurn).unwrap()
+fn static_threshold_of(p: &VehicleParams, section: &Section, fill: f64, model: CargoModel) -> rollover::RolloverResult {
+    rollover::threshold(&static_vehicle(p), section, fill, LoadMode::VariableLoad, model, Loading::SteadyTurn).unwrap()
 }
 
 fn compare_with_static(shape: &str, section: &Section, fill: f64, dynamic_cargo: Box<dyn CargoSource>, smodel: CargoModel, label: &str) -> f64 {
     let m = model_with(dynamic_cargo);
     let d = quasi_steady_threshold(&m);
-    let st = static_threshold_of(&m, section, fill, smodel);
+    let st = static_threshold_of(&dynamic_params(), section, fill, smodel);
     // static: highest a up to the lift-off of the trailer axle's (index 2) inside tire (0)
     let lift = st.lift_offs.iter().find(|l| l.0 == 2 && l.1 == 0).copied();
     let (a_lift, roll_lift) = match lift {
@@ -370,8 +313,8 @@ fn steady_roll_response_matches_the_static_model_under_parameter_variations() {
             CargoMode::Rigid => Box::new(cargo(&sec, fill, mode)),
             _ => Box::new(RollPlaneLiquid(cargo(&sec, fill, mode))),
         };
+        let st = static_threshold(&p, fill, smode);
         let m = VehicleModel::new(p, MagicFormula::default_tire(), load, 1.0, SpeedMode::Constant { target: SPEED }).unwrap();
-        let st = static_threshold(&m, fill, smode);
         let (a, ltr, r3, r2) = steady_roll_response(&m, f64::to_radians(steer));
         // static at the same a (linear interpolation in the history)
         let h = &st.history;

@@ -9,7 +9,12 @@
 //! Geometry: tractor x from the steer axle, trailer x from the kingpin, both positive forward
 //! (so points behind are negative); y left; heights z above the ground with the springs at
 //! their free (unloaded, top-of-lash) length, so the static solution sags below them.
+//!
+//! This is the one vehicle description: the dynamic model and the static roll-plane model
+//! (`rollover`, which derives its composite axles from these axles) read it; the static-only
+//! data is in [`RollPlaneParams`].
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use crate::vehicle::suspension::{SpringParams, SuspensionError, TandemSharing};
 use crate::vehicle::brake::{AxleBrakeParams, BrakeParams};
@@ -22,7 +27,9 @@ const G: f64 = crate::STANDARD_GRAVITY;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Unit {
+    /// The tractor (x from its steer axle).
     Tractor,
+    /// The tank semitrailer (x from the kingpin).
     Trailer,
 }
 
@@ -44,7 +51,9 @@ pub struct SprungParams {
 /// One axle (two wheel ends).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AxleParams {
+    /// Name (outputs, errors).
     pub name: String,
+    /// The sprung body the axle belongs to.
     pub unit: Unit,
     /// x, m (unit convention above).
     pub x: f64,
@@ -62,7 +71,9 @@ pub struct AxleParams {
     pub spring: SpringParams,
     /// Tires per wheel end (1 single, 2 duals lumped).
     pub tires_per_wheel_end: u32,
+    /// The road-wheel steer angle acts on this axle.
     pub steered: bool,
+    /// The drive torque acts on this axle.
     pub driven: bool,
     /// Spin inertia of one wheel end, kg m2.
     pub spin_inertia: f64,
@@ -90,6 +101,7 @@ pub struct TireParams {
     pub low_speed: f64,
 }
 
+/// The fifth-wheel coupling of tractor and trailer.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FifthWheelParams {
     /// Fifth-wheel x on the tractor (from steer axle), m: 0.285 m ahead of the tandem centre
@@ -118,6 +130,7 @@ pub struct TankMount {
     pub loop_filter_time_constant: f64,
 }
 
+/// Aerodynamic drag.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AeroParams {
     /// Drag area Cd A, m2: 6.25 (VD 6 [D] 6-6.5).
@@ -138,15 +151,23 @@ pub struct SpeedControllerParams {
 /// All parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
+    /// Tractor sprung body.
     pub tractor: SprungParams,
+    /// Empty tank-semitrailer sprung body.
     pub trailer: SprungParams,
+    /// The real axles, front to rear, tractor first.
     pub axles: Vec<AxleParams>,
     /// Tandems: (index of the front axle; the rear axle is the next one), load sharing.
     pub tandems: Vec<(usize, TandemSharing)>,
+    /// Tire vertical and rolling properties.
     pub tire: TireParams,
+    /// Fifth wheel.
     pub fifth_wheel: FifthWheelParams,
+    /// Tank mounting on the trailer.
     pub tank: TankMount,
+    /// Aerodynamic drag.
     pub aero: AeroParams,
+    /// Constant-speed drive controller.
     pub speed_controller: SpeedControllerParams,
     /// Brake push-out pressure, Pa: 35 kPa (VD 5a [unverified]).
     pub brake_pushout_pressure: f64,
@@ -309,16 +330,48 @@ fn default_brake_supply_pressure() -> f64 {
 /// Typed parameter errors naming the value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParamsError {
+    /// A value outside its range.
     #[error("vehicle parameter {what} = {value} is invalid ({reason})")]
-    Invalid { what: String, value: f64, reason: &'static str },
+    Invalid {
+        /// The parameter's path.
+        what: String,
+        /// Its value.
+        value: f64,
+        /// The range it must lie in.
+        reason: &'static str,
+    },
+    /// An axle's spring is invalid.
     #[error("axle {axle}: {source}")]
-    Suspension { axle: String, source: SuspensionError },
+    Suspension {
+        /// The axle's name.
+        axle: String,
+        /// What is wrong with the spring.
+        source: SuspensionError,
+    },
+    /// A tandem whose axles do not exist or lie on different units.
     #[error("tandem refers to axles {front} and {} but there are {count} axles or they are on different units", front + 1)]
-    BadTandem { front: usize, count: usize },
+    BadTandem {
+        /// Index of the tandem's front axle.
+        front: usize,
+        /// Number of axles.
+        count: usize,
+    },
+    /// The vehicle file cannot be read.
     #[error("cannot read vehicle file {path}: {reason}")]
-    Io { path: String, reason: String },
+    Io {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        reason: String,
+    },
+    /// The vehicle file is not a vehicle description.
     #[error("cannot parse vehicle file {path}: {reason}")]
-    Parse { path: String, reason: String },
+    Parse {
+        /// The file.
+        path: String,
+        /// The TOML error.
+        reason: String,
+    },
 }
 
 fn axle(
@@ -484,6 +537,7 @@ impl VehicleParams {
         toml::to_string(self).map_err(|e| ParamsError::Parse { path: "(serialising the vehicle parameters)".to_string(), reason: e.to_string() })
     }
 
+    /// Check every value for finiteness and range; errors name the value.
     pub fn validate(&self) -> Result<(), ParamsError> {
         let pos = |what: &str, v: f64| -> Result<(), ParamsError> {
             if v > 0.0 && v.is_finite() {
