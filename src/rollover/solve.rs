@@ -277,6 +277,121 @@ fn inner_tires_lifted(model: &RollPlaneModel, status: &[bool]) -> bool {
     all
 }
 
+/// The next equilibrium along the path from (`theta`, `x`): a secant predictor from the last
+/// two points, Newton from it (or from `x`), the increment halved on failure. `None`: no
+/// equilibrium even at 1/64 of the increment (the vehicle rolls over).
+#[allow(clippy::too_many_arguments)]
+fn next_point(solver: &mut Solver, opts: &SolveOptions, theta: f64, x: &[f64; N_UNKNOWNS], prev_theta: f64, prev_x: &[f64; N_UNKNOWNS], states: &ElementStates) -> Result<Option<([f64; N_UNKNOWNS], Evaluation, f64)>, RolloverError> {
+    let mut dtheta = opts.roll_increment;
+    loop {
+        let t1 = theta + dtheta;
+        let mut guess = *x;
+        if theta > prev_theta {
+            let f = (t1 - theta) / (theta - prev_theta);
+            for k in 0..N_UNKNOWNS {
+                guess[k] = x[k] + f * (x[k] - prev_x[k]);
+            }
+        }
+        let attempt = solver.equilibrium(t1, guess, states).or_else(|_| solver.equilibrium(t1, *x, states));
+        match attempt {
+            Ok((x1, ev1)) => return Ok(Some((x1, ev1, t1))),
+            Err(e) => {
+                if dtheta < opts.roll_increment / 64.0 {
+                    if let RolloverError::NoEquilibrium { .. } = e {
+                        return Ok(None);
+                    }
+                    return Err(e);
+                }
+                dtheta *= 0.5;
+            }
+        }
+    }
+}
+
+/// The last converged point (θ, x, evaluation).
+type PathPoint = (f64, [f64; N_UNKNOWNS], Evaluation);
+
+/// Locate the earliest contact change in (θ, t1]: Illinois root finding on the compression of
+/// the candidate tire; if another tire changed before the located point, shrink the bracket
+/// to it and locate that one instead. Returns the changed tire's flat index and the point.
+fn locate_contact_change(solver: &mut Solver, tire_index: &[(usize, usize)], status: &[bool], start: (f64, &[f64; N_UNKNOWNS], &Evaluation), end: PathPoint, changed: Vec<usize>, states: &ElementStates) -> (usize, PathPoint) {
+    let (theta, x, ev) = start;
+    let comp = |e: &Evaluation, k: usize| { let (i, j) = tire_index[k]; e.tire_compressions[i][j] };
+    let (mut t_hi, mut x_hi, mut ev_hi) = end;
+    let mut candidates = changed;
+    let mut found;
+    let mut k_first;
+    loop {
+        k_first = candidates.iter().map(|&k| {
+            let (d0, d1) = (comp(ev, k), comp(&ev_hi, k));
+            (k, if d0 != d1 { d0 / (d0 - d1) } else { 0.5 })
+        }).fold((candidates[0], f64::INFINITY), |best, c| if c.1 < best.1 { c } else { best }).0;
+        let (mut ta, mut ga) = (theta, comp(ev, k_first));
+        let (mut tb, mut gb) = (t_hi, comp(&ev_hi, k_first));
+        let (mut xa, mut xb) = (*x, x_hi);
+        let mut side = 0;
+        found = (t_hi, x_hi, ev_hi.clone());
+        for _ in 0..80 {
+            let tc = if ga != gb { (ta * gb - tb * ga) / (gb - ga) } else { 0.5 * (ta + tb) };
+            let tc = tc.clamp(ta.min(tb), ta.max(tb));
+            let w = if tb != ta { (tc - ta) / (tb - ta) } else { 0.5 };
+            let mut guess = xa;
+            for kk in 0..N_UNKNOWNS {
+                guess[kk] = xa[kk] + w * (xb[kk] - xa[kk]);
+            }
+            let Ok((xc, evc)) = solver.equilibrium(tc, guess, states) else { break };
+            let gc = comp(&evc, k_first);
+            found = (tc, xc, evc);
+            if gc.abs() < LIFT_OFF_COMPRESSION_TOL || (tb - ta).abs() < 1e-14 {
+                break;
+            }
+            if (gc > 0.0) == (ga > 0.0) {
+                ta = tc; ga = gc; xa = xc;
+                if side == -1 { gb *= 0.5; }
+                side = -1;
+            } else {
+                tb = tc; gb = gc; xb = xc;
+                if side == 1 { ga *= 0.5; }
+                side = 1;
+            }
+        }
+        let st = contact_status(&found.2);
+        let earlier: Vec<usize> = (0..status.len()).filter(|&k| k != k_first && st[k] != status[k]).collect();
+        if earlier.is_empty() || found.0 <= theta {
+            break;
+        }
+        candidates = earlier;
+        t_hi = found.0; x_hi = found.1; ev_hi = found.2.clone();
+    }
+    (k_first, found)
+}
+
+/// The threshold: the highest lateral acceleration of the history; an interior (non-event)
+/// maximum is refined by the parabola through it and its neighbours. (g, trailer roll rad)
+fn threshold_of(history: &[ResponsePoint]) -> (f64, f64) {
+    let (imax, pmax) = history.iter().enumerate().fold((0, &history[0]), |b, (i, p)| if p.lateral_accel_g > b.1.lateral_accel_g { (i, p) } else { b });
+    let (mut thr, mut thr_roll) = (pmax.lateral_accel_g, pmax.trailer_roll);
+    if pmax.lift_off.is_none() && imax > 0 && imax + 1 < history.len() {
+        let (p0, p2) = (&history[imax - 1], &history[imax + 1]);
+        if p0.lift_off.is_none() && p2.lift_off.is_none() {
+            let (t0, t1, t2) = (p0.trailer_roll, pmax.trailer_roll, p2.trailer_roll);
+            let (a0, a1, a2) = (p0.lateral_accel_g, pmax.lateral_accel_g, p2.lateral_accel_g);
+            let den = (t0 - t1) * (t0 - t2) * (t1 - t2);
+            let ca = (t2 * (a1 - a0) + t1 * (a0 - a2) + t0 * (a2 - a1)) / den;
+            let cb = (t2 * t2 * (a0 - a1) + t1 * t1 * (a2 - a0) + t0 * t0 * (a1 - a2)) / den;
+            if ca < 0.0 {
+                let tv = -cb / (2.0 * ca);
+                if tv > t0 && tv < t2 {
+                    let cc = a1 - ca * t1 * t1 - cb * t1;
+                    thr = ca * tv * tv + cb * tv + cc;
+                    thr_roll = tv;
+                }
+            }
+        }
+    }
+    (thr, thr_roll)
+}
+
 /// Solve the incremental static roll response until relative rollover.
 pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResult, RolloverError> {
     for (what, v) in [("roll_increment", opts.roll_increment), ("max_trailer_roll", opts.max_trailer_roll), ("newton_tolerance", opts.newton_tolerance)] {
@@ -299,89 +414,14 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
     let mut termination = Termination::MaxRoll;
     let tire_index: Vec<(usize, usize)> = model.axles.iter().enumerate().flat_map(|(i, a)| (0..a.tires.len()).map(move |j| (i, j))).collect();
     while theta < opts.max_trailer_roll {
-        let mut dtheta = opts.roll_increment;
-        // predictor: secant extrapolation along the path
-        let (x1, ev1, t1) = loop {
-            let t1 = theta + dtheta;
-            let mut guess = x;
-            if theta > prev_theta {
-                let f = (t1 - theta) / (theta - prev_theta);
-                for k in 0..N_UNKNOWNS {
-                    guess[k] = x[k] + f * (x[k] - prev_x[k]);
-                }
-            }
-            let attempt = solver.equilibrium(t1, guess, &states).or_else(|_| solver.equilibrium(t1, x, &states));
-            match attempt {
-                Ok((x1, ev1)) => break (x1, ev1, t1),
-                Err(e) => {
-                    if dtheta < opts.roll_increment / 64.0 {
-                        if let RolloverError::NoEquilibrium { .. } = e {
-                            termination = Termination::NoEquilibrium;
-                            break (x, ev.clone(), f64::NAN);
-                        }
-                        return Err(e);
-                    }
-                    dtheta *= 0.5;
-                }
-            }
-        };
-        if t1.is_nan() {
+        let Some((x1, ev1, t1)) = next_point(&mut solver, opts, theta, &x, prev_theta, &prev_x, &states)? else {
+            termination = Termination::NoEquilibrium;
             break;
-        }
+        };
         let status1 = contact_status(&ev1);
         let changed: Vec<usize> = (0..status.len()).filter(|&k| status[k] != status1[k]).collect();
         if !changed.is_empty() {
-            let comp = |e: &Evaluation, k: usize| { let (i, j) = tire_index[k]; e.tire_compressions[i][j] };
-            // locate the earliest contact change in (theta, t1]: Illinois root finding on the
-            // compression of the candidate tire; if another tire changed before the located
-            // point, shrink the bracket to it and locate that one instead
-            let (mut t_hi, mut x_hi, mut ev_hi) = (t1, x1, ev1.clone());
-            let mut candidates = changed.clone();
-            let mut found;
-            let mut k_first;
-            loop {
-                k_first = candidates.iter().map(|&k| {
-                    let (d0, d1) = (comp(&ev, k), comp(&ev_hi, k));
-                    (k, if d0 != d1 { d0 / (d0 - d1) } else { 0.5 })
-                }).fold((candidates[0], f64::INFINITY), |best, c| if c.1 < best.1 { c } else { best }).0;
-                let (mut ta, mut ga) = (theta, comp(&ev, k_first));
-                let (mut tb, mut gb) = (t_hi, comp(&ev_hi, k_first));
-                let (mut xa, mut xb) = (x, x_hi);
-                let mut side = 0;
-                found = (t_hi, x_hi, ev_hi.clone());
-                for _ in 0..80 {
-                    let tc = if ga != gb { (ta * gb - tb * ga) / (gb - ga) } else { 0.5 * (ta + tb) };
-                    let tc = tc.clamp(ta.min(tb), ta.max(tb));
-                    let w = if tb != ta { (tc - ta) / (tb - ta) } else { 0.5 };
-                    let mut guess = xa;
-                    for kk in 0..N_UNKNOWNS {
-                        guess[kk] = xa[kk] + w * (xb[kk] - xa[kk]);
-                    }
-                    let Ok((xc, evc)) = solver.equilibrium(tc, guess, &states) else { break };
-                    let gc = comp(&evc, k_first);
-                    found = (tc, xc, evc);
-                    if gc.abs() < LIFT_OFF_COMPRESSION_TOL || (tb - ta).abs() < 1e-14 {
-                        break;
-                    }
-                    if (gc > 0.0) == (ga > 0.0) {
-                        ta = tc; ga = gc; xa = xc;
-                        if side == -1 { gb *= 0.5; }
-                        side = -1;
-                    } else {
-                        tb = tc; gb = gc; xb = xc;
-                        if side == 1 { ga *= 0.5; }
-                        side = 1;
-                    }
-                }
-                let st = contact_status(&found.2);
-                let earlier: Vec<usize> = (0..status.len()).filter(|&k| k != k_first && st[k] != status[k]).collect();
-                if earlier.is_empty() || found.0 <= theta {
-                    break;
-                }
-                candidates = earlier;
-                t_hi = found.0; x_hi = found.1; ev_hi = found.2.clone();
-            }
-            let (tc, xc, evc) = found;
+            let (k_first, (tc, xc, evc)) = locate_contact_change(&mut solver, &tire_index, &status, (theta, &x, &ev), (t1, x1, ev1), changed, &states);
             let (ai, tj) = tire_index[k_first];
             lift_offs.push((ai, tj, xc[IDX_ACCEL], tc));
             history.push(point(model, tc, &xc, &evc, &solver.cg, Some((ai, tj))));
@@ -406,27 +446,6 @@ pub fn solve(model: &RollPlaneModel, opts: &SolveOptions) -> Result<RolloverResu
             break;
         }
     }
-    // threshold: the highest lateral acceleration; an interior (non-event) maximum is refined
-    // by the parabola through it and its neighbours
-    let (imax, pmax) = history.iter().enumerate().fold((0, &history[0]), |b, (i, p)| if p.lateral_accel_g > b.1.lateral_accel_g { (i, p) } else { b });
-    let (mut thr, mut thr_roll) = (pmax.lateral_accel_g, pmax.trailer_roll);
-    if pmax.lift_off.is_none() && imax > 0 && imax + 1 < history.len() {
-        let (p0, p2) = (&history[imax - 1], &history[imax + 1]);
-        if p0.lift_off.is_none() && p2.lift_off.is_none() {
-            let (t0, t1, t2) = (p0.trailer_roll, pmax.trailer_roll, p2.trailer_roll);
-            let (a0, a1, a2) = (p0.lateral_accel_g, pmax.lateral_accel_g, p2.lateral_accel_g);
-            let den = (t0 - t1) * (t0 - t2) * (t1 - t2);
-            let ca = (t2 * (a1 - a0) + t1 * (a0 - a2) + t0 * (a2 - a1)) / den;
-            let cb = (t2 * t2 * (a0 - a1) + t1 * t1 * (a2 - a0) + t0 * t0 * (a1 - a2)) / den;
-            if ca < 0.0 {
-                let tv = -cb / (2.0 * ca);
-                if tv > t0 && tv < t2 {
-                    let cc = a1 - ca * t1 * t1 - cb * t1;
-                    thr = ca * tv * tv + cb * tv + cc;
-                    thr_roll = tv;
-                }
-            }
-        }
-    }
-    Ok(RolloverResult { threshold_g: thr, threshold_trailer_roll: thr_roll, termination, history, lift_offs, newton_iterations: solver.iterations })
+    let (threshold_g, threshold_trailer_roll) = threshold_of(&history);
+    Ok(RolloverResult { threshold_g, threshold_trailer_roll, termination, history, lift_offs, newton_iterations: solver.iterations })
 }
