@@ -316,3 +316,44 @@ impl RollPlaneVehicle {
         p
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_vehicle_gives_the_table_3_1_composite_axles_with_summed_rates() {
+        let p = VehicleParams::default();
+        let v = RollPlaneVehicle::from_vehicle(&p).unwrap();
+        assert_eq!(v.axles.each_ref().map(|a| a.axle_count), [1, 2, 3]);
+        assert_eq!(v.axles[1].name, "drive1 + drive2");
+        assert!((v.axles[0].unsprung_weight_n - 9340.0).abs() < 1e-9 && (v.axles[1].unsprung_weight_n - 22240.0).abs() < 1e-9);
+        assert_eq!(v.tractor.wheel_base_m, 4.37);
+        assert_eq!(v.trailer.kingpin_to_axle_group_m, 9.5);
+        // duals resolved: four composite tires per axle, each the group's tires at that position
+        assert_eq!(v.axles[2].tire_vertical_n_per_m, 3.0 * 788e3);
+        assert_eq!(v.axles[2].tire_lateral_n_per_m, 3.0 * 876e3);
+        assert_eq!(v.axles[2].dual_spacing_m, 0.33528);
+        assert_eq!(v.axles[0].dual_spacing_m, 0.0);
+        // composite spring: three trailer springs per side, tension at the rebound rate
+        let s = &p.axles[3].spring;
+        assert_eq!(v.axles[2].spring_table[0], [TENSION_POINT, TENSION_POINT * 3.0 * s.rebound_rate]);
+        assert_eq!(v.axles[2].spring_table[1], [0.0, 0.0]); // the lash: zero force from the free length
+        assert_eq!(v.axles[2].spring_table[3], [s.lash + s.table[1].0, 3.0 * s.table[1].1]);
+        assert_eq!(v.axles[2].spring_friction_n, 3.0 * s.coulomb_friction);
+    }
+
+    #[test]
+    fn axle_groups_that_are_not_three_composite_axles_are_named() {
+        let mut p = VehicleParams::default();
+        p.axles[4].roll_centre_height = 0.9;
+        let e = RollPlaneVehicle::from_vehicle(&p).unwrap_err();
+        assert!(matches!(&e, RolloverError::AxleGroup { axle, .. } if axle == "trailer2"), "{e}");
+        let mut p = VehicleParams::default();
+        p.axles.retain(|a| a.unit == Unit::Tractor);
+        assert!(matches!(RollPlaneVehicle::from_vehicle(&p).unwrap_err(), RolloverError::InvalidParameter { .. }));
+        let mut p = VehicleParams::default();
+        p.axles[0].tires_per_wheel_end = 3;
+        assert!(matches!(RollPlaneVehicle::from_vehicle(&p).unwrap_err(), RolloverError::InvalidParameter { what: "tires_per_wheel_end", .. }));
+    }
+}

@@ -603,6 +603,15 @@ mod tests {
         assert_eq!(p, q);
     }
     #[test]
+    fn older_vehicle_files_still_load() {
+        // a file without the [roll_plane] table gets its defaults; the removed
+        // [tire.force_model] table of older files is ignored (unknown tables are)
+        let text = VehicleParams::default().to_toml_string().unwrap();
+        let without_roll_plane = &text[..text.find("[roll_plane]").unwrap()];
+        let old = without_roll_plane.replace("[fifth_wheel]", "[tire.force_model]\npeak_longitudinal_friction = 0.84\n\n[fifth_wheel]");
+        assert_eq!(VehicleParams::from_toml_str(&old, "old").unwrap(), VehicleParams::default());
+    }
+    #[test]
     fn bad_values_are_named() {
         let mut p = VehicleParams::default();
         p.axles[2].track = f64::NAN;
