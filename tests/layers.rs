@@ -21,9 +21,10 @@ use std::path::Path;
 const LAYERS: &[(&str, &[&str])] = &[
     ("geometry", &[]),
     ("slosh", &["geometry"]),
-    ("rollover", &["slosh"]),
     ("optimize", &["slosh"]),
     ("vehicle", &["slosh"]),
+    // the static roll-plane model derives its composite axles from vehicle::params
+    ("rollover", &["vehicle"]),
     ("control", &["vehicle"]),
     ("simulation", &["control"]),
     ("plot", &["geometry"]),

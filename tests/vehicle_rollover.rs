@@ -89,7 +89,7 @@ fn quasi_steady_threshold_at(m: &VehicleModel<MagicFormula>, rate_deg_s: f64) ->
         };
         let v = output_values(m, &s.x, &ev, &s.static_fz);
         // horizontal (heading-frame) lateral acceleration of the trailer's sprung c.g.
-        let roll = s.x[m.layout.body(1) + 3];
+        let roll = s.x[m.layout().body(1) + 3];
         let a = (roll.cos() * ev.body_accel[1][1] - roll.sin() * ev.body_accel[1][2]) / G;
         best.peak = best.peak.max(a);
         if !best.flagged && a > best.accel {
@@ -233,9 +233,9 @@ fn circular_tank_liquid_equals_a_point_mass_at_the_tank_centre_in_the_roll_plane
             let ev = s.advance(m, &u, 0.02).unwrap_or_else(|e| panic!("t {t}: {e:?}"));
             // the liquid's (y, z) c.g. lies on the line through the tank centre along the
             // specific force f = g_tank - a (tank frame, filtered acceleration used by the model)
-            let o2 = m.layout.body(1);
+            let o2 = m.layout().body(1);
             let (roll, pitch) = (s.x[o2 + 3], s.x[o2 + 4]);
-            let cf = m.layout.cargo_filter();
+            let cf = m.layout().cargo_filter();
             let a = [s.x[cf], s.x[cf + 1], s.x[cf + 2]];
             let f = [G * pitch.sin() - a[0], -G * roll.sin() * pitch.cos() - a[1], -G * roll.cos() * pitch.cos() - a[2]];
             let (dy, dz) = (ev.cargo.cg[1], ev.cargo.cg[2] - sec_radius(&sec));
@@ -269,7 +269,7 @@ fn sec_radius(sec: &Section) -> f64 {
 /// trailer and tractor roll (rad).
 fn steady_roll_response(m: &VehicleModel<MagicFormula>, steer: f64) -> (f64, f64, f64, f64) {
     let mut s = Stepper::new(m, SPEED, 0.0, 0.001).unwrap();
-    let lay = m.layout;
+    let lay = m.layout();
     let mut ev = None;
     for k in 0..600 {
         let t = k as f64 * 0.02;
