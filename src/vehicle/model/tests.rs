@@ -1,5 +1,6 @@
 //! Unit tests of the right-hand side's steps: physics checks against hand-derived values,
 //! finite differences or conservation laws, on the default vehicle with a linear test tire.
+#![forbid(unsafe_code)]
 use super::*;
 use crate::vehicle::cargo_link::FixedCargo;
 use crate::vehicle::equilibrium::initial_state;
