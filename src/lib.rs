@@ -4,24 +4,28 @@
 //! directional dynamic analysis of liquid cargo vehicles under steering and braking*,
 //! Concordia University (the thesis text through section 3.3 is the spec for chapters 2-3).
 //!
-//! Layers, each testable alone (lower layers never depend on higher ones):
+//! Layers, each testable alone; a layer uses only the layers below it, which
+//! tests/layers.rs checks on the source (the table there is the one list of allowed edges;
+//! ARCHITECTURE.md walks through them):
 //!
 //! | layer | module | contents |
 //! |---|---|---|
 //! | geometry | [`geometry`] | convex tank cross-sections (8-arc generic, circle, ellipse, rounded rectangle, polygons, arc chains), exact half-plane clipping and area moments |
 //! | slosh | [`slosh`] | quasi-static liquid load shift, roll plane (thesis 2.4) and 3-D (ch. 5), cargo loads |
-//! | rollover | [`rollover`] | static roll-plane model and rollover threshold (thesis ch. 3) |
-//! | optimize | [`optimize`] | tank shape optimisation (thesis 2.5-2.6) |
-//! | vehicle | [`vehicle`] | tires, suspension, brakes, bodies of the tractor-semitrailer |
+//! | optimize | [`optimize`] | tank shape optimisation (thesis 2.5-2.6), on slosh |
+//! | vehicle | [`vehicle`] | the one vehicle parameter set, tires, suspension, brakes, bodies; the right-hand side |
+//! | rollover | [`rollover`] | static roll-plane model and rollover threshold (thesis ch. 3), composite axles derived from [`vehicle::params`] |
 //! | control | [`control`] | controllers acting on the vehicle: wheel-slip ABS |
-//! | simulation | [`simulation`] | integrators, maneuvers |
-//! | fmi | [`fmi`] | FMI 2.0 CS: variables tables, models, state machine, C API (the only `unsafe`) |
-//! | packaging | [`packaging`] | modelDescription.xml and `.fmu` archives |
+//! | simulation | [`simulation`] | model setup from data files, RK4 stepping with held inputs, maneuvers |
+//! | plot | [`plot`] | PNG charts and section drawings (on geometry) |
+//! | fmi | [`fmi`] | FMI 2.0 CS: variables tables with bindings, models, state machine, C API (the only `unsafe`) |
 //! | reference | [`reference`] | cross-check reference results shipped in `reference/<Model>/` and in the FMUs |
+//! | packaging | [`packaging`] | modelDescription.xml and `.fmu` archives |
 //!
 //! Axes follow ISO 8855 everywhere: x forward, y left, z up; roll positive right side down
 //! (a positive rotation about +x). Units are SI.
 #![deny(unsafe_code)]
+#![deny(missing_docs)]
 
 pub mod geometry;
 pub mod slosh;

@@ -5,6 +5,5 @@
 pub mod integrator;
 pub mod maneuver;
 pub mod runner;
-#[allow(missing_docs)]
 pub mod setup;
 pub mod stepper;

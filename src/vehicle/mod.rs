@@ -11,11 +11,8 @@ pub mod cargo_link;
 pub mod equilibrium;
 pub mod model;
 pub mod outputs;
-#[allow(missing_docs)]
 pub mod params;
 pub mod state;
 pub mod suspension;
-#[allow(missing_docs)]
 pub mod tire;
-#[allow(missing_docs)]
 pub mod tire_force;
