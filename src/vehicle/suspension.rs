@@ -30,7 +30,7 @@ pub struct SpringParams {
     /// Coulomb (interleaf) friction force amplitude (half-width of the hysteresis band), N.
     pub coulomb_friction: f64,
     /// Deflection over which the friction force approaches its envelope after a reversal, m:
-    /// 6 mm (the static roll model's spring_decay_m, data/vehicle_static.toml [unverified]).
+    /// 6 mm (the static roll model's hysteresis decay length, vehicle_defaults.md [unverified]).
     #[serde(default = "default_friction_decay")]
     pub friction_decay: f64,
     /// Viscous damping, N s/m (compression rate positive).
