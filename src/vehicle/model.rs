@@ -207,18 +207,22 @@ pub(crate) struct BodyKinematics {
 
 impl BodyKinematics {
     /// A heading-frame vector in the body frame.
+    #[inline]
     fn heading_to_body(&self, f: V3) -> V3 {
         mat_t_vec(&self.tilt, f)
     }
     /// A body-frame vector in the heading frame.
+    #[inline]
     fn body_to_heading(&self, v: V3) -> V3 {
         mat_vec(&self.tilt, v)
     }
     /// Body-frame velocity of the body point `r`.
+    #[inline]
     fn point_velocity(&self, r: V3) -> V3 {
         add(self.velocity, cross(self.angular_velocity, r))
     }
     /// Body-frame acceleration of the body point `r` for the body rates `nudot`.
+    #[inline]
     fn point_accel(&self, nudot: &[f64; 6], r: V3) -> V3 {
         point_accel(nudot, self.angular_velocity, self.velocity, r)
     }
@@ -319,6 +323,7 @@ impl WheelResults {
     fn zero(n: usize) -> Self {
         Self { fz: vec![0.0; n], slip: vec![0.0; n], slip_angle: vec![0.0; n], rolling_radius: vec![0.0; n], force: vec![[0.0; 2]; n] }
     }
+    #[inline]
     fn record(&mut self, k: usize, c: &WheelContact) {
         self.fz[k] = c.fz;
         self.slip[k] = c.slip;
@@ -677,10 +682,12 @@ impl<T: TireForceModel> VehicleModel<T> {
         let axle = state.axle(i);
         let steer = if a.steered { inputs.steer } else { 0.0 };
         let steer_sin_cos = steer.sin_cos();
+        // once per axle: both wheel ends and the axle forces use the roll's sine and cosine
+        let roll_sin_cos = axle.roll.sin_cos();
         let mut wheel_end = |s: usize| -> Result<WheelContact, ModelError> {
             let k = 2 * i + s;
             let omega = state.wheel_spin(k);
-            let c = self.tire_contact(i, s, &axle, &kin[b], steer_sin_cos, omega);
+            let c = self.tire_contact(i, s, &axle, roll_sin_cos, &kin[b], steer_sin_cos, omega);
             apply_tire_forces(&mut eq.force[b], &kin[b], &c);
             wheels.record(k, &c);
             let p_ch = state.chamber_pressure(k);
@@ -689,26 +696,28 @@ impl<T: TireForceModel> VehicleModel<T> {
             Ok(c)
         };
         let contacts = [wheel_end(0)?, wheel_end(1)?];
-        Ok(self.axle_forces(i, &axle, &kin[b], &contacts, springs, &mut eq.force[b], rates))
+        Ok(self.axle_forces(i, &axle, roll_sin_cos, &kin[b], &contacts, springs, &mut eq.force[b], rates))
     }
 
     /// Step 5, tire contact and slip of wheel end `2 i + s` (all its tires): normal load from
     /// the tire deflection, slips from the wheel-centre velocity and the spin `omega`, forces
     /// from the tire model; `steer_sin_cos` of the axle's road-wheel angle.
-    pub(crate) fn tire_contact(&self, i: usize, s: usize, axle: &AxleState, body: &BodyKinematics, steer_sin_cos: (f64, f64), omega: f64) -> WheelContact {
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn tire_contact(&self, i: usize, s: usize, axle: &AxleState, roll_sin_cos: (f64, f64), body: &BodyKinematics, steer_sin_cos: (f64, f64), omega: f64) -> WheelContact {
         let p = &self.params;
         let (a, gm) = (&p.axles[i], &self.geom[i]);
         let (r0, kt, ct) = (p.tire.free_radius, p.tire.vertical_stiffness, p.tire.vertical_damping);
         let (sd, cd) = steer_sin_cos;
         let nt = a.tires_per_wheel_end as f64;
         let yw = side_offset(a.track, s);
-        let zw = axle.height + yw * axle.roll.sin();
-        let zw_rate = axle.height_rate + yw * axle.roll.cos() * axle.roll_rate;
+        let (roll_sin, roll_cos) = roll_sin_cos;
+        let zw = axle.height + yw * roll_sin;
+        let zw_rate = axle.height_rate + yw * roll_cos * axle.roll_rate;
         let defl = r0 - zw;
         let fz = if defl > 0.0 { (nt * (kt * defl - ct * zw_rate)).max(0.0) } else { 0.0 };
         // the contact lies under the cambered wheel's lowest point: the wheel centre plus its
         // height times sin(roll) (rigid-disc kinematics, Kang 2001 eq. 3.6's R_i theta_ui term)
-        let roll_moment = (yw * axle.roll.cos() + zw * axle.roll.sin()) * fz;
+        let roll_moment = (yw * roll_cos + zw * roll_sin) * fz;
         // wheel-centre velocity over ground in the heading frame
         let vh = body.body_to_heading(body.point_velocity([gm.x_rel, yw, gm.z_centre_rel]));
         let vx = cd * vh[0] + sd * vh[1];
@@ -757,7 +766,7 @@ impl<T: TireForceModel> VehicleModel<T> {
     /// the body's generalised `force`, sets the axle's bounce rates and returns the roll
     /// moment without the axle's lateral inertia (known after the kingpin solve).
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn axle_forces(&self, i: usize, axle: &AxleState, body: &BodyKinematics, contacts: &[WheelContact; 2], springs: &SpringForces, force: &mut [f64; 6], rates: &mut StateRates) -> AxleLink {
+    pub(crate) fn axle_forces(&self, i: usize, axle: &AxleState, roll_sin_cos: (f64, f64), body: &BodyKinematics, contacts: &[WheelContact; 2], springs: &SpringForces, force: &mut [f64; 6], rates: &mut StateRates) -> AxleLink {
         let gm = &self.geom[i];
         let (mut fz_sum, mut roll_m, mut fy_sum) = (0.0, 0.0, 0.0);
         for c in contacts {
@@ -765,7 +774,7 @@ impl<T: TireForceModel> VehicleModel<T> {
             roll_m += c.roll_moment;
             fy_sum += c.force_heading[1];
         }
-        let (sa, ca) = axle.roll.sin_cos();
+        let (sa, ca) = roll_sin_cos;
         let rc_pt = gm.roll_centre();
         let rc_h = body.body_to_heading(rc_pt);
         let rc_above_axle = body.position[2] + mat_vec(&body.rotation, rc_pt)[2] - axle.height;
@@ -891,6 +900,7 @@ impl<T: TireForceModel> VehicleModel<T> {
 
 /// Tire forces on the body: Fx at the ground point and the aligning moment (Fy reaches the
 /// body through the roll-centre link, [`VehicleModel::axle_forces`]).
+#[inline]
 fn apply_tire_forces(force: &mut [f64; 6], body: &BodyKinematics, c: &WheelContact) {
     add6(force, wrench(body.heading_to_body([c.force_heading[0], 0.0, 0.0]), c.ground_point));
     let mzb = body.heading_to_body([0.0, 0.0, c.mz]);

@@ -178,18 +178,18 @@ fn tire_contact_off_the_ground_has_no_load_and_no_force_and_on_it_load_is_k_defl
     let r0 = p.tire.free_radius;
     for s in 0..2 {
         let lifted = AxleState { height: r0 + 0.01, roll: 0.0, height_rate: -0.2, roll_rate: 0.0 };
-        let c = m.tire_contact(0, s, &lifted, &body, (0.0, 1.0), 3.0);
+        let c = m.tire_contact(0, s, &lifted, lifted.roll.sin_cos(), &body, (0.0, 1.0), 3.0);
         assert_eq!((c.fz, c.fx, c.mz, c.force_heading, c.roll_moment), (0.0, 0.0, 0.0, [0.0, 0.0], 0.0));
         assert_eq!(c.rolling_radius, r0);
         let defl = 0.012;
         let loaded = AxleState { height: r0 - defl, roll: 0.0, height_rate: 0.0, roll_rate: 0.0 };
-        let c = m.tire_contact(0, s, &loaded, &body, (0.0, 1.0), 0.0);
+        let c = m.tire_contact(0, s, &loaded, loaded.roll.sin_cos(), &body, (0.0, 1.0), 0.0);
         let expected = p.axles[0].tires_per_wheel_end as f64 * p.tire.vertical_stiffness * defl;
         assert!((c.fz - expected).abs() < 1e-9 * expected, "{} vs {expected}", c.fz);
         assert!((c.rolling_radius - (r0 - defl / 3.0)).abs() < 1e-15);
         // a compressing tire (height falling) carries more: the damper
         let compressing = AxleState { height_rate: -0.1, ..loaded };
-        assert!(m.tire_contact(0, s, &compressing, &body, (0.0, 1.0), 0.0).fz > c.fz);
+        assert!(m.tire_contact(0, s, &compressing, compressing.roll.sin_cos(), &body, (0.0, 1.0), 0.0).fz > c.fz);
     }
 }
 
@@ -204,8 +204,8 @@ fn free_rolling_wheel_has_zero_slip_and_spins_down_only_by_rolling_resistance() 
     for i in [0, 3] {
         let a = &p.axles[i];
         for s in 0..2 {
-            let omega = speed / m.tire_contact(i, s, &axle, &body, (0.0, 1.0), 0.0).rolling_radius;
-            let c = m.tire_contact(i, s, &axle, &body, (0.0, 1.0), omega);
+            let omega = speed / m.tire_contact(i, s, &axle, axle.roll.sin_cos(), &body, (0.0, 1.0), 0.0).rolling_radius;
+            let c = m.tire_contact(i, s, &axle, axle.roll.sin_cos(), &body, (0.0, 1.0), omega);
             assert!(c.slip.abs() < 1e-14 && c.slip_angle.abs() < 1e-14 && c.fx.abs() < 1e-9, "{c:?}");
             let spin = m.wheel_spin_acceleration(a, 2 * i + s, &c, omega, 0.0, no_drive);
             let rolling = -p.tire.rolling_resistance * c.fz * c.rolling_radius * (omega / 0.5).tanh() / a.spin_inertia;
@@ -216,7 +216,7 @@ fn free_rolling_wheel_has_zero_slip_and_spins_down_only_by_rolling_resistance() 
             let t_brake = m.brakes().torque(2 * i + s, p_ch);
             assert!(t_brake > 0.0 && (braked - (rolling - t_brake * (omega / 0.5).tanh() / a.spin_inertia)).abs() < 1e-9 * braked.abs());
             // a spinning-up wheel (omega r > v) has positive slip and a forward force
-            let c = m.tire_contact(i, s, &axle, &body, (0.0, 1.0), 1.01 * omega);
+            let c = m.tire_contact(i, s, &axle, axle.roll.sin_cos(), &body, (0.0, 1.0), 1.01 * omega);
             assert!(c.slip > 0.009 && c.fx > 0.0);
         }
     }
@@ -250,10 +250,10 @@ fn axle_forces_on_the_body_balance_the_forces_on_the_axle() {
     for i in [0, 4] {
         let b = m.geom[i].body;
         let axle = AxleState { roll: 0.03, ..state.axle(i) };
-        let contacts = [0, 1].map(|s| m.tire_contact(i, s, &axle, &kin[b], (0.0, 1.0), state.wheel_spin(2 * i + s)));
+        let contacts = [0, 1].map(|s| m.tire_contact(i, s, &axle, axle.roll.sin_cos(), &kin[b], (0.0, 1.0), state.wheel_spin(2 * i + s)));
         let mut force = [0.0; 6];
         let mut rates = StateRates::zero(m.layout());
-        m.axle_forces(i, &axle, &kin[b], &contacts, &springs[i], &mut force, &mut rates);
+        m.axle_forces(i, &axle, axle.roll.sin_cos(), &kin[b], &contacts, &springs[i], &mut force, &mut rates);
         // what the axle's equations do not keep goes to the body: in the heading frame the
         // body receives the tires' whole lateral force (the axle's lateral inertia is the
         // body's) and vertically the tire loads minus the axle's own m (z'' + g)
