@@ -28,8 +28,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("control", &["vehicle"]),
     ("simulation", &["control"]),
     ("plot", &["geometry"]),
-    // fmi/drawing.rs renders each FMU's model.png (ModelInfo::draw) with the plot helpers
-    ("fmi", &["simulation", "plot"]),
+    ("fmi", &["simulation"]),
     ("reference", &["fmi"]),
     ("packaging", &["reference", "plot"]),
     ("cli", &["packaging", "rollover", "optimize"]),

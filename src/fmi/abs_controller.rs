@@ -205,7 +205,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: LOG_CATEGORIES,
     create: || Box::new(AbsModel::new()),
     documentation: include_str!("../../docs/AbsController.html"),
-    draw: super::drawing::abs_controller,
+    picture: super::model::Picture::AbsStop,
     has_reference: false,
 };
 

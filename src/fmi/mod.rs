@@ -27,7 +27,6 @@ pub mod state;
 pub mod tank_slosh;
 pub mod abs_controller;
 pub mod tank_vehicle;
-mod drawing;
 #[cfg(test)]
 mod test_model;
 

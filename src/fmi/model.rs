@@ -4,7 +4,6 @@
 
 use super::state::StateBytesError;
 use super::variables::{Value, VarType, Variable};
-use std::path::Path;
 use thiserror::Error;
 
 /// What the glue and the packaging need to know about a model, all static: the same data
@@ -30,10 +29,24 @@ pub struct ModelInfo {
     /// Hand-written HTML of `documentation/index.html` after the generated variables table
     /// (conventions, an example).
     pub documentation: &'static str,
-    /// Draws the FMU's `model.png` at the path (the reason on failure).
-    pub draw: fn(&Path) -> Result<(), String>,
+    /// What the FMU's `model.png` shows (drawn by `crate::packaging`, so the FMU binary
+    /// carries no plotting code).
+    pub picture: Picture,
     /// Whether the FMU ships reference results (`reference/<Model>/`, see `crate::reference`).
     pub has_reference: bool,
+}
+
+/// The picture of an FMU's `model.png`, drawn from the library at packaging time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Picture {
+    /// The default tank cross-section with its free surface at the default fill, at rest.
+    TankSection,
+    /// A wet-road stop of the one-wheel-end rig with and without the ABS.
+    AbsStop,
+    /// Side view of the default vehicle: bodies, tank, wheels with their indices, kingpin.
+    VehicleSide,
+    /// No picture (models that are never packaged).
+    None,
 }
 
 impl std::fmt::Debug for ModelInfo {

@@ -169,7 +169,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankSlosh::new()),
     documentation: include_str!("../../docs/TankSlosh.html"),
-    draw: super::drawing::tank_slosh,
+    picture: super::model::Picture::TankSection,
     has_reference: true,
 };
 

@@ -277,7 +277,7 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankVehicle::new()),
     documentation: include_str!("../../docs/TankVehicle.html"),
-    draw: super::drawing::tank_vehicle,
+    picture: super::model::Picture::VehicleSide,
     has_reference: true,
 };
 

@@ -77,13 +77,10 @@ pub static INFO: ModelInfo = ModelInfo {
     log_categories: LOG_CATEGORIES,
     create: || Box::new(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() }),
     documentation: "",
-    draw: no_drawing,
+    picture: super::model::Picture::None,
     has_reference: false,
 };
 
-fn no_drawing(_path: &std::path::Path) -> Result<(), String> {
-    Err("no drawing defined".into())
-}
 
 struct Lag {
     tau: f64,
@@ -175,7 +172,7 @@ pub static PLAIN_INFO: ModelInfo = ModelInfo {
     log_categories: LOG_CATEGORIES,
     create: || Box::new(PlainLag(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() })),
     documentation: "",
-    draw: no_drawing,
+    picture: super::model::Picture::None,
     has_reference: false,
 };
 

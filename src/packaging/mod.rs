@@ -9,7 +9,9 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-use crate::fmi::model::ModelInfo;
+mod drawing;
+
+use crate::fmi::model::{ModelInfo, Picture};
 use crate::fmi::model_description::{causality_name, escape, initial_name, model_description_xml, real_text, variability_name};
 use crate::fmi::variables::Kind;
 use std::io::Write;
@@ -139,7 +141,13 @@ fn reference_html(info: &ModelInfo) -> String {
 
 /// Draw `model.png` for a model.
 pub fn draw_model_png(info: &ModelInfo, path: &Path) -> Result<(), PackagingError> {
-    (info.draw)(path).map_err(|reason| PackagingError::Drawing { model: info.model_identifier, reason })
+    let drawn = match info.picture {
+        Picture::TankSection => drawing::tank_slosh(path),
+        Picture::AbsStop => drawing::abs_controller(path),
+        Picture::VehicleSide => drawing::tank_vehicle(path),
+        Picture::None => Err("the model has no picture".to_string()),
+    };
+    drawn.map_err(|reason| PackagingError::Drawing { model: info.model_identifier, reason })
 }
 
 
@@ -199,9 +207,9 @@ pub fn write_fmu_with_extra(info: &ModelInfo, library: &Path, out_dir: &Path, ex
 
 /// The TankVehicle + AbsController system: SSP system structure and libcosim's
 /// OspSystemStructure, shipped in `ssp/`.
-pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../ssp/SystemStructure.ssd");
+pub const SYSTEM_STRUCTURE_SSD: &str = include_str!("../../ssp/SystemStructure.ssd");
 /// libcosim's OspSystemStructure.xml of the system.
-pub const OSP_SYSTEM_STRUCTURE: &str = include_str!("../ssp/OspSystemStructure.xml");
+pub const OSP_SYSTEM_STRUCTURE: &str = include_str!("../../ssp/OspSystemStructure.xml");
 /// The FMUs the system files refer to (`resources/<name>.fmu` in the .ssp, `<name>.fmu` next
 /// to OspSystemStructure.xml).
 pub const SYSTEM_FMUS: [&str; 2] = ["TankVehicle", "AbsController"];

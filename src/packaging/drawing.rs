@@ -1,5 +1,5 @@
-//! The drawings of the FMUs' `model.png` (each model's [`super::model::ModelInfo::draw`]),
-//! made from the library itself.
+//! The drawings of the FMUs' `model.png` (the [`crate::fmi::model::Picture`] each model's
+//! `ModelInfo` names), made from the library itself.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
