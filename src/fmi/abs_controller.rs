@@ -190,6 +190,7 @@ const N_VARIABLES: usize = 18 + 7 * WHEEL_ENDS;
 const TABLE: [Row<AbsModel>; N_VARIABLES] = abs_variables!(0 1 2 3 4 5 6 7 8 9 10 11);
 
 static ROWS: [Row<AbsModel>; N_VARIABLES] = TABLE;
+static POSITIONS: [u16; table::value_reference_bound(&TABLE)] = table::positions_of(&TABLE);
 
 /// The AbsController variables (drive modelDescription.xml; derived from the table).
 pub static VARIABLES: [Variable; N_VARIABLES] = table::variables_of(&TABLE);
@@ -201,6 +202,7 @@ pub static INFO: ModelInfo = ModelInfo {
     guid: GUID,
     description: "Wheel-slip ABS for the tank vehicle: per-wheel-end hold/release/apply logic on wheel deceleration and slip thresholds",
     variables: &VARIABLES,
+    positions: &POSITIONS,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.005 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(AbsModel::new()),
@@ -249,7 +251,7 @@ impl AbsModel {
             c.start(0.0);
             self.controller = Some(c);
         }
-        self.controller.as_mut().ok_or(ModelError::Physics { context: "ABS", reason: "controller not built".into() })
+        self.controller.as_mut().ok_or_else(|| ModelError::Physics { context: "ABS", reason: "controller not built".into() })
     }
 
     /// The controller's part of an FMU state (after the table's fields).
@@ -304,6 +306,9 @@ impl TableModel for AbsModel {
 
     fn rows() -> &'static [Row<Self>] {
         &ROWS
+    }
+    fn positions() -> &'static [u16] {
+        &POSITIONS
     }
 
     fn output(&mut self, slot: AbsOutput) -> Result<Value, ModelError> {

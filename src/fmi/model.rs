@@ -20,6 +20,8 @@ pub struct ModelInfo {
     pub description: &'static str,
     /// The variables table (value references unique; checked by a test).
     pub variables: &'static [Variable],
+    /// The position in `variables` of each value reference (`fmi::table::positions_of`).
+    pub positions: &'static [u16],
     /// `DefaultExperiment` (start, stop, step size), s.
     pub default_experiment: DefaultExperiment,
     /// Log categories the model and the glue really use.
@@ -58,7 +60,7 @@ impl std::fmt::Debug for ModelInfo {
 impl ModelInfo {
     /// The table row with this value reference.
     pub fn variable(&self, value_reference: u32) -> Option<&'static Variable> {
-        self.variables.iter().find(|v| v.value_reference == value_reference)
+        super::table::position(self.positions, value_reference).map(|p| &self.variables[p])
     }
 
     /// The table row with this name.

@@ -39,6 +39,8 @@ pub(crate) trait TableModel: Sized + 'static {
     type Slot: Copy + 'static;
     /// The table, in `ModelVariables` order.
     fn rows() -> &'static [Row<Self>];
+    /// The rows' positions by value reference ([`positions_of`] of the table).
+    fn positions() -> &'static [u16];
     /// The current value of an output slot.
     fn output(&mut self, slot: Self::Slot) -> Result<Value, ModelError>;
     /// Called after `variable` was set through the FMI API: invalidate what depends on it.
@@ -66,8 +68,48 @@ pub(crate) const fn variables_of<M: TableModel, const N: usize>(rows: &[Row<M>; 
     out
 }
 
+/// Marks a value reference without a row in [`positions_of`].
+pub(crate) const NO_ROW: u16 = u16::MAX;
+
+/// One more than the largest value reference of the rows: the length of [`positions_of`].
+pub(crate) const fn value_reference_bound<M: TableModel, const N: usize>(rows: &[Row<M>; N]) -> usize {
+    let mut bound = 0;
+    let mut i = 0;
+    while i < N {
+        let vr = rows[i].variable.value_reference as usize;
+        if vr + 1 > bound {
+            bound = vr + 1;
+        }
+        i += 1;
+    }
+    bound
+}
+
+/// The row (= variable) position of each value reference, [`NO_ROW`] where there is none: a
+/// table made at compile time, so `get`/`set` and the glue find a variable without a search.
+pub(crate) const fn positions_of<M: TableModel, const N: usize, const V: usize>(rows: &[Row<M>; N]) -> [u16; V] {
+    assert!(N < NO_ROW as usize, "too many rows for u16 positions");
+    let mut positions = [NO_ROW; V];
+    let mut i = 0;
+    while i < N {
+        let vr = rows[i].variable.value_reference as usize;
+        assert!(positions[vr] == NO_ROW, "duplicate value reference");
+        positions[vr] = i as u16;
+        i += 1;
+    }
+    positions
+}
+
+/// The position in `positions` (from [`positions_of`]) of a value reference.
+pub(crate) fn position(positions: &[u16], value_reference: u32) -> Option<usize> {
+    match positions.get(value_reference as usize) {
+        Some(&p) if p != NO_ROW => Some(p as usize),
+        _ => None,
+    }
+}
+
 fn row<M: TableModel>(value_reference: u32) -> Result<&'static Row<M>, ModelError> {
-    M::rows().iter().find(|r| r.variable.value_reference == value_reference).ok_or(ModelError::UnknownValueReference(value_reference))
+    position(M::positions(), value_reference).map(|p| &M::rows()[p]).ok_or(ModelError::UnknownValueReference(value_reference))
 }
 
 /// `Model::get` from the table.

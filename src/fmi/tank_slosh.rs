@@ -154,6 +154,7 @@ const TABLE: [Row<TankSlosh>; 23] = [
 ];
 
 static ROWS: [Row<TankSlosh>; 23] = TABLE;
+static POSITIONS: [u16; table::value_reference_bound(&TABLE)] = table::positions_of(&TABLE);
 
 /// The TankSlosh variables (drive modelDescription.xml; derived from the table).
 pub static VARIABLES: [Variable; 23] = table::variables_of(&TABLE);
@@ -165,6 +166,7 @@ pub static INFO: ModelInfo = ModelInfo {
     guid: GUID,
     description: "Quasi-static liquid cargo loads of a partly-filled cleanbore tank (Kang 2001)",
     variables: &VARIABLES,
+    positions: &POSITIONS,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankSlosh::new()),
@@ -265,13 +267,13 @@ impl TankSlosh {
         }
         if self.load.is_none() {
             let input = cargo_input(self.accel, self.roll, self.pitch);
-            let cargo = self.cargo.as_ref().ok_or(ModelError::Physics { context: "cargo", reason: "not built".into() })?;
+            let cargo = self.cargo.as_ref().ok_or_else(|| ModelError::Physics { context: "cargo", reason: "not built".into() })?;
             let load = cargo
                 .evaluate(&input)
                 .map_err(|e| ModelError::Physics { context: "cargo loads", reason: e.to_string() })?;
             self.load = Some(load);
         }
-        self.load.as_ref().ok_or(ModelError::Physics { context: "cargo loads", reason: "not evaluated".into() })
+        self.load.as_ref().ok_or_else(|| ModelError::Physics { context: "cargo loads", reason: "not evaluated".into() })
     }
 }
 
@@ -280,6 +282,9 @@ impl TableModel for TankSlosh {
 
     fn rows() -> &'static [Row<Self>] {
         &ROWS
+    }
+    fn positions() -> &'static [u16] {
+        &POSITIONS
     }
 
     fn output(&mut self, slot: Self::Slot) -> Result<Value, ModelError> {

@@ -262,6 +262,7 @@ const TABLE: [Row<TankVehicle>; N_VARIABLES] = variables_table!(
 );
 
 static ROWS: [Row<TankVehicle>; N_VARIABLES] = TABLE;
+static POSITIONS: [u16; table::value_reference_bound(&TABLE)] = table::positions_of(&TABLE);
 
 /// The TankVehicle variables (drive modelDescription.xml; derived from the table).
 pub static VARIABLES: [Variable; N_VARIABLES] = table::variables_of(&TABLE);
@@ -273,6 +274,7 @@ pub static INFO: ModelInfo = ModelInfo {
     guid: GUID,
     description: "5-axle tractor-tank-semitrailer with 3-D quasi-static liquid load shift, Magic Formula tires, pneumatic brakes with per-wheel-end ABS interface (Kang 2001 ch. 4-6)",
     variables: &VARIABLES,
+    positions: &POSITIONS,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.01 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(TankVehicle::new()),
@@ -480,7 +482,7 @@ impl TankVehicle {
                 .map_err(|e| ModelError::Physics { context: "static equilibrium", reason: e.to_string() })?;
             self.simulation = Some(Simulation { model, stepper, sources });
         }
-        self.simulation.as_mut().ok_or(ModelError::Physics { context: "vehicle", reason: "not built".into() })
+        self.simulation.as_mut().ok_or_else(|| ModelError::Physics { context: "vehicle", reason: "not built".into() })
     }
 
     fn outputs(&mut self) -> Result<&[f64], ModelError> {
@@ -491,7 +493,7 @@ impl TankVehicle {
             let values = Self::values(sim, &ev);
             self.outputs = Some(values);
         }
-        self.outputs.as_deref().ok_or(ModelError::Physics { context: "outputs", reason: "not evaluated".into() })
+        self.outputs.as_deref().ok_or_else(|| ModelError::Physics { context: "outputs", reason: "not evaluated".into() })
     }
 
     fn values(sim: &Simulation, ev: &Evaluation) -> Vec<f64> {
@@ -505,9 +507,12 @@ impl TableModel for TankVehicle {
     fn rows() -> &'static [Row<Self>] {
         &ROWS
     }
+    fn positions() -> &'static [u16] {
+        &POSITIONS
+    }
 
     fn output(&mut self, slot: Output) -> Result<Value, ModelError> {
-        let k = slot.index(WHEEL_ENDS).ok_or(ModelError::Physics { context: "outputs", reason: format!("no slot for {}", slot.name()) })?;
+        let k = slot.index(WHEEL_ENDS).ok_or_else(|| ModelError::Physics { context: "outputs", reason: format!("no slot for {}", slot.name()) })?;
         let v = self.outputs()?[k];
         if slot == Output::Rollover {
             return Ok(Value::Boolean(v > 0.5));

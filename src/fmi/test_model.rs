@@ -64,6 +64,7 @@ const TABLE: [Row<Lag>; 5] = [
 ];
 
 static ROWS: [Row<Lag>; 5] = TABLE;
+static POSITIONS: [u16; table::value_reference_bound(&TABLE)] = table::positions_of(&TABLE);
 static VARIABLES: [Variable; 5] = table::variables_of(&TABLE);
 
 /// The lag model.
@@ -73,6 +74,7 @@ pub static INFO: ModelInfo = ModelInfo {
     guid: GUID,
     description: "internal test model",
     variables: &VARIABLES,
+    positions: &POSITIONS,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() }),
@@ -149,6 +151,9 @@ impl TableModel for Lag {
     fn rows() -> &'static [Row<Self>] {
         &ROWS
     }
+    fn positions() -> &'static [u16] {
+        &POSITIONS
+    }
     fn output(&mut self, _slot: ()) -> Result<Value, ModelError> {
         Ok(Value::Real(self.y))
     }
@@ -168,6 +173,7 @@ pub static PLAIN_INFO: ModelInfo = ModelInfo {
     guid: PLAIN_GUID,
     description: "internal test model without optional capabilities",
     variables: &VARIABLES,
+    positions: &POSITIONS,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     log_categories: LOG_CATEGORIES,
     create: || Box::new(PlainLag(Lag { tau: 0.5, limit: 10.0, u: 0.0, y: 0.0, label: "lag".into() })),
