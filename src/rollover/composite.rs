@@ -72,9 +72,6 @@ pub struct CompositeAxle {
     pub axle_count: usize,
     /// Unsprung weight W_ui (sum over the group), N.
     pub unsprung_weight_n: f64,
-    /// Roll centre above the unsprung c.g., body fixed (thesis Z_ui), m: the springs act at
-    /// the free-geometry axle-centre height, as in the dynamic model.
-    pub roll_centre_above_unsprung_m: f64,
     /// Free (unloaded) tire radius, m; the loaded one R_i follows from the tire compression.
     pub free_tire_radius_m: f64,
     /// Roll-centre height above ground H_ri, m.
@@ -184,7 +181,6 @@ fn composite_axle(p: &VehicleParams, group: &[usize]) -> Result<CompositeAxle, R
         name: group.iter().map(|&i| p.axles[i].name.as_str()).collect::<Vec<_>>().join(" + "),
         axle_count: group.len(),
         unsprung_weight_n: group.iter().map(|&i| p.axles[i].unsprung_mass * G).sum(),
-        roll_centre_above_unsprung_m: a0.roll_centre_height - p.tire.free_radius,
         free_tire_radius_m: p.tire.free_radius,
         roll_centre_height_m: a0.roll_centre_height,
         spring_half_spread_m: 0.5 * a0.spring_spread,

@@ -141,7 +141,11 @@ fn composite_tires(a: &CompositeAxle) -> Vec<Tire> {
 /// free spring length) lowered by the spring and tire compressions under the load. Each
 /// sprung body is rigid in pitch: a point sinks by the linear interpolation, along x, of the
 /// sinkage at its supports (the tractor's front and rear composite axles; the trailer's
-/// kingpin, which sinks with the tractor, and its axle group).
+/// kingpin, which sinks with the tractor, and its axle group). The roll centre is fixed to the
+/// sprung body (thesis 3.2: "located at a fixed distance beneath the sprung weight centre"),
+/// so it sinks with the springs and the tires; the unsprung c.g. is the wheel centre and sinks
+/// with the tires only (H_ui = R_i), and Z_ui = H_ri - H_ui shortens by the spring
+/// compression (eq. 3.12 counts ΔZ_ui among the responses).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SettledHeights {
     /// Tractor sprung c.g.
@@ -156,7 +160,7 @@ pub struct SettledHeights {
     pub tank_bottom: f64,
     /// Roll centre H_ri per composite axle.
     pub roll_centre: [f64; 3],
-    /// Unsprung c.g. H_ui per composite axle.
+    /// Unsprung c.g. H_ui per composite axle: the wheel centre, at the loaded tire radius.
     pub unsprung_cg: [f64; 3],
     /// Loaded tire radius R_i (axle-centre height) per composite axle.
     pub tire_radius: [f64; 3],
@@ -182,6 +186,7 @@ impl SettledHeights {
         let trailer_at = |behind_kingpin: f64| kingpin + (sinkage[2] - kingpin) * behind_kingpin / r.kingpin_to_axle_group_m;
         let tractor_cg = tractor_at(t.sprung_cg_behind_front_axle_m);
         let roll_centre: [f64; 3] = std::array::from_fn(|i| vehicle.axles[i].roll_centre_height_m - sinkage[i]);
+        let tire_radius: [f64; 3] = std::array::from_fn(|i| vehicle.axles[i].free_tire_radius_m - tire_compression[i]);
         Ok(Self {
             tractor_cg: t.sprung_cg_height_m - tractor_cg,
             frame: t.frame_height_m - tractor_cg,
@@ -189,8 +194,8 @@ impl SettledHeights {
             trailer_cg: r.sprung_cg_height_m - trailer_at(r.structure_cg_behind_kingpin_m),
             tank_bottom: r.tank_bottom_height_m - trailer_at(0.5 * r.tank_length_m - r.tank_front_ahead_of_kingpin_m),
             roll_centre,
-            unsprung_cg: std::array::from_fn(|i| roll_centre[i] - vehicle.axles[i].roll_centre_above_unsprung_m),
-            tire_radius: std::array::from_fn(|i| vehicle.axles[i].free_tire_radius_m - tire_compression[i]),
+            unsprung_cg: tire_radius,
+            tire_radius,
         })
     }
 }
@@ -282,7 +287,7 @@ impl RollPlaneModel {
             };
             axles.push(AxleModel {
                 spring_half_spread: a.spring_half_spread_m,
-                roll_centre_above_unsprung: a.roll_centre_above_unsprung_m,
+                roll_centre_above_unsprung: rc - heights.unsprung_cg[i],
                 unsprung_height: heights.unsprung_cg[i],
                 tire_radius: heights.tire_radius[i],
                 tire_vertical: a.tire_vertical_n_per_m,

@@ -13,9 +13,10 @@ use super::model::{ElementStates, Evaluation, RollPlaneModel, IDX_ACCEL, IDX_THE
 use super::RolloverError;
 use crate::geometry::Vec2;
 
-/// A located lift-off: the tire compression is zero within this, m (0.1 nm; the tire then
-/// carries at most KT x 1e-10 m = 8e-5 N).
-const LIFT_OFF_COMPRESSION_TOL: f64 = 1e-10;
+/// A located lift-off: the tire load is zero within this fraction of the total weight (4e-5 N
+/// on the ~400 kN vehicle). A load, not a compression: the compressions shrink with the tire
+/// stiffness, so a fixed length would limit the precision of a stiffened vehicle.
+const LIFT_OFF_LOAD_TOL: f64 = 1e-10;
 
 /// Steady turn (lateral acceleration with gravity) or SAE J2180 tilt table (gravity rotated
 /// by the table angle α; the threshold is tan α at lift-off).
@@ -317,6 +318,8 @@ type PathPoint = (f64, [f64; N_UNKNOWNS], Evaluation);
 fn locate_contact_change(solver: &mut Solver, tire_index: &[(usize, usize)], status: &[bool], start: (f64, &[f64; N_UNKNOWNS], &Evaluation), end: PathPoint, changed: Vec<usize>, states: &ElementStates) -> (usize, PathPoint) {
     let (theta, x, ev) = start;
     let comp = |e: &Evaluation, k: usize| { let (i, j) = tire_index[k]; e.tire_compressions[i][j] };
+    let model = solver.model;
+    let load_tol = |k: usize| LIFT_OFF_LOAD_TOL * model.total_weight / model.axles[tire_index[k].0].tire_vertical;
     let (mut t_hi, mut x_hi, mut ev_hi) = end;
     let mut candidates = changed;
     let mut found;
@@ -342,7 +345,7 @@ fn locate_contact_change(solver: &mut Solver, tire_index: &[(usize, usize)], sta
             let Ok((xc, evc)) = solver.equilibrium(tc, guess, states) else { break };
             let gc = comp(&evc, k_first);
             found = (tc, xc, evc);
-            if gc.abs() < LIFT_OFF_COMPRESSION_TOL || (tb - ta).abs() < 1e-14 {
+            if gc.abs() < load_tol(k_first) || (tb - ta).abs() < 1e-14 {
                 break;
             }
             if (gc > 0.0) == (ga > 0.0) {
