@@ -1,6 +1,7 @@
 //! The cargo of the tank: one sprung weight per compartment (thesis 3.2, last assumption),
 //! each with its own roll-plane c.g. model, and the two load modes of the thesis' figures.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::composite::RollPlaneVehicle;
 use super::RolloverError;

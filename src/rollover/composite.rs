@@ -176,6 +176,7 @@ fn composite_axle(p: &VehicleParams, group: &[usize]) -> Result<CompositeAxle, R
         2 => (2.0, 0.0),
         k => return Err(RolloverError::InvalidParameter { what: "tires_per_wheel_end", value: k as f64, reason: "the roll-plane model takes 1 (single) or 2 (duals)" }),
     };
+    // Table 3.1 rates are per tire; a composite tire stands for the group's tires at its position
     let per_position = n * tires_per_position;
     Ok(CompositeAxle {
         name: group.iter().map(|&i| p.axles[i].name.as_str()).collect::<Vec<_>>().join(" + "),
@@ -290,10 +291,12 @@ impl RollPlaneVehicle {
     }
 
     /// Multiply every stiffness (springs, tire vertical and lateral, torsion) by `factor` and
-    /// remove all lash and friction: the rigid limit used by the tests (threshold -> half
-    /// track / c.g. height). The camber stiffness KOVT is left as is, so its moment KOVT θu
-    /// vanishes with the roll (a scaled KOVT would model a rigid tire of finite width, which
-    /// tips about its outer edge rather than its centre).
+    /// remove all lash and friction: the rigid limit used by the tests. The load split between
+    /// the axles does not change with `factor`, so the threshold tends to t/h (1 - 2F/W), F the
+    /// steer axle's inside-tire load at relative rollover (docs/rollover.md). The camber
+    /// stiffness KOVT is left as is, so its moment KOVT θu vanishes with the roll (a scaled
+    /// KOVT would model a rigid tire of finite width, which tips about its outer edge rather
+    /// than its centre).
     pub fn stiffened(&self, factor: f64) -> Self {
         let mut p = self.clone();
         for t in [&mut p.tractor.frame_torsion, &mut p.trailer.fifth_wheel_torsion] {
@@ -351,5 +354,42 @@ mod tests {
         let mut p = VehicleParams::default();
         p.axles[0].tires_per_wheel_end = 3;
         assert!(matches!(RollPlaneVehicle::from_vehicle(&p).unwrap_err(), RolloverError::InvalidParameter { what: "tires_per_wheel_end", .. }));
+    }
+
+    #[test]
+    fn stiffened_threshold_tends_to_the_rigid_moment_balance_with_the_steer_inside_tire_load() {
+        use crate::geometry::catalog;
+        use crate::rollover::{build_compartments, cleanbore, options, solve, CargoModel, LoadMode, Loading, RollPlaneModel};
+        let mut v = RollPlaneVehicle::from_vehicle(&VehicleParams::default()).unwrap();
+        let t = v.axles[1].inner_half_track_m + 0.5 * v.axles[1].dual_spacing_m;
+        for a in &mut v.axles {
+            a.inner_half_track_m = t;
+            a.dual_spacing_m = 0.0;
+        }
+        let section = catalog::section("circular").unwrap();
+        let mut errors = Vec::new();
+        for factor in [1e4, 1e5, 1e6] {
+            let stiff = v.stiffened(factor);
+            let comps = build_compartments(&stiff, &section, &cleanbore(&stiff, 0.6), LoadMode::VariableLoad, CargoModel::EquivalentRigid).unwrap();
+            let cargo_weight: f64 = comps.iter().map(|c| c.weight_n).sum();
+            let cargo_z = comps[0].cargo.static_cg().unwrap().z;
+            let model = RollPlaneModel::new(&stiff, comps).unwrap();
+            let h = &model.heights;
+            let mut wh = stiff.tractor.sprung_weight_n * h.tractor_cg + stiff.trailer.empty_sprung_weight_n * h.trailer_cg + cargo_weight * (h.tank_bottom + cargo_z);
+            let mut w = stiff.tractor.sprung_weight_n + stiff.trailer.empty_sprung_weight_n + cargo_weight;
+            for (a, z) in stiff.axles.iter().zip(h.unsprung_cg) {
+                wh += a.unsprung_weight_n * z;
+                w += a.unsprung_weight_n;
+            }
+            let r = solve(&model, &options(&stiff, Loading::SteadyTurn)).unwrap();
+            let top = r.history.iter().max_by(|a, b| a.lateral_accel_g.total_cmp(&b.lateral_accel_g)).unwrap();
+            // the steer axle still carries about 1 % of the weight on its inside tire
+            let steer_inside = top.tire_loads[0][0] / w;
+            assert!((0.005..0.02).contains(&steer_inside), "{steer_inside}");
+            let rigid = t / (wh / w) * (1.0 - 2.0 * steer_inside);
+            errors.push((r.threshold_g / rigid - 1.0).abs());
+        }
+        // the error falls tenfold per decade: the lift-off location does not limit the precision
+        assert!(errors[0] < 1e-4 && errors[1] < 0.2 * errors[0] && errors[2] < 0.2 * errors[1], "{errors:?}");
     }
 }

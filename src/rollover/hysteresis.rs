@@ -11,6 +11,7 @@
 //! increment. Under monotone motion the law is path independent (the exponents add), so the
 //! response does not depend on the increment size; a reversal traces a hysteresis loop.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::RolloverError;
 

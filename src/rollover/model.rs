@@ -21,6 +21,7 @@
 //! (body-frame position (y, e) above the roll centre), which keeps the circular-tank identity
 //! (liquid resultant through the tank centre) exact.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::cargo::Compartment;
 use super::hysteresis::{HysteresisState, Hysteretic};
@@ -439,5 +440,35 @@ impl RollPlaneModel {
         next.frame = self.frame.advance(&states.frame, theta_s[1] - theta_s[0]);
         next.fifth_wheel = self.fifth_wheel.advance(&states.fifth_wheel, theta_s[2] - theta_s[1]);
         next
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::catalog;
+    use crate::rollover::{build_compartments, cleanbore, CargoModel, LoadMode};
+    use crate::vehicle::params::VehicleParams;
+
+    fn default_model(vehicle: &RollPlaneVehicle) -> RollPlaneModel {
+        let section = catalog::section("circular").unwrap();
+        let comps = build_compartments(vehicle, &section, &cleanbore(vehicle, 0.6), LoadMode::VariableLoad, CargoModel::EquivalentRigid).unwrap();
+        RollPlaneModel::new(vehicle, comps).unwrap()
+    }
+
+    #[test]
+    fn settled_roll_centre_sinks_with_the_body_and_the_unsprung_cg_with_the_tires() {
+        let v = RollPlaneVehicle::from_vehicle(&VehicleParams::default()).unwrap();
+        let m = default_model(&v);
+        let h = &m.heights;
+        for (i, (a, ax)) in v.axles.iter().zip(&m.axles).enumerate() {
+            let tire_sinkage = a.free_tire_radius_m - h.tire_radius[i];
+            let body_sinkage = a.roll_centre_height_m - h.roll_centre[i];
+            // lash plus the static spring compression: several cm on every axle
+            assert!(tire_sinkage > 0.005 && body_sinkage > tire_sinkage + 0.02, "axle {i}: {tire_sinkage} {body_sinkage}");
+            assert_eq!(h.unsprung_cg[i], h.tire_radius[i]);
+            assert_eq!(ax.unsprung_height, h.tire_radius[i]);
+            assert!((ax.roll_centre_above_unsprung + ax.unsprung_height - h.roll_centre[i]).abs() < 1e-15);
+        }
     }
 }

@@ -8,6 +8,7 @@
 //! composite axles has lifted off (relative rollover); the threshold is the highest lateral
 //! acceleration met on the way.
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::{ElementStates, Evaluation, RollPlaneModel, IDX_ACCEL, IDX_THETA_S1, IDX_THETA_S2, IDX_THETA_U, N_UNKNOWNS};
 use super::RolloverError;

@@ -4,6 +4,7 @@
 //! scaled by cos α = 1/√(1+a²) (see [`RollPlaneModel::evaluate`]); the threshold is
 //! tan(α at lift-off).
 #![forbid(unsafe_code)]
+#![deny(missing_docs)]
 
 use super::model::RollPlaneModel;
 use super::solve::{solve, Loading, RolloverResult, SolveOptions};
