@@ -96,9 +96,12 @@ fn rigid_limit_error_against_stiffness_factor() {
     // as rollover_model::rigid_limit_half_track_over_cg_height, for a range of factors
     let mut p = vehicle();
     let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m;
+    let (kt, ky) = (p.axles[0].tire_vertical_n_per_m, p.axles[0].tire_lateral_n_per_m);
     for a in &mut p.axles {
         a.inner_half_track_m = t;
         a.dual_spacing_m = 0.0;
+        a.tire_vertical_n_per_m = kt;
+        a.tire_lateral_n_per_m = ky;
     }
     let s = sec("circular");
     let mut errors = Vec::new();

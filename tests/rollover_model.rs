@@ -99,14 +99,22 @@ fn load_modes_mass() {
 
 #[test]
 fn rigid_limit_half_track_over_cg_height() {
-    // single tires at the same half track t on every axle (with duals the stiff-limit pivot
-    // is not unique: the load split between the two outside tires is scale invariant): the
-    // rigid vehicle tips at a = t / h_cg
+    // single tires at the same half track t and the same tire rates on every composite axle
+    // (with duals the stiff-limit pivot is not unique: the load split between the two
+    // outside tires is scale invariant): the rigid vehicle tips at a = t / h_cg. Scaling every
+    // stiffness keeps the axles' shares of the roll moment, and the thesis' termination
+    // (tractor-rear and trailer inside tires lifted) reaches t / h_cg only if the steer axle's
+    // inside tire is unloaded by then: with the tandem's and tri-axle's summed tire rates it
+    // still carries 1 % of the weight there (t / h_cg (1 - 2 F / W), -2.03 %, see
+    // rollover::composite), with equal composite tire rates it lifts first.
     let mut p = vehicle();
     let t = p.axles[1].inner_half_track_m + 0.5 * p.axles[1].dual_spacing_m; // dual-centre half track
+    let (kt, ky) = (p.axles[0].tire_vertical_n_per_m, p.axles[0].tire_lateral_n_per_m);
     for a in &mut p.axles {
         a.inner_half_track_m = t;
         a.dual_spacing_m = 0.0;
+        a.tire_vertical_n_per_m = kt;
+        a.tire_lateral_n_per_m = ky;
     }
     let stiff = p.stiffened(1e4);
     let s = sec("circular");
