@@ -111,14 +111,7 @@ fn rigid_limit_error_against_stiffness_factor() {
         let w_cargo: f64 = comps.iter().map(|c| c.weight_n).sum();
         let z = comps[0].cargo.static_cg().unwrap().z;
         let model = RollPlaneModel::new(&stiff, comps).unwrap();
-        let ht = &model.heights;
-        let mut wh = stiff.tractor.sprung_weight_n * ht.tractor_cg + stiff.trailer.empty_sprung_weight_n * ht.trailer_cg + w_cargo * (ht.tank_bottom + z);
-        let mut w = stiff.tractor.sprung_weight_n + stiff.trailer.empty_sprung_weight_n + w_cargo;
-        for (a, za) in stiff.axles.iter().zip(ht.unsprung_cg) {
-            wh += a.unsprung_weight_n * za;
-            w += a.unsprung_weight_n;
-        }
-        let h = wh / w;
+        let (h, _) = model.heights.vehicle_cg_height(&stiff, w_cargo, z);
         let r = solve(&model, &options(&stiff, Loading::SteadyTurn)).unwrap();
         let err = (r.threshold_g - t / h) / (t / h);
         println!("stiffness x {factor:>7}: threshold {:.5} g, t/h = {t:.4}/{h:.4} = {:.5} g, error {:+.4} %", r.threshold_g, t / h, 100.0 * err);

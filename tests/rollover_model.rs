@@ -30,18 +30,6 @@ fn point_mass(p: &RollPlaneVehicle, s: &Section, fill: f64, mode: LoadMode, cg: 
 
 /// Composite c.g. height of the whole vehicle, computed from the weights and the settled
 /// heights of the upright vehicle alone.
-fn cg_height(p: &RollPlaneVehicle, h: &SettledHeights, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64) {
-    let mut wh = p.tractor.sprung_weight_n * h.tractor_cg
-        + p.trailer.empty_sprung_weight_n * h.trailer_cg
-        + cargo_weight * (h.tank_bottom + cargo_cg_z);
-    let mut w = p.tractor.sprung_weight_n + p.trailer.empty_sprung_weight_n + cargo_weight;
-    for (a, z) in p.axles.iter().zip(h.unsprung_cg) {
-        wh += a.unsprung_weight_n * z;
-        w += a.unsprung_weight_n;
-    }
-    (wh / w, w)
-}
-
 #[test]
 fn default_vehicle_file_is_valid_and_bad_input_is_typed() {
     let p = vehicle();
@@ -123,7 +111,7 @@ fn rigid_limit_half_track_over_cg_height() {
         let w_cargo: f64 = comps.iter().map(|c| c.weight_n).sum();
         let z_cargo = comps[0].cargo.static_cg().unwrap().z;
         let model = RollPlaneModel::new(&stiff, comps).unwrap();
-        let (h, _) = cg_height(&stiff, &model.heights, w_cargo, z_cargo);
+        let (h, _) = model.heights.vehicle_cg_height(&stiff, w_cargo, z_cargo);
         for loading in [Loading::SteadyTurn, Loading::TiltTable] {
             let r = solve(&model, &options(&stiff, loading)).unwrap();
             let exact = t / h;

@@ -374,19 +374,13 @@ mod tests {
             let cargo_weight: f64 = comps.iter().map(|c| c.weight_n).sum();
             let cargo_z = comps[0].cargo.static_cg().unwrap().z;
             let model = RollPlaneModel::new(&stiff, comps).unwrap();
-            let h = &model.heights;
-            let mut wh = stiff.tractor.sprung_weight_n * h.tractor_cg + stiff.trailer.empty_sprung_weight_n * h.trailer_cg + cargo_weight * (h.tank_bottom + cargo_z);
-            let mut w = stiff.tractor.sprung_weight_n + stiff.trailer.empty_sprung_weight_n + cargo_weight;
-            for (a, z) in stiff.axles.iter().zip(h.unsprung_cg) {
-                wh += a.unsprung_weight_n * z;
-                w += a.unsprung_weight_n;
-            }
+            let (h, w) = model.heights.vehicle_cg_height(&stiff, cargo_weight, cargo_z);
             let r = solve(&model, &options(&stiff, Loading::SteadyTurn)).unwrap();
             let top = r.history.iter().max_by(|a, b| a.lateral_accel_g.total_cmp(&b.lateral_accel_g)).unwrap();
             // the steer axle still carries about 1 % of the weight on its inside tire
             let steer_inside = top.tire_loads[0][0] / w;
             assert!((0.005..0.02).contains(&steer_inside), "{steer_inside}");
-            let rigid = t / (wh / w) * (1.0 - 2.0 * steer_inside);
+            let rigid = t / h * (1.0 - 2.0 * steer_inside);
             errors.push((r.threshold_g / rigid - 1.0).abs());
         }
         // the error falls tenfold per decade: the lift-off location does not limit the precision

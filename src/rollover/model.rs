@@ -168,6 +168,21 @@ pub struct SettledHeights {
 }
 
 impl SettledHeights {
+    /// Height of the whole upright vehicle's c.g. (sprung weights, cargo, unsprung weights)
+    /// and its weight, N, with `cargo_weight` (N) whose c.g. is `cargo_cg_z` above the tank-frame
+    /// origin: the h of the rigid-vehicle limit t / h.
+    pub fn vehicle_cg_height(&self, vehicle: &RollPlaneVehicle, cargo_weight: f64, cargo_cg_z: f64) -> (f64, f64) {
+        let mut wh = vehicle.tractor.sprung_weight_n * self.tractor_cg
+            + vehicle.trailer.empty_sprung_weight_n * self.trailer_cg
+            + cargo_weight * (self.tank_bottom + cargo_cg_z);
+        let mut w = vehicle.tractor.sprung_weight_n + vehicle.trailer.empty_sprung_weight_n + cargo_weight;
+        for (a, z) in vehicle.axles.iter().zip(self.unsprung_cg) {
+            wh += a.unsprung_weight_n * z;
+            w += a.unsprung_weight_n;
+        }
+        (wh / w, w)
+    }
+
     fn new(vehicle: &RollPlaneVehicle, springs: &[Hysteretic], tires: &[Vec<Tire>], sprung_loads: &[f64; 3]) -> Result<Self, RolloverError> {
         let mut tire_compression = [0.0; 3];
         let mut sinkage = [0.0; 3];
