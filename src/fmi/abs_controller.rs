@@ -47,33 +47,56 @@ pub const RADIAN_PER_SECOND: Unit = Unit {
 };
 
 /// Value references.
-#[allow(missing_docs)]
 pub mod vr {
+    /// `abs.enable`.
     pub const ENABLE: u32 = 0;
+    /// `wheel.radius`.
     pub const WHEEL_RADIUS: u32 = 1;
+    /// `abs.cycle_time`.
     pub const CYCLE_TIME: u32 = 2;
+    /// `abs.decel_threshold`.
     pub const DECEL_THRESHOLD: u32 = 3;
+    /// `abs.accel_threshold`.
     pub const ACCEL_THRESHOLD: u32 = 4;
+    /// `abs.accel_threshold_high`.
     pub const ACCEL_THRESHOLD_HIGH: u32 = 5;
+    /// `abs.slip_threshold`.
     pub const SLIP_THRESHOLD: u32 = 6;
+    /// `abs.slip_lock`.
     pub const SLIP_LOCK: u32 = 7;
+    /// `abs.min_speed`.
     pub const MIN_SPEED: u32 = 8;
+    /// `abs.min_treadle`.
     pub const MIN_TREADLE: u32 = 9;
+    /// `abs.accel_filter_time`.
     pub const ACCEL_FILTER_TIME: u32 = 10;
+    /// `abs.apply_rate`.
     pub const APPLY_RATE: u32 = 11;
+    /// `abs.reapply_rate`.
     pub const REAPPLY_RATE: u32 = 12;
+    /// `abs.recover_time`.
     pub const RECOVER_TIME: u32 = 13;
+    /// `abs.exit_time`.
     pub const EXIT_TIME: u32 = 14;
+    /// `vehicle.speed`.
     pub const VEHICLE_SPEED: u32 = 50;
+    /// `brake.treadle_pressure`.
     pub const TREADLE: u32 = 51;
+    /// `abs.active`.
     pub const ACTIVE: u32 = 60;
     /// `wheel.omega[k]` = OMEGA + k, and so on for the per-wheel-end blocks.
     pub const OMEGA: u32 = 100;
+    /// `brake.pressure_cmd[k]` = PRESSURE_CMD + k.
     pub const PRESSURE_CMD: u32 = 200;
+    /// `brake.override[k]` = OVERRIDE + k.
     pub const OVERRIDE: u32 = 300;
+    /// `abs.slip[k]` = SLIP + k.
     pub const SLIP: u32 = 400;
+    /// `abs.wheel_accel[k]` = WHEEL_ACCEL + k.
     pub const WHEEL_ACCEL: u32 = 500;
+    /// `abs.phase[k]` = PHASE + k.
     pub const PHASE: u32 = 600;
+    /// `abs.chamber_estimate[k]` = CHAMBER_ESTIMATE + k.
     pub const CHAMBER_ESTIMATE: u32 = 700;
 }
 

@@ -27,30 +27,52 @@ use crate::slosh::tank3d::Tank;
 pub const GUID: &str = "{6f0d3b8e-2a41-4c7e-9d15-7b3a90c2e5f1}";
 
 /// Value references (the table below is the only place they are paired with names).
-#[allow(missing_docs)]
 pub mod vr {
+    /// `tank.shape`.
     pub const TANK_SHAPE: u32 = 0;
+    /// `tank.length`.
     pub const TANK_LENGTH: u32 = 1;
+    /// `cargo.fill`.
     pub const CARGO_FILL: u32 = 2;
+    /// `cargo.density`.
     pub const CARGO_DENSITY: u32 = 3;
+    /// `cargo.mode`.
     pub const CARGO_MODE: u32 = 4;
+    /// `accel.x`.
     pub const ACCEL_X: u32 = 10;
+    /// `accel.y`.
     pub const ACCEL_Y: u32 = 11;
+    /// `accel.z`.
     pub const ACCEL_Z: u32 = 12;
+    /// `tank.roll`.
     pub const TANK_ROLL: u32 = 13;
+    /// `tank.pitch`.
     pub const TANK_PITCH: u32 = 14;
+    /// `cargo.cg.x`.
     pub const CG_X: u32 = 20;
+    /// `cargo.cg.y`.
     pub const CG_Y: u32 = 21;
+    /// `cargo.cg.z`.
     pub const CG_Z: u32 = 22;
+    /// `cargo.mass`.
     pub const MASS: u32 = 23;
+    /// `cargo.Ixx`.
     pub const IXX: u32 = 24;
+    /// `cargo.Iyy`.
     pub const IYY: u32 = 25;
+    /// `cargo.Izz`.
     pub const IZZ: u32 = 26;
+    /// `cargo.force.x`.
     pub const FORCE_X: u32 = 27;
+    /// `cargo.force.y`.
     pub const FORCE_Y: u32 = 28;
+    /// `cargo.force.z`.
     pub const FORCE_Z: u32 = 29;
+    /// `cargo.moment.x`.
     pub const MOMENT_X: u32 = 30;
+    /// `cargo.moment.y`.
     pub const MOMENT_Y: u32 = 31;
+    /// `cargo.moment.z`.
     pub const MOMENT_Z: u32 = 32;
 }
 
@@ -238,7 +260,7 @@ pub fn cargo_input(accel: [f64; 3], roll: f64, pitch: f64) -> CargoInput {
 
 /// The value of output `value_reference` in a load (None for a non-output), from the table.
 pub fn output_value(load: &CargoLoad, value_reference: u32) -> Option<f64> {
-    ROWS.iter().find(|r| r.variable.value_reference == value_reference).and_then(|r| match r.binding {
+    table::position(&POSITIONS, value_reference).and_then(|p| match ROWS[p].binding {
         Binding::Output(slot) => Some(slot(load)),
         Binding::Field { .. } => None,
     })

@@ -55,40 +55,68 @@ pub const DEFAULT_FILL: f64 = 0.5;
 pub const DEFAULT_DENSITY: f64 = 1000.0;
 
 /// Value references (the table below is the only place they are paired with names).
-#[allow(missing_docs)]
 pub mod vr {
+    /// `speed.initial`.
     pub const SPEED_INITIAL: u32 = 0;
+    /// `road.mu`.
     pub const ROAD_MU: u32 = 1;
+    /// `tank.shape`.
     pub const TANK_SHAPE: u32 = 2;
+    /// `cargo.fill`.
     pub const CARGO_FILL: u32 = 3;
+    /// `cargo.density`.
     pub const CARGO_DENSITY: u32 = 4;
+    /// `cargo.model`.
     pub const CARGO_MODEL: u32 = 5;
+    /// `speed.mode`.
     pub const SPEED_MODE: u32 = 6;
+    /// `vehicle.file`.
     pub const VEHICLE_FILE: u32 = 7;
+    /// `tire.file`.
     pub const TIRE_FILE: u32 = 8;
+    /// `steer`.
     pub const STEER: u32 = 10;
+    /// `brake.treadle_pressure`.
     pub const TREADLE: u32 = 11;
     /// First of the scalar outputs, in the order of `vehicle::outputs::Output::all`.
     pub const TRACTOR_AY: u32 = 20;
+    /// `trailer.ay`.
     pub const TRAILER_AY: u32 = 21;
+    /// `tractor.yaw_rate`.
     pub const TRACTOR_YAW_RATE: u32 = 22;
+    /// `trailer.yaw_rate`.
     pub const TRAILER_YAW_RATE: u32 = 23;
+    /// `tractor.roll`.
     pub const TRACTOR_ROLL: u32 = 24;
+    /// `trailer.roll`.
     pub const TRAILER_ROLL: u32 = 25;
+    /// `articulation`.
     pub const ARTICULATION: u32 = 26;
+    /// `tractor.speed`.
     pub const TRACTOR_SPEED: u32 = 27;
+    /// `tractor.x`.
     pub const TRACTOR_X: u32 = 28;
+    /// `tractor.y`.
     pub const TRACTOR_Y: u32 = 29;
+    /// `trailer.ltr`.
     pub const TRAILER_LTR: u32 = 30;
+    /// `cargo.cg.x`.
     pub const CARGO_CG_X: u32 = 31;
+    /// `cargo.cg.y`.
     pub const CARGO_CG_Y: u32 = 32;
+    /// `cargo.cg.z`.
     pub const CARGO_CG_Z: u32 = 33;
+    /// `rollover`.
     pub const ROLLOVER: u32 = 34;
     /// `wheel.omega[k]` = WHEEL_OMEGA + k; then slip, Fz, dlf, speed at steps of 20.
     pub const WHEEL_OMEGA: u32 = 100;
+    /// `wheel.slip[k]` = WHEEL_SLIP + k.
     pub const WHEEL_SLIP: u32 = 120;
+    /// `wheel.Fz[k]` = WHEEL_FZ + k.
     pub const WHEEL_FZ: u32 = 140;
+    /// `wheel.dlf[k]` = WHEEL_DLF + k.
     pub const WHEEL_DLF: u32 = 160;
+    /// `wheel.speed[k]` = WHEEL_SPEED + k.
     pub const WHEEL_SPEED: u32 = 180;
     /// `brake.pressure_cmd[k]` = PRESSURE_CMD + k (Real inputs).
     pub const PRESSURE_CMD: u32 = 200;
@@ -371,7 +399,7 @@ pub(crate) fn build_vehicle_from(p: &TankVehicleParameters, sources: ModelSource
 /// Index in `vehicle::outputs::output_values` of an output value reference (from the
 /// table's output binding).
 pub fn output_index(value_reference: u32) -> Option<usize> {
-    ROWS.iter().find(|r| r.variable.value_reference == value_reference).and_then(|r| match r.binding {
+    table::position(&POSITIONS, value_reference).and_then(|p| match ROWS[p].binding {
         Binding::Output(slot) => slot.index(WHEEL_ENDS),
         Binding::Field { .. } => None,
     })
