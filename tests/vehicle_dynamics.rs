@@ -3,7 +3,7 @@ use tankdyn::simulation::integrator::rk4_integrate;
 use tankdyn::vehicle::cargo_link::{CargoState, FixedCargo};
 use tankdyn::vehicle::equilibrium::initial_state;
 use tankdyn::vehicle::model::{SpeedMode, VehicleInputs, VehicleModel};
-use tankdyn::vehicle::params::{Unit, VehicleParams};
+use tankdyn::vehicle::params::{Body, VehicleParams};
 use tankdyn::vehicle::state::StateView;
 use tankdyn::vehicle::bodies::solve_in_place;
 use tankdyn::vehicle::tire::magic_formula::MagicFormula;
@@ -92,7 +92,7 @@ fn linear_steady_state(m: &VehicleModel<Tire>, static_fz: &[f64], u: f64, delta:
     let mut m2 = p.trailer.mass + cargo.mass;
     let mut s2 = p.trailer.mass * p.trailer.cg_x + cargo.mass * (p.tank.x + cargo.cg[0]);
     for a in &p.axles {
-        if a.unit == Unit::Tractor {
+        if a.unit == Body::Tractor {
             m1 += a.unsprung_mass;
             s1 += a.unsprung_mass * a.x;
         } else {
@@ -117,7 +117,7 @@ fn linear_steady_state(m: &VehicleModel<Tire>, static_fz: &[f64], u: f64, delta:
         let fz = static_fz[2 * i] / n;
         let trail = -(f(fz, a0).2 - f(fz, -a0).2) / (f(fz, a0).1 - f(fz, -a0).1);
         let d = if ax.steered { delta } else { 0.0 };
-        if ax.unit == Unit::Tractor {
+        if ax.unit == Body::Tractor {
             let arm = ax.x - xc1 - trail;
             // force = c (d - (v1 + r arm)/u)
             for (row, w) in [(0usize, 1.0), (1usize, arm)] {

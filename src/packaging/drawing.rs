@@ -63,11 +63,11 @@ pub(crate) fn abs_controller(path: &Path) -> Result<(), String> {
 /// their wheel-end indices k, kingpin and c.g.s, from `VehicleParams::default()`.
 pub(crate) fn tank_vehicle(path: &Path) -> Result<(), String> {
     use crate::plot::{line_chart, Series};
-    use crate::vehicle::params::{Unit, VehicleParams};
+    use crate::vehicle::params::{Body, VehicleParams};
     let p = VehicleParams::default();
     let kingpin_x = p.fifth_wheel.x;
     // trailer x are from the kingpin; draw everything from the steer axle
-    let earth_x = |unit: Unit, x: f64| if unit == Unit::Trailer { kingpin_x + x } else { x };
+    let earth_x = |unit: Body, x: f64| if unit == Body::Trailer { kingpin_x + x } else { x };
     let rect = |x0: f64, x1: f64, z0: f64, z1: f64| vec![(x0, z0), (x1, z0), (x1, z1), (x0, z1), (x0, z0)];
     let r0 = p.tire.free_radius;
     let mut series = vec![

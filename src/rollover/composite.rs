@@ -12,7 +12,7 @@
 
 use super::hysteresis::Table;
 use super::RolloverError;
-use crate::vehicle::params::{AxleParams, RollPlaneCargoParams, RollPlaneSolverParams, TorsionParams, Unit, VehicleParams};
+use crate::vehicle::params::{AxleParams, RollPlaneCargoParams, RollPlaneSolverParams, TorsionParams, Body, VehicleParams};
 use crate::STANDARD_GRAVITY as G;
 
 /// Tensile deflection at which the composite backbone's tension point is placed, m (the
@@ -129,8 +129,8 @@ fn group_error(axle: &AxleParams, reason: &'static str) -> RolloverError {
 /// The three axle groups, indices into `p.axles`: the first tractor axle, the other tractor
 /// axles (the tandem), every trailer axle.
 fn axle_groups(p: &VehicleParams) -> Result<[Vec<usize>; 3], RolloverError> {
-    let tractor: Vec<usize> = (0..p.axles.len()).filter(|&i| p.axles[i].unit == Unit::Tractor).collect();
-    let trailer: Vec<usize> = (0..p.axles.len()).filter(|&i| p.axles[i].unit == Unit::Trailer).collect();
+    let tractor: Vec<usize> = (0..p.axles.len()).filter(|&i| p.axles[i].unit == Body::Tractor).collect();
+    let trailer: Vec<usize> = (0..p.axles.len()).filter(|&i| p.axles[i].unit == Body::Trailer).collect();
     let Some((&front, rear)) = tractor.split_first() else {
         return Err(RolloverError::InvalidParameter { what: "tractor axles (count)", value: 0.0, reason: "need a front and a rear tractor axle" });
     };
@@ -349,7 +349,7 @@ mod tests {
         let e = RollPlaneVehicle::from_vehicle(&p).unwrap_err();
         assert!(matches!(&e, RolloverError::AxleGroup { axle, .. } if axle == "trailer2"), "{e}");
         let mut p = VehicleParams::default();
-        p.axles.retain(|a| a.unit == Unit::Tractor);
+        p.axles.retain(|a| a.unit == Body::Tractor);
         assert!(matches!(RollPlaneVehicle::from_vehicle(&p).unwrap_err(), RolloverError::InvalidParameter { .. }));
         let mut p = VehicleParams::default();
         p.axles[0].tires_per_wheel_end = 3;

@@ -12,7 +12,7 @@
 
 use crate::vehicle::bodies::*;
 use crate::vehicle::model::{ModelError, SpeedMode, VehicleInputs, VehicleModel};
-use crate::vehicle::params::Unit;
+use crate::vehicle::params::Body;
 use crate::vehicle::state::{AxleState, BodyState, StateMut, StateView};
 use crate::vehicle::tire_force::TireForceModel;
 
@@ -55,8 +55,8 @@ fn axle_sprung_loads<T: TireForceModel>(model: &VehicleModel<T>) -> Result<Vec<f
     let cargo0 = model.cargo().state([0.0; 3], 0.0, 0.0)?;
     let m2 = p.trailer.mass + cargo0.mass;
     let x_c2 = (p.trailer.mass * p.trailer.cg_x + cargo0.mass * (p.tank.x + cargo0.cg[0])) / m2;
-    let trailer_axles = axles_of(model, Unit::Trailer);
-    let tractor_axles = axles_of(model, Unit::Tractor);
+    let trailer_axles = axles_of(model, Body::Trailer);
+    let tractor_axles = axles_of(model, Body::Tractor);
     let xg2 = trailer_axles.iter().map(|&i| p.axles[i].x).sum::<f64>() / trailer_axles.len().max(1) as f64;
     let w2 = m2 * G;
     let kingpin_load = w2 * (x_c2 - xg2) / (0.0 - xg2);
@@ -79,7 +79,7 @@ fn axle_sprung_loads<T: TireForceModel>(model: &VehicleModel<T>) -> Result<Vec<f
 }
 
 /// The axles of `unit`, front to rear.
-fn axles_of<T: TireForceModel>(model: &VehicleModel<T>, unit: Unit) -> Vec<usize> {
+fn axles_of<T: TireForceModel>(model: &VehicleModel<T>, unit: Body) -> Vec<usize> {
     (0..model.params().axles.len()).filter(|&i| model.params().axles[i].unit == unit).collect()
 }
 
@@ -138,14 +138,14 @@ impl<'m, T: TireForceModel> Equilibrium<'m, T> {
             axle_height[i] = r0 - defl;
             top_height[i] = axle_height[i] - a.spring.compression_for_force(0.5 * loads[i]);
         }
-        let tops = |unit: Unit| -> Vec<(f64, f64)> { axles_of(self.model, unit).iter().map(|&i| (p.axles[i].x, top_height[i])).collect() };
-        let (zt1, s1) = fit_line(&tops(Unit::Tractor));
+        let tops = |unit: Body| -> Vec<(f64, f64)> { axles_of(self.model, unit).iter().map(|&i| (p.axles[i].x, top_height[i])).collect() };
+        let (zt1, s1) = fit_line(&tops(Body::Tractor));
         // pitch positive nose down: height rises toward the rear => slope dz/dx = -tan(pitch)
         let pitch1 = (-s1).atan();
         let z1 = zt1 + s1 * p.tractor.cg_x + (p.tractor.cg_height - r0);
         // trailer: spring tops of its axles and the kingpin (free geometry offset from the tops)
         let kp_height_guess = z1 + (p.fifth_wheel.height - p.tractor.cg_height) - pitch1 * (p.fifth_wheel.x - p.tractor.cg_x);
-        let mut trailer_tops = tops(Unit::Trailer);
+        let mut trailer_tops = tops(Body::Trailer);
         trailer_tops.push((0.0, kp_height_guess - (p.fifth_wheel.height - r0)));
         let (_, s2) = fit_line(&trailer_tops);
         let mut q = vec![0.0; self.len()];

@@ -27,7 +27,7 @@ use crate::slosh::SloshError;
 use crate::vehicle::bodies::*;
 use crate::vehicle::brake::BrakeSystem;
 use crate::vehicle::cargo_link::{CargoSource, CargoState};
-use crate::vehicle::params::{AxleParams, Unit, VehicleParams};
+use crate::vehicle::params::{AxleParams, Body, VehicleParams};
 pub use crate::vehicle::state::Layout;
 use crate::vehicle::state::{AxleState, StateRates, StateView};
 use crate::vehicle::suspension::{tandem_side_forces, TandemSharing};
@@ -396,9 +396,9 @@ impl<T: TireForceModel> VehicleModel<T> {
         if !(mu > 0.0 && mu.is_finite()) {
             return Err(ModelError::NonFinite { what: "road.mu (must be > 0)", value: mu });
         }
-        let body_ref = |u: Unit| match u {
-            Unit::Tractor => &params.tractor,
-            Unit::Trailer => &params.trailer,
+        let body_ref = |u: Body| match u {
+            Body::Tractor => &params.tractor,
+            Body::Trailer => &params.trailer,
         };
         let r0 = params.tire.free_radius;
         let geom = params
@@ -407,7 +407,7 @@ impl<T: TireForceModel> VehicleModel<T> {
             .map(|a| {
                 let s = body_ref(a.unit);
                 AxleGeom {
-                    body: if a.unit == Unit::Tractor { 0 } else { 1 },
+                    body: if a.unit == Body::Tractor { 0 } else { 1 },
                     x_rel: a.x - s.cg_x,
                     z_centre_rel: r0 - s.cg_height,
                     z_rc_rel: a.roll_centre_height - s.cg_height,

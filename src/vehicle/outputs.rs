@@ -5,7 +5,7 @@
 #![deny(missing_docs)]
 
 use crate::vehicle::model::{Evaluation, VehicleModel};
-use crate::vehicle::params::Unit;
+use crate::vehicle::params::Body;
 use crate::vehicle::state::StateView;
 use crate::vehicle::tire_force::TireForceModel;
 
@@ -156,7 +156,7 @@ pub fn output_values<T: TireForceModel>(model: &VehicleModel<T>, x: &[f64], ev: 
     let (mut left, mut right) = (0.0, 0.0);
     let (mut left_up, mut right_up) = (true, true);
     for (i, a) in model.params().axles.iter().enumerate() {
-        if a.unit == Unit::Trailer {
+        if a.unit == Body::Trailer {
             left += ev.wheel_fz[2 * i];
             right += ev.wheel_fz[2 * i + 1];
             left_up &= ev.wheel_fz[2 * i] < LIFT_OFF_LOAD;

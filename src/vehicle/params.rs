@@ -26,7 +26,7 @@ const G: f64 = crate::STANDARD_GRAVITY;
 /// Which sprung body an axle belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Unit {
+pub enum Body {
     /// The tractor (x from its steer axle).
     Tractor,
     /// The tank semitrailer (x from the kingpin).
@@ -54,7 +54,7 @@ pub struct AxleParams {
     /// Name (outputs, errors).
     pub name: String,
     /// The sprung body the axle belongs to.
-    pub unit: Unit,
+    pub unit: Body,
     /// x, m (unit convention above).
     pub x: f64,
     /// Unsprung mass, kg.
@@ -376,7 +376,7 @@ pub enum ParamsError {
 
 fn axle(
     name: &str,
-    unit: Unit,
+    unit: Body,
     x: f64,
     weight_n: f64,
     roll_inertia: f64,
@@ -432,18 +432,18 @@ impl Default for VehicleParams {
         let axles = vec![
             // Steer: 9340 N unsprung (Kang T3.1); roll inertia 360 (VD 3c [D]); track 2.03 (GAVLAB,
             // VD 2 [R]); spring spread 1.058 (Kraz, VD 1a [R]); roll centre 0.60 (VD 1b [unverified]).
-            axle("steer", Unit::Tractor, 0.0, 9_340.0, 360.0, 2.03, 1.058, 0.60, steer_spring, false, true, false, 10.0, 0.125, 0.075),
+            axle("steer", Body::Tractor, 0.0, 9_340.0, 360.0, 2.03, 1.058, 0.60, steer_spring, false, true, false, 10.0, 0.125, 0.075),
             // Drive tandem: 22 240 N for the two axles (Kang T3.1); roll inertia 650 (VD 3c [D]);
             // dual-centre track 1.863 (GAVLAB, VD 2 [R]); spread 0.858 (Kraz); roll centre 0.75
             // (VD 1b [unverified] 0.7-0.8).
-            axle("drive1", Unit::Tractor, tandem_centre + tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring.clone(), true, false, true, 15.0, 0.125, 0.075),
-            axle("drive2", Unit::Tractor, tandem_centre - tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring, true, false, true, 15.0, 0.125, 0.075),
+            axle("drive1", Body::Tractor, tandem_centre + tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring.clone(), true, false, true, 15.0, 0.125, 0.075),
+            axle("drive2", Body::Tractor, tandem_centre - tandem_half, 11_120.0, 650.0, 1.863, 0.858, 0.75, drive_spring, true, false, true, 15.0, 0.125, 0.075),
             // Trailer axles: 665 kg each (GAVLAB, VD 2 [R]); roll inertia 178.5 tube (Kraz) + 4 wheels
             // 100 kg at 0.93 m, about 530 kg m2 [D]; spread 1.458 (Kraz, VD 1a [R]); roll centre 0.75
             // (VD 1b [unverified]).
-            axle("trailer1", Unit::Trailer, tg + ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
-            axle("trailer2", Unit::Trailer, tg, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
-            axle("trailer3", Unit::Trailer, tg - ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring, true, false, false, 20.0, 0.25, 0.25),
+            axle("trailer1", Body::Trailer, tg + ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
+            axle("trailer2", Body::Trailer, tg, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring.clone(), true, false, false, 20.0, 0.25, 0.25),
+            axle("trailer3", Body::Trailer, tg - ts, 665.0 * G, 530.0, 1.863, 1.458, 0.75, trailer_spring, true, false, false, 20.0, 0.25, 0.25),
         ];
         Self {
             tractor: SprungParams {

@@ -83,8 +83,8 @@ fn mass_properties_at_rest_hold_weight_and_the_axles_horizontal_inertia() {
     let p = m.params();
     let cargo = cargo().0;
     let eq = m.mass_properties(&[at_rest([0.0; 3]), at_rest([0.0; 3])], &cargo);
-    let unsprung = |u: Unit| p.axles.iter().filter(|a| a.unit == u).map(|a| a.unsprung_mass).sum::<f64>();
-    for (b, (sprung, unit)) in [(p.tractor.mass, Unit::Tractor), (p.trailer.mass + cargo.mass, Unit::Trailer)].into_iter().enumerate() {
+    let unsprung = |u: Body| p.axles.iter().filter(|a| a.unit == u).map(|a| a.unsprung_mass).sum::<f64>();
+    for (b, (sprung, unit)) in [(p.tractor.mass, Body::Tractor), (p.trailer.mass + cargo.mass, Body::Trailer)].into_iter().enumerate() {
         let mm = &eq.mass_matrix[b];
         let rel = |a: f64, e: f64| ((a - e) / e).abs();
         // the axles move with the body horizontally, not vertically
