@@ -4,6 +4,8 @@
 //!   and roll (exact free-surface angle, eq. 2.1-2.3 without the small-angle sum).
 //! * [`tank3d`]: thesis ch. 5, a cleanbore or compartmented tank with flat heads under
 //!   longitudinal and lateral acceleration, roll and pitch.
+//! * [`modes`]: linear potential-flow sloshing modes (frequencies, modal masses and their
+//!   heights) of a section at a fill, lateral and longitudinal.
 //! * [`loads`]: mass, c.g., inertia and the forces/moments the cargo applies to the tank.
 //!
 //! Sign conventions (ISO 8855 tank frame): x forward, y left, z up; origin at the lowest
@@ -57,5 +59,6 @@ pub enum SloshError {
 }
 
 pub mod loads;
+pub mod modes;
 pub mod roll_plane;
 pub mod tank3d;
