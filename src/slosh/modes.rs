@@ -15,7 +15,8 @@
 //! y = Y(ξ), z = z_low + s (z_top - z_low) with the exact wall evaluated at every quadrature
 //! point. Y is graded (dY/dξ = 0) toward a column that shrinks to a point, which keeps the
 //! pulled-back solution smooth where the wall is vertical at the contact (the half-full
-//! circle). Galerkin biquadratic (9-node) elements in (ξ, s), 5 x 5 Gauss points. The
+//! circle), and s is graded toward the surface when the liquid is deep (modes decay with
+//! depth). Galerkin biquadratic (9-node) elements in (ξ, s), 5 x 5 Gauss points. The
 //! free-surface mass matrix M is the only inertia, so eliminating the interior unknowns
 //! (banded Cholesky) gives the exact Schur complement S on the surface nodes; S φ = λ M φ is
 //! then a small dense symmetric problem (Cholesky of M, cyclic Jacobi). The error falls as
@@ -42,6 +43,7 @@ use super::SloshError;
 use crate::geometry::{Section, Vec2};
 use mesh::{ColumnGeometry, Grid};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// Discretisation and output counts of [`sloshing_modes`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -126,7 +128,12 @@ struct Discretisation {
     grid: Grid,
     /// `columns[p][e][g]`: column of piece p, element e at Gauss abscissa g.
     columns: Vec<Vec<[ColumnGeometry; 5]>>,
+    /// Grading c of the depth coordinate toward the surface, s = (1 - e^{-cσ}) / (1 - e^{-c}).
+    depth_grading: f64,
 }
+
+/// Largest depth grading: the top elements are e^{-c} (2 %) of the bottom ones.
+const MAX_DEPTH_GRADING: f64 = 4.0;
 
 /// One element: piece, index along ξ and row through the depth.
 #[derive(Clone, Copy)]
@@ -157,7 +164,21 @@ impl Discretisation {
             }
             columns.push(per_element);
         }
-        Ok(Self { grid: Grid::new(pieces, options.elements_deep), columns })
+        // Modes decay with depth like e^{-k (h - z)}, k >= π / (surface width): grade the
+        // depth elements by that decay over the deepest column (none for shallow liquid).
+        let deepest = columns.iter().flatten().flatten().map(|c| c.z_top - c.z_low).fold(0.0, f64::max);
+        let depth_grading = (PI * deepest / (chord.1 - chord.0) - 1.0).clamp(0.0, MAX_DEPTH_GRADING);
+        Ok(Self { grid: Grid::new(pieces, options.elements_deep), columns, depth_grading })
+    }
+
+    /// s(σ) and ds/dσ of the graded depth coordinate.
+    fn depth_map(&self, sigma: f64) -> (f64, f64) {
+        let c = self.depth_grading;
+        if c < 1e-3 {
+            return (sigma, 1.0);
+        }
+        let scale = 1.0 / (1.0 - (-c).exp());
+        ((1.0 - (-c * sigma).exp()) * scale, c * (-c * sigma).exp() * scale)
     }
 
     fn elements(&self) -> impl Iterator<Item = Element> + '_ {
@@ -180,7 +201,7 @@ impl Discretisation {
         let m = self.grid.deep as f64;
         let col = &self.columns[el.piece][el.along][gu];
         let ((u, wu), (v, wv)) = (GAUSS[gu], GAUSS[gv]);
-        let s = (el.row as f64 + 0.5 * (v + 1.0)) / m;
+        let (s, s_sigma) = self.depth_map((el.row as f64 + 0.5 * (v + 1.0)) / m);
         let depth = col.z_top - col.z_low;
         let slope = col.slope_low + s * (col.slope_top - col.slope_low);
         let ((lu, du), (lv, dv)) = (lagrange(u), lagrange(v));
@@ -190,10 +211,10 @@ impl Discretisation {
             let (a, b) = (i % 3, i / 3);
             value[i] = lu[a] * lv[b];
             let d_xi = du[a] * lv[b] * 2.0 * n;
-            let d_s = lu[a] * dv[b] * 2.0 * m;
+            let d_s = lu[a] * dv[b] * 2.0 * m / s_sigma;
             grad[i] = (d_xi / col.y_xi - slope * d_s / depth, d_s / depth);
         }
-        PointData { value, grad, y: col.y, z: col.z_low + s * depth, weight: wu * wv * col.y_xi * depth / (4.0 * n * m) }
+        PointData { value, grad, y: col.y, z: col.z_low + s * depth, weight: wu * wv * col.y_xi * depth * s_sigma / (4.0 * n * m) }
     }
 
     /// Stiffness (∇φ·∇ψ + k² φ ψ) triplets of every element.
@@ -406,7 +427,7 @@ pub fn sloshing_modes(section: &Section, fill: f64, length: f64, options: &ModeO
         .collect();
     let mut longitudinal = Vec::with_capacity(options.longitudinal_modes);
     for n in 1..=options.longitudinal_modes {
-        let k = n as f64 * std::f64::consts::PI / length;
+        let k = n as f64 * PI / length;
         let candidates = eigenpairs(&d, k * k, 0, 3.min(surface_nodes))?;
         let best = candidates
             .iter()
