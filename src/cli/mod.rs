@@ -8,6 +8,7 @@ mod package;
 mod section;
 mod simulate;
 mod slosh;
+mod modes;
 mod optimize;
 mod reference;
 use package::PackageArgs;
@@ -27,6 +28,8 @@ enum Command {
     Section(section::SectionArgs),
     /// Roll-plane c.g. shift vs lateral acceleration (CSV + PNG of c.g. trajectories)
     Slosh(slosh::SloshArgs),
+    /// Linear sloshing modes of a section at a fill: frequencies, modal masses, heights
+    Modes(modes::ModesArgs),
     /// Tank cross-section shape optimisation (thesis sections 2.5-2.6)
     Optimize(optimize::OptimizeArgs),
     /// Static rollover thresholds vs fill (thesis ch. 3): CSV, PNG, gains table, histories
@@ -44,6 +47,7 @@ pub fn run() -> Result<(), Box<dyn std::error::Error>> {
         Command::Package(a) => package::run(a),
         Command::Section(a) => section::run(a),
         Command::Slosh(a) => slosh::run(a),
+        Command::Modes(a) => modes::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Rollover(a) => rollover::run(a),
         Command::Simulate(a) => simulate::run(a),
