@@ -19,7 +19,8 @@ use std::path::Path;
 /// the one place the allowed edges are declared (it mirrors the table in src/lib.rs). `cli`
 /// is the binary (src/main.rs and src/cli/), which sees the library as `tankdyn::`.
 const LAYERS: &[(&str, &[&str])] = &[
-    ("geometry", &[]),
+    ("linalg", &[]),
+    ("geometry", &["linalg"]),
     ("slosh", &["geometry"]),
     ("optimize", &["slosh"]),
     ("vehicle", &["slosh"]),
